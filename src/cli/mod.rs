@@ -1,0 +1,3 @@
+//! The command-line interface: argument parsing and output only; the work is the library's.
+
+pub mod diagnostic;

@@ -1,0 +1,17 @@
+//! # bolt — symbolic automata for LTLf, LDLf and PLTLf, and restraining bolts
+//!
+//! bolt turns temporal formulas over finite traces into minimal DFAs whose transitions are
+//! labelled by BDDs over the fluents, checks traces against them, and trains reinforcement
+//! learning agents restrained by them ("Foundations for Restraining Bolts", ICAPS 2019).
+//!
+//! The layers, each a module that depends only on those before it:
+//! [`syntax`] (formulas, parsing, printing) → [`spec`] (spec documents) → [`semantics`]
+//! (the reference evaluator) → [`trace`] (trace files).
+
+pub mod error;
+pub mod semantics;
+pub mod spec;
+pub mod syntax;
+pub mod trace;
+
+pub use error::{Error, Result};

@@ -1,0 +1,583 @@
+//! The formula arena: hash-consed formulas and regular expressions with interned atoms.
+//!
+//! Every formula lives in an [`Arena`] and is named by a [`Formula`], a small copyable id.
+//! Structurally equal formulas are interned once, so `==` and hashing on [`Formula`] are O(1)
+//! and a formula's id never changes. Ids from two arenas must never be mixed: an id only means
+//! something in the arena that made it (there is no global arena, by design).
+//!
+//! Invariants kept by the constructors:
+//! - `And` and `Or` are n-ary with at least two children, flattened (no `And` child of an `And`),
+//!   duplicate children removed, children in first-appearance order (so printing keeps the
+//!   user's order and the printed text parses back to the same id);
+//! - nothing else is rewritten: constants, negations and temporal operators are kept as written.
+//!   Simplification is a separate pass ([`crate::syntax::simplify`]).
+
+use rustc_hash::FxHashMap;
+
+/// An interned atom (fluent name) of an [`Arena`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Atom(pub(crate) u32);
+
+impl Atom {
+    /// The index of this atom in its arena (atoms are numbered 0, 1, … in interning order).
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A hash-consed formula of an [`Arena`]: equal ids mean structurally equal formulas.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Formula(pub(crate) u32);
+
+impl Formula {
+    /// The index of this formula in its arena.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A hash-consed LDLf regular expression of an [`Arena`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Regex(pub(crate) u32);
+
+impl Regex {
+    /// The index of this regular expression in its arena.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// One formula node. The semantics of each variant is the table of `DESIGN.md` §2.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A fluent: true at `i` iff `i < n` and the fluent is in the letter `ℓi`.
+    Atom(Atom),
+    /// Propositional `true`: holds at `i < n` (needs a letter).
+    True,
+    /// Propositional `false`: never holds.
+    False,
+    /// Logical `tt`: holds everywhere, the end included.
+    Tt,
+    /// Logical `ff`: never holds.
+    Ff,
+    /// `last`: `i = n − 1`.
+    Last,
+    /// `end`: `i = n`.
+    End,
+    /// `start` / `first`: `i = 0`.
+    Start,
+    /// `!φ`.
+    Not(Formula),
+    /// `φ1 & … & φk`, k ≥ 2.
+    And(Box<[Formula]>),
+    /// `φ1 | … | φk`, k ≥ 2.
+    Or(Box<[Formula]>),
+    /// `φ -> ψ`.
+    Implies(Formula, Formula),
+    /// `φ <-> ψ`.
+    Equiv(Formula, Formula),
+    /// `φ ^ ψ`.
+    Xor(Formula, Formula),
+    /// Strong next `X[!] φ`.
+    Next(Formula),
+    /// Weak next `WX φ` (plain `X` and `N` in the default dialect).
+    WeakNext(Formula),
+    /// `φ U ψ`.
+    Until(Formula, Formula),
+    /// `φ R ψ` (also `V`).
+    Release(Formula, Formula),
+    /// `φ W ψ`.
+    WeakUntil(Formula, Formula),
+    /// `φ M ψ`.
+    StrongRelease(Formula, Formula),
+    /// `F φ`.
+    Eventually(Formula),
+    /// `G φ`.
+    Always(Formula),
+    /// LDLf `<ρ>φ`.
+    Diamond(Regex, Formula),
+    /// LDLf `[ρ]φ`.
+    Box(Regex, Formula),
+    /// `Y φ`.
+    Yesterday(Formula),
+    /// `WY φ`.
+    WeakYesterday(Formula),
+    /// `φ S ψ`.
+    Since(Formula, Formula),
+    /// `O φ`.
+    Once(Formula),
+    /// `H φ`.
+    Historically(Formula),
+}
+
+/// One regular-expression node of LDLf.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum RegexNode {
+    /// A propositional formula read as one letter.
+    Letter(Formula),
+    /// A test `φ?`.
+    Test(Formula),
+    /// `ρ ; σ`.
+    Seq(Regex, Regex),
+    /// `ρ + σ`.
+    Choice(Regex, Regex),
+    /// `ρ*`.
+    Star(Regex),
+}
+
+/// Owner of formulas, regular expressions and atom names.
+///
+/// ```
+/// use bolt::syntax::{Arena, Node};
+/// let mut arena = Arena::new();
+/// let a = arena.atom_formula("a");
+/// let b = arena.atom_formula("b");
+/// let f1 = arena.until(a, b);
+/// let f2 = arena.until(a, b);
+/// assert_eq!(f1, f2); // hash-consed: one node
+/// assert!(matches!(arena.node(f1), Node::Until(..)));
+/// ```
+#[derive(Default, Clone)]
+pub struct Arena {
+    nodes: Vec<Node>,
+    index: FxHashMap<Node, Formula>,
+    regexes: Vec<RegexNode>,
+    regex_index: FxHashMap<RegexNode, Regex>,
+    atom_names: Vec<String>,
+    atom_index: FxHashMap<String, Atom>,
+}
+
+impl Arena {
+    /// An empty arena.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Intern a fluent name.
+    pub fn atom(&mut self, name: &str) -> Atom {
+        if let Some(&a) = self.atom_index.get(name) {
+            return a;
+        }
+        let a = Atom(self.atom_names.len() as u32);
+        self.atom_names.push(name.to_owned());
+        self.atom_index.insert(name.to_owned(), a);
+        a
+    }
+
+    /// The atom of that name, if it was interned.
+    pub fn find_atom(&self, name: &str) -> Option<Atom> {
+        self.atom_index.get(name).copied()
+    }
+
+    /// The name of an atom.
+    pub fn atom_name(&self, atom: Atom) -> &str {
+        &self.atom_names[atom.index()]
+    }
+
+    /// Number of atoms interned so far.
+    pub fn atom_count(&self) -> usize {
+        self.atom_names.len()
+    }
+
+    /// Number of formula nodes interned so far.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True when no formula has been interned.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// The node of a formula.
+    pub fn node(&self, f: Formula) -> &Node {
+        &self.nodes[f.index()]
+    }
+
+    /// The node of a regular expression.
+    pub fn regex_node(&self, r: Regex) -> &RegexNode {
+        &self.regexes[r.index()]
+    }
+
+    /// Intern a node as it is (no flattening); prefer the named constructors.
+    pub fn intern(&mut self, node: Node) -> Formula {
+        if let Some(&f) = self.index.get(&node) {
+            return f;
+        }
+        let f = Formula(self.nodes.len() as u32);
+        self.nodes.push(node.clone());
+        self.index.insert(node, f);
+        f
+    }
+
+    /// Intern a regular-expression node.
+    pub fn intern_regex(&mut self, node: RegexNode) -> Regex {
+        if let Some(&r) = self.regex_index.get(&node) {
+            return r;
+        }
+        let r = Regex(self.regexes.len() as u32);
+        self.regexes.push(node.clone());
+        self.regex_index.insert(node, r);
+        r
+    }
+
+    /// The formula made of one atom.
+    pub fn atom_formula(&mut self, name: &str) -> Formula {
+        let a = self.atom(name);
+        self.intern(Node::Atom(a))
+    }
+
+    /// Propositional `true`.
+    pub fn true_(&mut self) -> Formula {
+        self.intern(Node::True)
+    }
+    /// Propositional `false`.
+    pub fn false_(&mut self) -> Formula {
+        self.intern(Node::False)
+    }
+    /// Logical `tt`.
+    pub fn tt(&mut self) -> Formula {
+        self.intern(Node::Tt)
+    }
+    /// Logical `ff`.
+    pub fn ff(&mut self) -> Formula {
+        self.intern(Node::Ff)
+    }
+    /// `!f`.
+    pub fn not(&mut self, f: Formula) -> Formula {
+        self.intern(Node::Not(f))
+    }
+
+    /// `f1 & … & fk`, flattened and without duplicates; one child is returned as it is and no
+    /// child gives `tt`.
+    pub fn and(&mut self, fs: impl IntoIterator<Item = Formula>) -> Formula {
+        let children = self.flatten(fs, true);
+        match children.len() {
+            0 => self.tt(),
+            1 => children[0],
+            _ => self.intern(Node::And(children.into_boxed_slice())),
+        }
+    }
+
+    /// `f1 | … | fk`, flattened and without duplicates; one child is returned as it is and no
+    /// child gives `ff`.
+    pub fn or(&mut self, fs: impl IntoIterator<Item = Formula>) -> Formula {
+        let children = self.flatten(fs, false);
+        match children.len() {
+            0 => self.ff(),
+            1 => children[0],
+            _ => self.intern(Node::Or(children.into_boxed_slice())),
+        }
+    }
+
+    fn flatten(&self, fs: impl IntoIterator<Item = Formula>, conj: bool) -> Vec<Formula> {
+        let mut out: Vec<Formula> = Vec::new();
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut push = |f: Formula, out: &mut Vec<Formula>| {
+            if seen.insert(f) {
+                out.push(f);
+            }
+        };
+        for f in fs {
+            match (self.node(f), conj) {
+                (Node::And(cs), true) | (Node::Or(cs), false) => {
+                    for &c in cs.iter() {
+                        push(c, &mut out);
+                    }
+                }
+                _ => push(f, &mut out),
+            }
+        }
+        out
+    }
+
+    /// `a & b`.
+    pub fn and2(&mut self, a: Formula, b: Formula) -> Formula {
+        self.and([a, b])
+    }
+    /// `a | b`.
+    pub fn or2(&mut self, a: Formula, b: Formula) -> Formula {
+        self.or([a, b])
+    }
+    /// `a -> b`.
+    pub fn implies(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Implies(a, b))
+    }
+    /// `a <-> b`.
+    pub fn equiv(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Equiv(a, b))
+    }
+    /// `a ^ b`.
+    pub fn xor(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Xor(a, b))
+    }
+    /// Strong next `X[!] f`.
+    pub fn next(&mut self, f: Formula) -> Formula {
+        self.intern(Node::Next(f))
+    }
+    /// Weak next `WX f`.
+    pub fn weak_next(&mut self, f: Formula) -> Formula {
+        self.intern(Node::WeakNext(f))
+    }
+    /// `a U b`.
+    pub fn until(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Until(a, b))
+    }
+    /// `a R b`.
+    pub fn release(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Release(a, b))
+    }
+    /// `F f`.
+    pub fn eventually(&mut self, f: Formula) -> Formula {
+        self.intern(Node::Eventually(f))
+    }
+    /// `G f`.
+    pub fn always(&mut self, f: Formula) -> Formula {
+        self.intern(Node::Always(f))
+    }
+    /// `<r> f`.
+    pub fn diamond(&mut self, r: Regex, f: Formula) -> Formula {
+        self.intern(Node::Diamond(r, f))
+    }
+    /// `[r] f`.
+    pub fn box_(&mut self, r: Regex, f: Formula) -> Formula {
+        self.intern(Node::Box(r, f))
+    }
+    /// `Y f`.
+    pub fn yesterday(&mut self, f: Formula) -> Formula {
+        self.intern(Node::Yesterday(f))
+    }
+    /// `a S b`.
+    pub fn since(&mut self, a: Formula, b: Formula) -> Formula {
+        self.intern(Node::Since(a, b))
+    }
+
+    /// The direct children of a formula (regular expressions of LDLf modalities excluded; see
+    /// [`Arena::regex_formulas`]).
+    pub fn children(&self, f: Formula) -> Vec<Formula> {
+        use Node::*;
+        match self.node(f) {
+            Atom(_) | True | False | Tt | Ff | Last | End | Start => vec![],
+            Not(a) | Next(a) | WeakNext(a) | Eventually(a) | Always(a) | Yesterday(a)
+            | WeakYesterday(a) | Once(a) | Historically(a) | Diamond(_, a) | Box(_, a) => vec![*a],
+            And(cs) | Or(cs) => cs.to_vec(),
+            Implies(a, b) | Equiv(a, b) | Xor(a, b) | Until(a, b) | Release(a, b)
+            | WeakUntil(a, b) | StrongRelease(a, b) | Since(a, b) => vec![*a, *b],
+        }
+    }
+
+    /// The formulas that occur directly in a regular expression (letters and tests).
+    pub fn regex_formulas(&self, r: Regex) -> Vec<Formula> {
+        match self.regex_node(r) {
+            RegexNode::Letter(f) | RegexNode::Test(f) => vec![*f],
+            RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => {
+                let mut v = self.regex_formulas(*a);
+                v.extend(self.regex_formulas(*b));
+                v
+            }
+            RegexNode::Star(a) => self.regex_formulas(*a),
+        }
+    }
+
+    /// Every formula reachable from `f` (itself included, through regular expressions too),
+    /// each once, children before parents.
+    pub fn subformulas(&self, f: Formula) -> Vec<Formula> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut order = Vec::new();
+        // Iterative post-order: formulas can be deeper than the call stack allows.
+        let mut stack = vec![(f, false)];
+        while let Some((g, expanded)) = stack.pop() {
+            if expanded {
+                order.push(g);
+                continue;
+            }
+            if !seen.insert(g) {
+                continue;
+            }
+            stack.push((g, true));
+            let mut kids = self.children(g);
+            if let Node::Diamond(r, _) | Node::Box(r, _) = self.node(g) {
+                kids.extend(self.regex_formulas(*r));
+            }
+            for k in kids.into_iter().rev() {
+                if !seen.contains(&k) {
+                    stack.push((k, false));
+                }
+            }
+        }
+        order
+    }
+
+    /// The atoms of `f` in order of first appearance (left to right).
+    ///
+    /// ```
+    /// let mut arena = bolt::syntax::Arena::new();
+    /// let (b, a) = (arena.atom_formula("b"), arena.atom_formula("a"));
+    /// let f = arena.until(b, a);
+    /// let names: Vec<_> = arena.atoms(f).into_iter().map(|x| arena.atom_name(x).to_owned()).collect();
+    /// assert_eq!(names, ["b", "a"]);
+    /// ```
+    pub fn atoms(&self, f: Formula) -> Vec<Atom> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut out = Vec::new();
+        for g in self.subformulas(f) {
+            if let Node::Atom(a) = self.node(g) {
+                if seen.insert(*a) {
+                    out.push(*a);
+                }
+            }
+        }
+        // `subformulas` is a post-order, which visits leaves left to right.
+        out
+    }
+
+    /// The size of `f` as a tree: the number of operators and leaves, counting shared
+    /// subformulas once per occurrence (regular expressions included), saturating at `u64::MAX`.
+    pub fn size(&self, f: Formula) -> u64 {
+        let mut memo: FxHashMap<Formula, u64> = FxHashMap::default();
+        for g in self.subformulas(f) {
+            let own: u64 = match self.node(g) {
+                Node::Diamond(r, _) | Node::Box(r, _) => self.regex_size(*r, &memo),
+                _ => 0,
+            };
+            let kids: u64 = self
+                .children(g)
+                .iter()
+                .fold(0u64, |acc, k| acc.saturating_add(memo[k]));
+            memo.insert(g, own.saturating_add(kids).saturating_add(1));
+        }
+        memo[&f]
+    }
+
+    fn regex_size(&self, r: Regex, memo: &FxHashMap<Formula, u64>) -> u64 {
+        match self.regex_node(r) {
+            RegexNode::Letter(f) | RegexNode::Test(f) => memo[f].saturating_add(1),
+            RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => self
+                .regex_size(*a, memo)
+                .saturating_add(self.regex_size(*b, memo))
+                .saturating_add(1),
+            RegexNode::Star(a) => self.regex_size(*a, memo).saturating_add(1),
+        }
+    }
+
+    /// True when `f` contains a past operator (`Y WY S O H start`).
+    pub fn has_past(&self, f: Formula) -> bool {
+        self.subformulas(f).into_iter().any(|g| {
+            matches!(
+                self.node(g),
+                Node::Yesterday(_)
+                    | Node::WeakYesterday(_)
+                    | Node::Since(..)
+                    | Node::Once(_)
+                    | Node::Historically(_)
+                    | Node::Start
+            )
+        })
+    }
+
+    /// True when `f` contains a future temporal operator, an LDLf modality, `last` or `end`.
+    pub fn has_future(&self, f: Formula) -> bool {
+        self.subformulas(f).into_iter().any(|g| {
+            matches!(
+                self.node(g),
+                Node::Next(_)
+                    | Node::WeakNext(_)
+                    | Node::Until(..)
+                    | Node::Release(..)
+                    | Node::WeakUntil(..)
+                    | Node::StrongRelease(..)
+                    | Node::Eventually(_)
+                    | Node::Always(_)
+                    | Node::Diamond(..)
+                    | Node::Box(..)
+                    | Node::Last
+                    | Node::End
+            )
+        })
+    }
+
+    /// Pure past (`DESIGN.md` §2): at least one past operator and no future one. A pure-past
+    /// formula holds on a non-empty trace iff it holds at its last position.
+    pub fn is_pure_past(&self, f: Formula) -> bool {
+        self.has_past(f) && !self.has_future(f)
+    }
+
+    /// True when `f` is propositional: atoms, `true`, `false` and Boolean connectives only.
+    pub fn is_propositional(&self, f: Formula) -> bool {
+        self.subformulas(f).into_iter().all(|g| {
+            matches!(
+                self.node(g),
+                Node::Atom(_)
+                    | Node::True
+                    | Node::False
+                    | Node::Not(_)
+                    | Node::And(_)
+                    | Node::Or(_)
+                    | Node::Implies(..)
+                    | Node::Equiv(..)
+                    | Node::Xor(..)
+            )
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hash_consing_shares_nodes() {
+        let mut ar = Arena::new();
+        let a = ar.atom_formula("a");
+        let b = ar.atom_formula("b");
+        let x = ar.until(a, b);
+        let y = ar.until(a, b);
+        assert_eq!(x, y);
+        let z = ar.until(b, a);
+        assert_ne!(x, z);
+    }
+
+    #[test]
+    fn and_flattens_and_dedups_in_order() {
+        let mut ar = Arena::new();
+        let a = ar.atom_formula("a");
+        let b = ar.atom_formula("b");
+        let c = ar.atom_formula("c");
+        let bc = ar.and2(b, c);
+        let f = ar.and([a, bc, a]);
+        assert_eq!(ar.node(f), &Node::And(vec![a, b, c].into_boxed_slice()));
+        assert_eq!(ar.and([a]), a);
+    }
+
+    #[test]
+    fn size_counts_tree_occurrences() {
+        let mut ar = Arena::new();
+        let a = ar.atom_formula("a");
+        let na = ar.not(a);
+        let f = ar.until(na, na);
+        assert_eq!(ar.size(f), 5);
+    }
+
+    #[test]
+    fn pure_past_classification() {
+        let mut ar = Arena::new();
+        let a = ar.atom_formula("a");
+        let ya = ar.yesterday(a);
+        assert!(ar.is_pure_past(ya));
+        assert!(!ar.is_pure_past(a));
+        let fya = ar.eventually(ya);
+        assert!(!ar.is_pure_past(fya));
+        assert!(ar.is_propositional(a));
+    }
+
+    #[test]
+    fn deep_formula_traversal_does_not_overflow() {
+        let mut ar = Arena::new();
+        let mut f = ar.atom_formula("a");
+        for _ in 0..200_000 {
+            f = ar.not(f);
+        }
+        assert_eq!(ar.size(f), 200_001);
+        assert_eq!(ar.atoms(f).len(), 1);
+    }
+}

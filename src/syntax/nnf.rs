@@ -1,0 +1,1 @@
+//! Negation normal form (placeholder).

@@ -1,0 +1,1 @@
+//! Printing formulas (placeholder until the grammar work lands).
