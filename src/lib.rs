@@ -15,3 +15,5 @@ pub mod syntax;
 pub mod trace;
 
 pub use error::{Error, Result};
+pub mod alphabet;
+pub mod automaton;
