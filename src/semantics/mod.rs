@@ -1,7 +1,19 @@
-//! Reference semantics: a direct recursive evaluator of `π, i ⊨ φ` (placeholder until it lands).
+//! Reference semantics: the oracle every translation is tested against.
+//!
+//! [`holds_at`] decides `π, i ⊨ φ` and [`holds`] the whole-trace verdict, both straight from the
+//! normative table of `DESIGN.md` §2; an [`Evaluator`] keeps the truth tables of one trace to
+//! answer many questions about it. Evaluation is polynomial (one table over the positions
+//! `0..=n` per subformula) and iterative over the formula, so deep formulas do not overflow the
+//! stack.
+
+mod eval;
+
+pub use eval::{Evaluator, holds, holds_at};
 
 /// How the empty trace ε is decided (`DESIGN.md` §2).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 pub enum EmptyTrace {
     /// Standard LTLf: every formula rejects ε.
     #[default]
@@ -16,7 +28,9 @@ impl std::str::FromStr for EmptyTrace {
         match s {
             "exclude" => Ok(EmptyTrace::Exclude),
             "include" => Ok(EmptyTrace::Include),
-            other => Err(format!("unknown empty-trace mode `{other}` (expected exclude or include)")),
+            other => Err(format!(
+                "unknown empty-trace mode `{other}` (expected exclude or include)"
+            )),
         }
     }
 }

@@ -9,6 +9,7 @@ mod dialect;
 pub mod nnf;
 pub mod parse;
 pub mod print;
+pub mod random;
 pub mod simplify;
 
 pub use arena::{Arena, Atom, Formula, Node, Regex, RegexNode};
