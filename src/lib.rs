@@ -17,3 +17,6 @@ pub mod trace;
 pub use error::{Error, Result};
 pub mod alphabet;
 pub mod automaton;
+pub mod env;
+pub mod bolt;
+pub mod agent;
