@@ -14,7 +14,9 @@ use biodivine_lib_bdd::{Bdd, BddPointer, BddVariable, BddVariableSet};
 use rustc_hash::FxHashMap;
 
 /// Index of a fluent in an [`Alphabet`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub struct FluentId(pub u16);
 
 impl FluentId {
@@ -76,7 +78,12 @@ impl Alphabet {
         }
         let vars = BddVariableSet::new_anonymous(names.len() as u16);
         let var_list = vars.variables();
-        Ok(Alphabet { names, index, vars, var_list })
+        Ok(Alphabet {
+            names,
+            index,
+            vars,
+            var_list,
+        })
     }
 
     /// Number of fluents.
@@ -169,7 +176,11 @@ impl Alphabet {
                         if b { name.clone() } else { format!("!{name}") }
                     })
                     .collect();
-                if lits.is_empty() { "true".into() } else { lits.join(" & ") }
+                if lits.is_empty() {
+                    "true".into()
+                } else {
+                    lits.join(" & ")
+                }
             })
             .collect();
         cubes.join(" | ")
@@ -209,7 +220,10 @@ mod tests {
 
     #[test]
     fn duplicate_names_are_rejected() {
-        assert_eq!(Alphabet::new(["a", "a"]).unwrap_err(), AlphabetError::Duplicate("a".into()));
+        assert_eq!(
+            Alphabet::new(["a", "a"]).unwrap_err(),
+            AlphabetError::Duplicate("a".into())
+        );
     }
 
     #[test]

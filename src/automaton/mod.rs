@@ -22,7 +22,9 @@ use crate::alphabet::Alphabet;
 pub use queries::Distances;
 
 /// A state of a [`Dfa`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub struct StateId(pub u32);
 
 impl StateId {
@@ -96,7 +98,13 @@ impl Dfa {
     /// A DFA with `states` states, none accepting and no edges yet (not valid until every state
     /// has a complete set of edges).
     pub fn new(alphabet: Arc<Alphabet>, states: usize, initial: StateId) -> Self {
-        Dfa { alphabet, initial, accepting: vec![false; states], edges: vec![Vec::new(); states], names: None }
+        Dfa {
+            alphabet,
+            initial,
+            accepting: vec![false; states],
+            edges: vec![Vec::new(); states],
+            names: None,
+        }
     }
 
     /// Add a state and return its id.
@@ -141,7 +149,10 @@ impl Dfa {
 
     /// The name of a state, when the DFA has names.
     pub fn state_name(&self, s: StateId) -> Option<&str> {
-        self.names.as_ref().and_then(|n| n.get(s.index())).map(String::as_str)
+        self.names
+            .as_ref()
+            .and_then(|n| n.get(s.index()))
+            .map(String::as_str)
     }
 
     /// The alphabet.
@@ -202,7 +213,8 @@ impl Dfa {
 
     /// The state reached from the initial state on a word.
     pub fn run<L: AsRef<[bool]>>(&self, word: &[L]) -> StateId {
-        word.iter().fold(self.initial, |s, l| self.step(s, l.as_ref()))
+        word.iter()
+            .fold(self.initial, |s, l| self.step(s, l.as_ref()))
     }
 
     /// Is the word in the language?
@@ -260,7 +272,10 @@ impl Dfa {
             out.edges[i] = self
                 .edges(s)
                 .iter()
-                .map(|e| Edge { guard: e.guard.clone(), target: StateId(new_id[e.target.index()]) })
+                .map(|e| Edge {
+                    guard: e.guard.clone(),
+                    target: StateId(new_id[e.target.index()]),
+                })
                 .collect();
         }
         if let Some(names) = &self.names {

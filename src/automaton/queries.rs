@@ -30,7 +30,11 @@ impl Dfa {
         }
         for s in self.states() {
             for e in self.edges(s) {
-                g.add_edge(NodeIndex::new(s.index()), NodeIndex::new(e.target.index()), ());
+                g.add_edge(
+                    NodeIndex::new(s.index()),
+                    NodeIndex::new(e.target.index()),
+                    (),
+                );
             }
         }
         g
@@ -121,7 +125,10 @@ impl Dfa {
         let mut word = Vec::new();
         let mut left = d.of(s)?;
         while left > 0 {
-            let e = self.edges(s).iter().find(|e| d.of(e.target) == Some(left - 1))?;
+            let e = self
+                .edges(s)
+                .iter()
+                .find(|e| d.of(e.target) == Some(left - 1))?;
             word.push(self.alphabet().some_letter(&e.guard)?);
             s = e.target;
             left -= 1;

@@ -1,0 +1,552 @@
+//! Direct translation by formula progression, symbolic over all letters at once.
+//!
+//! A state is a Boolean function over *obligations* — "formula ψ holds at the next position" —
+//! plus the *memory* of past subformulas (their values at the previous position) and a `first`
+//! flag. It is a BDD over a variable set laid out as `[fluents | memory | obligations]`, so a
+//! state is kept up to propositional equivalence of its obligations.
+//!
+//! One step from state `S`: every obligation variable of `S` is replaced by the progression
+//! `δ(ψ)` of its formula (a BDD over the fluents and the next obligations), the memory is updated
+//! to the values the past subformulas take now, and the resulting BDD `T` is cut at the fluent
+//! level: each distinct sub-diagram below the fluents is a successor state, and the fluent paths
+//! leading to it are the edge's guard. The alphabet's letters are never enumerated.
+//!
+//! Obligations come in three kinds that differ only at the end of the trace: strong (`X[!]ψ`,
+//! false at the end), weak (`WX ψ`, true at the end) and plain (LDLf `<ϕ>ψ`: ψ at the next
+//! position, which may be the end). The end-of-trace value of a formula is [`Progress::at_end`];
+//! a state accepts iff its function is true with every obligation at its end value.
+//!
+//! Stars of LDLf with tests (`<(ψ?)*>φ`) are cut the usual way: re-entering `<ρ*>φ` without
+//! reading a letter contributes nothing to a diamond, which keeps progression finite and exact.
+//!
+//! Past operators are evaluated where they stand; a past operator may not contain a future one
+//! (`Y F a` is rejected with [`TranslateError::FutureUnderPast`]).
+
+use biodivine_lib_bdd::{Bdd, BddPointer, BddVariable, BddVariableSet};
+use rustc_hash::FxHashMap;
+
+use super::bdd_util::{canonical, canonical_at, split_at_level};
+use super::{TranslateConfig, TranslateError};
+use crate::alphabet::{Alphabet, FluentId};
+use crate::automaton::{Dfa, Edge, StateId};
+use crate::semantics::EmptyTrace;
+use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
+use std::sync::Arc;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Kind {
+    Strong,
+    Weak,
+    Plain,
+}
+
+/// Raised when the obligation block of the variable set is full; the caller retries with more.
+struct Overflow;
+
+enum Fail {
+    Overflow,
+    Error(TranslateError),
+}
+
+impl From<Overflow> for Fail {
+    fn from(_: Overflow) -> Self {
+        Fail::Overflow
+    }
+}
+
+/// The progression machinery for one formula.
+struct Progress {
+    arena: Arena,
+    fluent_var: FxHashMap<Atom, usize>,
+    vars: BddVariableSet,
+    var_list: Vec<BddVariable>,
+    k: usize,
+    /// Past subformulas whose previous value is remembered; memory variable `k + 1 + i`.
+    memory: Vec<Formula>,
+    memory_index: FxHashMap<Formula, usize>,
+    /// Whether a `first` flag (variable `k`) and memory are used at all.
+    has_past: bool,
+    obligations: Vec<(Formula, Kind)>,
+    obligation_index: FxHashMap<(Formula, Kind), usize>,
+    capacity: usize,
+    cache: FxHashMap<Formula, Bdd>,
+    visiting: Vec<(Regex, Formula)>,
+    end_visiting: Vec<(Regex, Formula)>,
+    /// Values of `first` and the memory for the state being expanded.
+    first: bool,
+    mem: Vec<bool>,
+}
+
+impl Progress {
+    fn memory_base(&self) -> usize {
+        self.k + 1
+    }
+    fn obligation_base(&self) -> usize {
+        self.k + 1 + self.memory.len()
+    }
+
+    fn lit(&self, var: usize, value: bool) -> Bdd {
+        self.vars.mk_literal(self.var_list[var], value)
+    }
+
+    fn constant(&self, b: bool) -> Bdd {
+        if b {
+            self.vars.mk_true()
+        } else {
+            self.vars.mk_false()
+        }
+    }
+
+    fn obligation(&mut self, f: Formula, kind: Kind) -> Result<Bdd, Overflow> {
+        let i = match self.obligation_index.get(&(f, kind)) {
+            Some(&i) => i,
+            None => {
+                let i = self.obligations.len();
+                if i >= self.capacity {
+                    return Err(Overflow);
+                }
+                self.obligations.push((f, kind));
+                self.obligation_index.insert((f, kind), i);
+                i
+            }
+        };
+        Ok(self.lit(self.obligation_base() + i, true))
+    }
+
+    fn remembered(&self, f: Formula) -> bool {
+        self.memory_index.get(&f).is_some_and(|&i| self.mem[i])
+    }
+
+    /// `δ(f)`: the value of `f` at the current position (which has a letter), as a BDD over the
+    /// fluents and the obligations for the next position.
+    fn delta(&mut self, f: Formula) -> Result<Bdd, Overflow> {
+        let cacheable = self.visiting.is_empty();
+        if cacheable {
+            if let Some(b) = self.cache.get(&f) {
+                return Ok(b.clone());
+            }
+        }
+        let node = self.arena.node(f).clone();
+        let b = match node {
+            Node::Atom(a) => self.lit(self.fluent_var[&a], true),
+            Node::True | Node::Tt => self.vars.mk_true(),
+            Node::False | Node::Ff | Node::End => self.vars.mk_false(),
+            Node::Last => {
+                let ff = self.arena.ff();
+                self.obligation(ff, Kind::Weak)?
+            }
+            Node::Start => self.constant(self.first),
+            Node::Not(a) => self.delta(a)?.not(),
+            Node::And(cs) => {
+                let mut acc = self.vars.mk_true();
+                for &c in cs.iter() {
+                    acc = acc.and(&self.delta(c)?);
+                    if acc.is_false() {
+                        break;
+                    }
+                }
+                acc
+            }
+            Node::Or(cs) => {
+                let mut acc = self.vars.mk_false();
+                for &c in cs.iter() {
+                    acc = acc.or(&self.delta(c)?);
+                    if acc.is_true() {
+                        break;
+                    }
+                }
+                acc
+            }
+            Node::Implies(a, b) => self.delta(a)?.imp(&self.delta(b)?),
+            Node::Equiv(a, b) => self.delta(a)?.iff(&self.delta(b)?),
+            Node::Xor(a, b) => self.delta(a)?.xor(&self.delta(b)?),
+            Node::Next(a) => self.obligation(a, Kind::Strong)?,
+            Node::WeakNext(a) => self.obligation(a, Kind::Weak)?,
+            Node::Until(a, b) => {
+                let again = self.obligation(f, Kind::Strong)?;
+                self.delta(b)?.or(&self.delta(a)?.and(&again))
+            }
+            Node::WeakUntil(a, b) => {
+                let again = self.obligation(f, Kind::Weak)?;
+                self.delta(b)?.or(&self.delta(a)?.and(&again))
+            }
+            Node::Release(a, b) => {
+                let again = self.obligation(f, Kind::Weak)?;
+                self.delta(b)?.and(&self.delta(a)?.or(&again))
+            }
+            Node::StrongRelease(a, b) => {
+                let again = self.obligation(f, Kind::Strong)?;
+                self.delta(b)?.and(&self.delta(a)?.or(&again))
+            }
+            Node::Eventually(a) => {
+                let again = self.obligation(f, Kind::Strong)?;
+                self.delta(a)?.or(&again)
+            }
+            Node::Always(a) => {
+                let again = self.obligation(f, Kind::Weak)?;
+                self.delta(a)?.and(&again)
+            }
+            Node::Diamond(r, a) => self.diamond(r, a)?,
+            Node::Box(r, a) => {
+                let na = self.arena.not(a);
+                self.diamond(r, na)?.not()
+            }
+            Node::Yesterday(a) => self.constant(!self.first && self.remembered(a)),
+            Node::WeakYesterday(a) => self.constant(self.first || self.remembered(a)),
+            Node::Since(a, b) => {
+                let before = self.constant(!self.first && self.remembered(f));
+                self.delta(b)?.or(&self.delta(a)?.and(&before))
+            }
+            Node::Once(a) => {
+                let before = self.constant(!self.first && self.remembered(f));
+                self.delta(a)?.or(&before)
+            }
+            Node::Historically(a) => {
+                let before = self.constant(self.first || self.remembered(f));
+                self.delta(a)?.and(&before)
+            }
+        };
+        if cacheable && self.visiting.is_empty() {
+            self.cache.insert(f, b.clone());
+        }
+        Ok(b)
+    }
+
+    /// `δ(<r>φ)`.
+    fn diamond(&mut self, r: Regex, phi: Formula) -> Result<Bdd, Overflow> {
+        match self.arena.regex_node(r).clone() {
+            RegexNode::Letter(p) => {
+                let here = self.delta(p)?;
+                if here.is_false() {
+                    return Ok(here);
+                }
+                Ok(here.and(&self.obligation(phi, Kind::Plain)?))
+            }
+            RegexNode::Test(psi) => Ok(self.delta(psi)?.and(&self.delta(phi)?)),
+            RegexNode::Choice(x, y) => Ok(self.diamond(x, phi)?.or(&self.diamond(y, phi)?)),
+            RegexNode::Seq(x, y) => {
+                let rest = self.arena.diamond(y, phi);
+                self.diamond(x, rest)
+            }
+            RegexNode::Star(x) => {
+                if self.visiting.contains(&(r, phi)) {
+                    return Ok(self.vars.mk_false());
+                }
+                self.visiting.push((r, phi));
+                let again = self.arena.diamond(r, phi);
+                let result = self
+                    .delta(phi)
+                    .and_then(|now| Ok(now.or(&self.diamond(x, again)?)));
+                self.visiting.pop();
+                result
+            }
+        }
+    }
+
+    /// The value of `f` at the end of the trace (position n, no letter left), given the memory
+    /// of the last position.
+    fn at_end(&mut self, f: Formula) -> bool {
+        let node = self.arena.node(f).clone();
+        match node {
+            Node::Atom(_) | Node::True | Node::False | Node::Ff | Node::Last => false,
+            Node::Tt | Node::End => true,
+            Node::Start => self.first,
+            Node::Not(a) => !self.at_end(a),
+            Node::And(cs) => cs.iter().all(|&c| self.at_end(c)),
+            Node::Or(cs) => cs.iter().any(|&c| self.at_end(c)),
+            Node::Implies(a, b) => !self.at_end(a) || self.at_end(b),
+            Node::Equiv(a, b) => self.at_end(a) == self.at_end(b),
+            Node::Xor(a, b) => self.at_end(a) != self.at_end(b),
+            Node::Next(_) | Node::Until(..) | Node::StrongRelease(..) | Node::Eventually(_) => {
+                false
+            }
+            Node::WeakNext(_) | Node::Release(..) | Node::WeakUntil(..) | Node::Always(_) => true,
+            Node::Diamond(r, a) => self.diamond_at_end(r, a),
+            Node::Box(r, a) => {
+                let na = self.arena.not(a);
+                !self.diamond_at_end(r, na)
+            }
+            Node::Yesterday(a) => !self.first && self.remembered(a),
+            Node::WeakYesterday(a) => self.first || self.remembered(a),
+            Node::Since(a, b) => {
+                self.at_end(b) || (self.at_end(a) && !self.first && self.remembered(f))
+            }
+            Node::Once(a) => self.at_end(a) || (!self.first && self.remembered(f)),
+            Node::Historically(a) => self.at_end(a) && (self.first || self.remembered(f)),
+        }
+    }
+
+    fn diamond_at_end(&mut self, r: Regex, phi: Formula) -> bool {
+        match self.arena.regex_node(r).clone() {
+            RegexNode::Letter(_) => false,
+            RegexNode::Test(psi) => self.at_end(psi) && self.at_end(phi),
+            RegexNode::Choice(x, y) => self.diamond_at_end(x, phi) || self.diamond_at_end(y, phi),
+            RegexNode::Seq(x, y) => {
+                let rest = self.arena.diamond(y, phi);
+                self.diamond_at_end(x, rest)
+            }
+            RegexNode::Star(x) => {
+                if self.end_visiting.contains(&(r, phi)) {
+                    return false;
+                }
+                self.end_visiting.push((r, phi));
+                let again = self.arena.diamond(r, phi);
+                let v = self.at_end(phi) || self.diamond_at_end(x, again);
+                self.end_visiting.pop();
+                v
+            }
+        }
+    }
+
+    /// Read `first` and the memory off a state BDD (they are fixed along its top chain) and
+    /// return the rest: the function over obligations.
+    fn load_state(&mut self, s: &Bdd) -> Bdd {
+        self.first = true;
+        self.mem.iter_mut().for_each(|m| *m = false);
+        if !self.has_past {
+            return s.clone();
+        }
+        let ob = self.obligation_base();
+        let mut p = s.root_pointer();
+        while !p.is_terminal() && s.var_of(p).to_index() < ob {
+            let var = s.var_of(p).to_index();
+            let value = s.low_link_of(p).is_zero();
+            if var == self.k {
+                self.first = value;
+            } else {
+                let base = self.memory_base();
+                self.mem[var - base] = value;
+            }
+            p = if value {
+                s.high_link_of(p)
+            } else {
+                s.low_link_of(p)
+            };
+        }
+        canonical_at(s, p)
+    }
+
+    fn accepting(&mut self, obligations: &Bdd) -> bool {
+        let mut valuation = vec![false; self.vars.num_vars() as usize];
+        let ob = self.obligation_base();
+        let support: Vec<usize> = obligations
+            .support_set()
+            .iter()
+            .map(|v| v.to_index())
+            .collect();
+        for var in support {
+            let (f, kind) = self.obligations[var - ob];
+            valuation[var] = match kind {
+                Kind::Strong => false,
+                Kind::Weak => true,
+                Kind::Plain => self.at_end(f),
+            };
+        }
+        crate::alphabet::eval_bdd(obligations, &valuation)
+    }
+
+    /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
+    /// conjoined with the memory update.
+    fn transition(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
+        if self.has_past {
+            // Progressions read the memory, which differs from state to state.
+            self.cache.clear();
+        }
+        let ob = self.obligation_base();
+        let n = obligations.size();
+        let mut result: Vec<Bdd> = Vec::with_capacity(n);
+        for i in 0..n {
+            let p = BddPointer::from_index(i);
+            let b = if p.is_zero() {
+                self.vars.mk_false()
+            } else if p.is_one() {
+                self.vars.mk_true()
+            } else {
+                let var = obligations.var_of(p).to_index();
+                let (f, _) = self.obligations[var - ob];
+                let d = self.delta(f)?;
+                let hi = &result[obligations.high_link_of(p).to_index()];
+                let lo = &result[obligations.low_link_of(p).to_index()];
+                Bdd::if_then_else(&d, hi, lo)
+            };
+            result.push(b);
+        }
+        let mut t = result.pop().unwrap_or_else(|| self.vars.mk_false());
+        if self.has_past && !t.is_false() {
+            t = t.and(&self.lit(self.k, false));
+            for i in 0..self.memory.len() {
+                let now = self.delta(self.memory[i])?;
+                t = t.and(&self.lit(self.memory_base() + i, true).iff(&now));
+            }
+        }
+        Ok(t)
+    }
+}
+
+/// Collect the past subformulas whose previous value must be remembered, and check that no
+/// past operator contains a future one.
+fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> {
+    let mut out = Vec::new();
+    let mut seen = rustc_hash::FxHashSet::default();
+    for g in arena.subformulas(f) {
+        let remembered = match arena.node(g) {
+            Node::Yesterday(a) | Node::WeakYesterday(a) => Some(*a),
+            Node::Since(..) | Node::Once(_) | Node::Historically(_) => Some(g),
+            _ => None,
+        };
+        if let Some(m) = remembered {
+            if arena.has_future(g) {
+                return Err(TranslateError::FutureUnderPast);
+            }
+            if seen.insert(m) {
+                out.push(m);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Translate `f` over `alphabet` by progression (unminimized; states are reachable).
+pub(crate) fn translate_direct(
+    arena: &Arena,
+    f: Formula,
+    alphabet: &Arc<Alphabet>,
+    config: &TranslateConfig,
+) -> Result<Dfa, TranslateError> {
+    let mut arena = arena.clone();
+    // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ).
+    let root = if arena.is_pure_past(f) {
+        let last = arena.intern(Node::Last);
+        let body = arena.and2(last, f);
+        arena.eventually(body)
+    } else {
+        f
+    };
+    let mut fluent_var = FxHashMap::default();
+    for a in arena.atoms(root) {
+        let name = arena.atom_name(a);
+        let id = alphabet
+            .fluent(name)
+            .ok_or_else(|| TranslateError::UnknownFluent(name.to_owned()))?;
+        fluent_var.insert(a, id.index());
+    }
+    let memory = memory_of(&arena, root)?;
+    let has_past = arena.has_past(root);
+    let mut capacity = 2 * arena.subformulas(root).len() + 8;
+    loop {
+        match run(
+            &arena,
+            root,
+            alphabet,
+            &fluent_var,
+            &memory,
+            has_past,
+            capacity,
+            config,
+        ) {
+            Err(Fail::Overflow) => capacity *= 2,
+            Err(Fail::Error(e)) => return Err(e),
+            Ok(dfa) => return Ok(dfa),
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run(
+    arena: &Arena,
+    root: Formula,
+    alphabet: &Arc<Alphabet>,
+    fluent_var: &FxHashMap<Atom, usize>,
+    memory: &[Formula],
+    has_past: bool,
+    capacity: usize,
+    config: &TranslateConfig,
+) -> Result<Dfa, Fail> {
+    let k = alphabet.len();
+    let total = k + 1 + memory.len() + capacity;
+    if total >= u16::MAX as usize {
+        return Err(Fail::Error(TranslateError::TooManyVariables(total)));
+    }
+    let vars = BddVariableSet::new_anonymous(total as u16);
+    let var_list = vars.variables();
+    let mut p = Progress {
+        arena: arena.clone(),
+        fluent_var: fluent_var.clone(),
+        vars,
+        var_list,
+        k,
+        memory: memory.to_vec(),
+        memory_index: memory.iter().enumerate().map(|(i, &m)| (m, i)).collect(),
+        has_past,
+        obligations: Vec::new(),
+        obligation_index: FxHashMap::default(),
+        capacity,
+        cache: FxHashMap::default(),
+        visiting: Vec::new(),
+        end_visiting: Vec::new(),
+        first: true,
+        mem: vec![false; memory.len()],
+    };
+
+    // State 0 is the initial state, kept apart from every other state because it alone decides
+    // the empty trace (a later state with the same obligations may accept where it must not).
+    let root_obligation = canonical(&p.obligation(root, Kind::Plain)?);
+    let initial_accepting = match config.empty_trace {
+        EmptyTrace::Exclude => false,
+        EmptyTrace::Include => !arena.is_pure_past(root) && p.accepting(&root_obligation),
+    };
+    let initial_state = if has_past {
+        let mut s = root_obligation.and(&p.lit(k, true));
+        for i in 0..memory.len() {
+            s = s.and(&p.lit(k + 1 + i, false));
+        }
+        canonical(&s)
+    } else {
+        root_obligation
+    };
+
+    let mut states: Vec<Bdd> = vec![initial_state];
+    let mut index: FxHashMap<Bdd, StateId> = FxHashMap::default();
+    let mut accepting = vec![initial_accepting];
+    let mut edges: Vec<Vec<Edge>> = Vec::new();
+    let tt = alphabet.tt();
+    let mut next = 0;
+    while next < states.len() {
+        let s = states[next].clone();
+        let obligations = p.load_state(&s);
+        if next > 0 {
+            accepting.push(p.accepting(&obligations));
+        }
+        let t = p.transition(&obligations)?;
+        let parts = split_at_level(&t, k, &tt, |var, value| {
+            alphabet.literal(FluentId(var as u16), value)
+        });
+        let mut out = Vec::with_capacity(parts.len());
+        for (ptr, guard) in parts {
+            let succ = canonical_at(&t, ptr);
+            let id = match index.get(&succ) {
+                Some(&id) => id,
+                None => {
+                    let id = StateId(states.len() as u32);
+                    if states.len() >= config.max_states {
+                        return Err(Fail::Error(TranslateError::TooManyStates(
+                            config.max_states,
+                        )));
+                    }
+                    states.push(succ.clone());
+                    index.insert(succ, id);
+                    id
+                }
+            };
+            out.push(Edge { guard, target: id });
+        }
+        edges.push(out);
+        next += 1;
+    }
+    let mut dfa = Dfa::new(alphabet.clone(), states.len(), StateId(0));
+    for (i, out) in edges.into_iter().enumerate() {
+        dfa.set_accepting(StateId(i as u32), accepting[i]);
+        dfa.set_edges(StateId(i as u32), out);
+    }
+    Ok(dfa)
+}

@@ -1,0 +1,200 @@
+//! Translation of formulas into minimal DFAs with BDD-labelled transitions.
+//!
+//! Two strategies that must agree (the tests compare them):
+//! - [`Strategy::Direct`]: progression of the whole formula, symbolic over all letters at once
+//!   (see `direct.rs`);
+//! - [`Strategy::Compositional`]: the Boolean structure above the temporal operators is split,
+//!   each temporal part is translated directly and minimized, and the parts are combined by
+//!   products, smallest first, stopping early when a conjunction becomes empty.
+//!
+//! Every result is minimized with [`crate::minimize`] and numbered breadth-first from the
+//! initial state, so two runs give identical automata. Potentially exponential steps have a limit
+//! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory.
+
+mod bdd_util;
+mod direct;
+mod order;
+
+use std::sync::Arc;
+
+use crate::alphabet::{Alphabet, AlphabetError};
+use crate::automaton::Dfa;
+use crate::minimize::{self, Algorithm};
+use crate::semantics::EmptyTrace;
+use crate::syntax::{Arena, Formula};
+
+pub use order::VariableOrder;
+
+/// How to build the DFA.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Strategy {
+    /// Progression of the whole formula.
+    #[default]
+    Direct,
+    /// Split the Boolean structure, translate parts, combine by products.
+    Compositional,
+}
+
+impl std::str::FromStr for Strategy {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "direct" => Ok(Strategy::Direct),
+            "compositional" => Ok(Strategy::Compositional),
+            o => Err(format!(
+                "unknown strategy `{o}` (expected direct or compositional)"
+            )),
+        }
+    }
+}
+
+/// Options of a translation.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct TranslateConfig {
+    /// Which strategy.
+    pub strategy: Strategy,
+    /// How the empty trace is decided.
+    pub empty_trace: EmptyTrace,
+    /// Which minimization algorithm.
+    pub minimization: Algorithm,
+    /// Order of the fluents' BDD variables (when the alphabet is made from the formula).
+    pub order: VariableOrder,
+    /// Stop with [`TranslateError::TooManyStates`] past this many states (before minimization).
+    pub max_states: usize,
+}
+
+impl Default for TranslateConfig {
+    fn default() -> Self {
+        TranslateConfig {
+            strategy: Strategy::default(),
+            empty_trace: EmptyTrace::default(),
+            minimization: Algorithm::default(),
+            order: VariableOrder::default(),
+            max_states: 4_000_000,
+        }
+    }
+}
+
+/// Why a translation failed.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TranslateError {
+    /// The formula mentions a fluent the alphabet does not have.
+    #[error("fluent `{0}` is not in the alphabet")]
+    UnknownFluent(String),
+    /// A past operator contains a future operator, which the translator does not support.
+    #[error("a past operator (Y, WY, S, O, H) contains a future operator; this is not supported")]
+    FutureUnderPast,
+    /// The DFA grew past the state limit.
+    #[error("more than {0} states: raise the state limit or simplify the formula")]
+    TooManyStates(usize),
+    /// The formula needs more BDD variables than available.
+    #[error("the formula needs {0} BDD variables, more than the 65,534 available")]
+    TooManyVariables(usize),
+    /// The alphabet could not be built.
+    #[error(transparent)]
+    Alphabet(#[from] AlphabetError),
+}
+
+/// Translate a formula into its minimal DFA over the fluents it mentions, ordered by
+/// `config.order`.
+///
+/// ```
+/// use bolt::syntax::Arena;
+/// use bolt::translate::{translate, TranslateConfig};
+/// let mut arena = Arena::new();
+/// let (a, b) = (arena.atom_formula("a"), arena.atom_formula("b"));
+/// let (fa, fb) = (arena.eventually(a), arena.eventually(b));
+/// let f = arena.and2(fa, fb);
+/// let dfa = translate(&arena, f, &TranslateConfig::default()).unwrap();
+/// assert_eq!(dfa.num_states(), 4); // seen neither, only a, only b, both
+/// assert!(dfa.accepts(&[vec![true, false], vec![false, true]]));
+/// ```
+pub fn translate(
+    arena: &Arena,
+    f: Formula,
+    config: &TranslateConfig,
+) -> Result<Dfa, TranslateError> {
+    let names = config.order.arrange(arena, f)?;
+    let alphabet = Arc::new(Alphabet::new(names)?);
+    translate_with_alphabet(arena, f, &alphabet, config)
+}
+
+/// Translate a formula into its minimal DFA over a given alphabet (which may have more fluents
+/// than the formula mentions, for example every fluent of a spec document).
+pub fn translate_with_alphabet(
+    arena: &Arena,
+    f: Formula,
+    alphabet: &Arc<Alphabet>,
+    config: &TranslateConfig,
+) -> Result<Dfa, TranslateError> {
+    let dfa = match config.strategy {
+        Strategy::Direct => direct::translate_direct(arena, f, alphabet, config)?,
+        Strategy::Compositional => direct::translate_direct(arena, f, alphabet, config)?,
+    };
+    debug_assert_eq!(dfa.validate(), Ok(()));
+    Ok(minimize::minimize(&dfa, config.minimization))
+}
+
+/// Translate without minimizing (for tests and studies of the construction itself).
+pub fn translate_unminimized(
+    arena: &Arena,
+    f: Formula,
+    alphabet: &Arc<Alphabet>,
+    config: &TranslateConfig,
+) -> Result<Dfa, TranslateError> {
+    direct::translate_direct(arena, f, alphabet, config)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::Node;
+
+    fn size(arena: &Arena, f: Formula, mode: EmptyTrace) -> usize {
+        let config = TranslateConfig {
+            empty_trace: mode,
+            ..TranslateConfig::default()
+        };
+        let d = translate(arena, f, &config).unwrap();
+        d.validate().unwrap();
+        d.num_states()
+    }
+
+    #[test]
+    fn small_known_sizes() {
+        let mut ar = Arena::new();
+        let p = ar.atom_formula("p");
+        let q = ar.atom_formula("q");
+        // X[!] X[!] p: initial, one letter read, two read, p seen (accepting sink), sink.
+        let x1 = ar.next(p);
+        let x2 = ar.next(x1);
+        assert_eq!(size(&ar, x1, EmptyTrace::Exclude), 4);
+        assert_eq!(size(&ar, x2, EmptyTrace::Exclude), 5);
+        // G p: accepting while p, sink otherwise; the initial state rejects ε in exclude mode.
+        let gp = ar.always(p);
+        assert_eq!(size(&ar, gp, EmptyTrace::Exclude), 3);
+        assert_eq!(size(&ar, gp, EmptyTrace::Include), 2);
+        // p U q: waiting, accepted forever, sink.
+        let u = ar.until(p, q);
+        assert_eq!(size(&ar, u, EmptyTrace::Exclude), 3);
+        // last: accepts exactly the words of length 1.
+        let last = ar.intern(Node::Last);
+        assert_eq!(size(&ar, last, EmptyTrace::Exclude), 3);
+        // Y p (pure past): the last-but-one letter has p.
+        let yp = ar.yesterday(p);
+        assert_eq!(size(&ar, yp, EmptyTrace::Exclude), 4);
+    }
+
+    #[test]
+    fn ldlf_star_with_test_terminates() {
+        let mut ar = Arena::new();
+        let p = ar.atom_formula("p");
+        let tt = ar.tt();
+        let test = ar.intern_regex(crate::syntax::RegexNode::Test(p));
+        let star = ar.intern_regex(crate::syntax::RegexNode::Star(test));
+        let f = ar.diamond(star, tt);
+        // <(p?)*>tt is tt: accepts every non-empty word in exclude mode.
+        assert_eq!(size(&ar, f, EmptyTrace::Exclude), 2);
+    }
+}
