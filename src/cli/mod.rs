@@ -1,3 +1,4 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
 
 pub mod diagnostic;
+pub mod parse;

@@ -5,7 +5,10 @@
 //! to the same id; [`nnf`] and [`simplify`] rewrite formulas without changing their meaning.
 
 mod arena;
+pub(crate) mod ast;
 mod dialect;
+pub(crate) mod lexer;
+pub(crate) mod lower;
 pub mod nnf;
 pub mod parse;
 pub mod print;
@@ -13,6 +16,7 @@ pub mod random;
 pub mod simplify;
 
 pub use arena::{Arena, Atom, Formula, Node, Regex, RegexNode};
+pub use ast::MAX_DEPTH;
 pub use dialect::Dialect;
 pub use parse::{ParseError, parse_formula};
 
