@@ -141,12 +141,16 @@ impl<R: BufRead> CsvReader<R> {
             cx.valuation.begin();
             let valuation = &mut cx.valuation;
             let mut extra_at = None;
-            let found = split(line.text, |i, field| {
+            let mut id_read = false;
+            let split = split(line.text, |i, field| {
                 match columns.get(i) {
                     None => {
                         extra_at.get_or_insert(field.at);
                     }
-                    Some(Column::TraceId) => field.unquote_into(row_id),
+                    Some(Column::TraceId) => {
+                        field.unquote_into(row_id);
+                        id_read = true;
+                    }
                     Some(column) => {
                         let Some(value) = field.boolean() else {
                             return Err(Failure {
@@ -163,18 +167,29 @@ impl<R: BufRead> CsvReader<R> {
                     }
                 }
                 Ok(())
-            })
-            .map_err(|failure| cx.scan_failure(&line, failure))?;
-            if found != columns.len() {
-                let kind = TraceErrorKind::FieldCount {
-                    expected: columns.len(),
-                    found,
-                };
-                let at = extra_at.unwrap_or(line.text.len());
-                return Err(cx.scan_failure(&line, Failure { pos: at, kind }));
+            });
+            let failure = match split {
+                Err(failure) => Some(failure),
+                Ok(found) if found != columns.len() => Some(Failure {
+                    pos: extra_at.unwrap_or(line.text.len()),
+                    kind: TraceErrorKind::FieldCount {
+                        expected: columns.len(),
+                        found,
+                    },
+                }),
+                Ok(_) => None,
+            };
+            let starts_trace = self.steps_in_trace > 0 && self.row_id != self.trace_id;
+            if let Some(failure) = failure {
+                let mut error = cx.scan_failure(&line, failure);
+                // A bad row whose id was read belongs to the trace that id starts.
+                if id_read && starts_trace {
+                    error.trace += 1;
+                }
+                return Err(error);
             }
             let number = line.number;
-            if self.steps_in_trace > 0 && self.row_id != self.trace_id {
+            if starts_trace {
                 std::mem::swap(&mut self.row_id, &mut self.trace_id);
                 self.steps_in_trace = 0;
                 self.pending_row = Some(number);

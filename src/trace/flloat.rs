@@ -113,9 +113,15 @@ impl<R: BufRead> FlloatReader<R> {
                     return Ok(Some(event));
                 }
                 Err(failure) => {
+                    let after_list = matches!(self.phase, Phase::After);
                     self.phase = Phase::Done;
                     let (line, column) = self.lines.locate(self.text.as_bytes(), failure.pos);
-                    return Err(cx.error(line, Some(column), failure.kind));
+                    let mut error = cx.error(line, Some(column), failure.kind);
+                    // Text after the list belongs to no trace: name the last one.
+                    if after_list {
+                        error.trace = error.trace.saturating_sub(1).max(1);
+                    }
+                    return Err(error);
                 }
             }
         }
