@@ -1,0 +1,139 @@
+//! The DFA of a formula against the reference evaluator, on thousands of random formulas and
+//! random traces, in both empty-trace modes; and the minimization laws.
+//!
+//! Two independent computations: the translator (symbolic progression + minimization) and the
+//! direct recursive evaluator of `DESIGN.md` §2.
+
+use std::sync::Arc;
+
+use bolt::alphabet::Alphabet;
+use bolt::automaton::Dfa;
+use bolt::minimize::{Algorithm, minimize};
+use bolt::semantics::{EmptyTrace, holds};
+use bolt::syntax::random::{RandomConfig, atom_pool, random_formula, random_trace};
+use bolt::syntax::{Arena, Atom, Formula};
+use bolt::translate::{TranslateConfig, TranslateError, translate_unminimized, translate_with_alphabet};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+fn letters(trace: &[Vec<Atom>], pool: &[Atom]) -> Vec<Vec<bool>> {
+    trace.iter().map(|l| pool.iter().map(|a| l.contains(a)).collect()).collect()
+}
+
+struct Case {
+    arena: Arena,
+    f: Formula,
+    pool: Vec<Atom>,
+    alphabet: Arc<Alphabet>,
+}
+
+fn case(rng: &mut Pcg64, config: &RandomConfig) -> Case {
+    let mut arena = Arena::new();
+    let f = random_formula(&mut arena, rng, config);
+    let pool = atom_pool(&mut arena, config.atoms);
+    let names: Vec<&str> = pool.iter().map(|&a| arena.atom_name(a)).collect();
+    let alphabet = Arc::new(Alphabet::new(names).unwrap());
+    Case { arena, f, pool, alphabet }
+}
+
+fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) -> usize {
+    let mut rng = Pcg64::seed_from_u64(seed);
+    let mut checked = 0;
+    for _ in 0..formulas {
+        let c = case(&mut rng, config);
+        for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
+            let tc = TranslateConfig { empty_trace: mode, ..TranslateConfig::default() };
+            let dfa = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &tc) {
+                Ok(d) => d,
+                Err(TranslateError::FutureUnderPast) => continue,
+                Err(e) => panic!("translation failed: {e}"),
+            };
+            dfa.validate().unwrap();
+            for _ in 0..40 {
+                let len = rng.random_range(0..=12);
+                let trace = random_trace(&mut rng, &c.pool, len);
+                let expected = holds(&c.arena, c.f, &trace, mode);
+                let got = dfa.accepts(&letters(&trace, &c.pool));
+                assert_eq!(
+                    got, expected,
+                    "formula #{} ({mode:?}) on trace {trace:?}: dfa {got}, evaluator {expected}",
+                    c.f.index()
+                );
+            }
+            checked += 1;
+        }
+    }
+    checked
+}
+
+#[test]
+fn ltlf_formulas_agree_with_the_evaluator() {
+    let config = RandomConfig { atoms: 3, max_depth: 5, future: true, past: false, ldlf: false };
+    assert!(check_against_evaluator(1, 600, &config) >= 1000);
+}
+
+#[test]
+fn ldlf_formulas_agree_with_the_evaluator() {
+    let config = RandomConfig { atoms: 3, max_depth: 4, future: false, past: false, ldlf: true };
+    assert!(check_against_evaluator(2, 500, &config) >= 800);
+}
+
+#[test]
+fn pure_past_formulas_agree_with_the_evaluator() {
+    let config = RandomConfig { atoms: 3, max_depth: 5, future: false, past: true, ldlf: false };
+    assert!(check_against_evaluator(3, 500, &config) >= 800);
+}
+
+#[test]
+fn mixed_formulas_agree_with_the_evaluator() {
+    let config = RandomConfig { atoms: 4, max_depth: 6, future: true, past: true, ldlf: true };
+    // Past operators over future ones are rejected; enough of the rest must remain.
+    assert!(check_against_evaluator(4, 700, &config) >= 300);
+}
+
+#[test]
+fn wide_alphabets_agree_with_the_evaluator() {
+    let config = RandomConfig { atoms: 6, max_depth: 6, future: true, past: false, ldlf: true };
+    assert!(check_against_evaluator(5, 300, &config) >= 500);
+}
+
+fn same_language_on_random_words(a: &Dfa, b: &Dfa, rng: &mut Pcg64) {
+    let k = a.alphabet().len();
+    for _ in 0..200 {
+        let len = rng.random_range(0..=10);
+        let w: Vec<Vec<bool>> =
+            (0..len).map(|_| (0..k).map(|_| rng.random_bool(0.5)).collect()).collect();
+        assert_eq!(a.accepts(&w), b.accepts(&w));
+    }
+}
+
+#[test]
+fn minimization_laws() {
+    let config = RandomConfig { atoms: 3, max_depth: 5, future: true, past: true, ldlf: true };
+    let mut rng = Pcg64::seed_from_u64(6);
+    let mut checked = 0;
+    for _ in 0..400 {
+        let c = case(&mut rng, &config);
+        let tc = TranslateConfig::default();
+        let raw = match translate_unminimized(&c.arena, c.f, &c.alphabet, &tc) {
+            Ok(d) => d,
+            Err(TranslateError::FutureUnderPast) => continue,
+            Err(e) => panic!("{e}"),
+        };
+        raw.validate().unwrap();
+        let moore = minimize(&raw, Algorithm::Moore);
+        let hop = minimize(&raw, Algorithm::Hopcroft);
+        moore.validate().unwrap();
+        hop.validate().unwrap();
+        // The minimal DFA is unique: both algorithms find the same size, never more than the input.
+        assert_eq!(moore.num_states(), hop.num_states());
+        assert!(moore.num_states() <= raw.num_states());
+        // Minimizing a minimal DFA changes nothing.
+        assert_eq!(minimize(&moore, Algorithm::Moore).num_states(), moore.num_states());
+        assert_eq!(minimize(&hop, Algorithm::Hopcroft).num_states(), hop.num_states());
+        same_language_on_random_words(&raw, &moore, &mut rng);
+        same_language_on_random_words(&raw, &hop, &mut rng);
+        checked += 1;
+    }
+    assert!(checked > 200);
+}
