@@ -17,6 +17,8 @@ pub mod trace;
 pub use error::{Error, Result};
 pub mod alphabet;
 pub mod automaton;
+pub mod export;
+pub mod product;
 pub mod env;
 pub mod bolt;
 pub mod agent;

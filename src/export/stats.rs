@@ -1,0 +1,58 @@
+//! Size statistics of a DFA, printed as one JSON object per line (easy to collect into CSV or
+//! JSON Lines in scaling studies).
+
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::automaton::Dfa;
+
+/// Sizes of a DFA and the time it took to build.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    /// Number of states, sinks included.
+    pub states: usize,
+    /// Number of accepting states.
+    pub accepting: usize,
+    /// Number of edges (one per state and target).
+    pub edges: usize,
+    /// BDD nodes over all guards, each guard counted on its own, terminals included
+    /// ([`Dfa::bdd_nodes`]).
+    pub bdd_nodes: usize,
+    /// Number of fluents of the alphabet.
+    pub fluents: usize,
+    /// Seconds spent building the DFA, as measured by the caller.
+    pub seconds: f64,
+}
+
+/// The statistics of `dfa`, with the build time the caller measured. O(states + edges).
+///
+/// ```
+/// use std::sync::Arc;
+/// use bolt::alphabet::Alphabet;
+/// use bolt::automaton::{Dfa, StateId};
+/// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
+/// let mut d = Dfa::new(ab.clone(), 1, StateId(0));
+/// d.add_edge(StateId(0), ab.tt(), StateId(0));
+/// let s = bolt::export::stats(&d, 0.5);
+/// assert_eq!(s.to_string(), r#"{"states":1,"accepting":0,"edges":1,"bdd_nodes":2,"fluents":1,"seconds":0.5}"#);
+/// ```
+pub fn stats(dfa: &Dfa, seconds: f64) -> Stats {
+    Stats {
+        states: dfa.num_states(),
+        accepting: dfa.num_accepting(),
+        edges: dfa.num_edges(),
+        bdd_nodes: dfa.bdd_nodes(),
+        fluents: dfa.alphabet().len(),
+        seconds,
+    }
+}
+
+impl fmt::Display for Stats {
+    /// One JSON object on one line (no trailing newline). A non-finite `seconds` prints as
+    /// `null`, as serde_json does.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = serde_json::to_string(self).map_err(|_| fmt::Error)?;
+        f.write_str(&text)
+    }
+}
