@@ -1,0 +1,539 @@
+//! A DFA compiled for stepping: one multi-terminal decision diagram per state, and optionally a
+//! dense table.
+//!
+//! [`Dfa::step`] tries the BDD guards of a state one after the other. A [`CompiledDfa`] instead
+//! merges all guards of a state into one ordered decision diagram whose inner nodes test a fluent
+//! and whose leaves are target states (a multi-terminal BDD). All diagrams of a DFA live in one
+//! node array with shared, hash-consed nodes. Stepping walks one root-to-leaf path: at most one
+//! test per fluent of the state's guards, no BDD operation, no allocation, and a cost that does
+//! not depend on the number of states.
+//!
+//! When the support of the DFA (the fluents its guards mention) is small, stepping can also use
+//! a dense table indexed by the state and the support bits of the letter: branch-free, which beats
+//! the diagram on random letters. [`CompileConfig`] bounds both the support size and the table size.
+//!
+//! Invariants: every root and every child is either a node index or a leaf (`LEAF` bit set, the
+//! low bits a state id); the variables strictly increase along every path, so a walk takes at most
+//! `support().len()` tests. On any DFA, valid or not, the compiled step agrees with
+//! [`Dfa::step`] (first matching edge in stored order, staying put when no edge matches).
+//!
+//! Cost of compiling: the diagram of a state is the product of its guards' BDDs, built by walking
+//! tuples of BDD pointers; it is linear in the guards for the usual disjoint guards, and the
+//! explicit limit [`CompileConfig::max_nodes`] stops pathological blow-ups.
+
+use std::sync::Arc;
+
+use biodivine_lib_bdd::BddPointer;
+use rustc_hash::FxHashMap;
+
+use crate::alphabet::{Alphabet, FluentId};
+use crate::automaton::{Dfa, StateId};
+
+use super::Verdict;
+
+/// The bit that marks a diagram reference as a leaf; the remaining bits are a state id.
+const LEAF: u32 = 1 << 31;
+
+/// Limits and choices for [`CompiledDfa::new`].
+///
+/// ```
+/// use bolt::monitor::CompileConfig;
+/// let config = CompileConfig::default().table_max_fluents(0); // never build a table
+/// assert_eq!(config.max_nodes_limit(), 1 << 24);
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CompileConfig {
+    table_max_fluents: u32,
+    table_max_entries: usize,
+    max_nodes: usize,
+}
+
+impl Default for CompileConfig {
+    /// Tables for a support of at most 12 fluents and 2^18 entries (1 MiB), at most 2^24
+    /// diagram nodes.
+    fn default() -> Self {
+        CompileConfig {
+            table_max_fluents: 12,
+            table_max_entries: 1 << 18,
+            max_nodes: 1 << 24,
+        }
+    }
+}
+
+impl CompileConfig {
+    /// Build a dense table only when the DFA's support has at most `n` fluents (0: never).
+    pub fn table_max_fluents(mut self, n: u32) -> Self {
+        self.table_max_fluents = n.min(24);
+        self
+    }
+
+    /// Build a dense table only when it has at most `n` entries (states × 2^support).
+    pub fn table_max_entries(mut self, n: usize) -> Self {
+        self.table_max_entries = n;
+        self
+    }
+
+    /// Fail with [`CompileError::TooLarge`] when the decision diagrams need more than `n` nodes.
+    pub fn max_nodes(mut self, n: usize) -> Self {
+        self.max_nodes = n;
+        self
+    }
+
+    /// The node limit in force.
+    pub fn max_nodes_limit(&self) -> usize {
+        self.max_nodes
+    }
+}
+
+/// Why a DFA could not be compiled.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CompileError {
+    /// The decision diagrams grew past [`CompileConfig::max_nodes`].
+    #[error("the decision diagram of state {state} needs more than {limit} nodes")]
+    TooLarge {
+        /// The state being compiled when the limit was hit.
+        state: u32,
+        /// The limit.
+        limit: usize,
+    },
+    /// A compiled DFA indexes states with 31 bits.
+    #[error("{0} states is more than a compiled DFA can index")]
+    TooManyStates(usize),
+}
+
+/// One test of the decision diagram: `next[value of fluent var]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct Node {
+    var: u32,
+    next: [u32; 2],
+}
+
+/// Dense successor table: `entries[state << bits | index]`, where bit `j` of `index` is the
+/// value of fluent `vars[j]`.
+#[derive(Clone, Debug)]
+struct Table {
+    vars: Vec<u32>,
+    bits: u32,
+    entries: Vec<u32>,
+}
+
+/// A DFA compiled for fast stepping; see the module documentation.
+///
+/// ```
+/// use std::sync::Arc;
+/// use bolt::alphabet::Alphabet;
+/// use bolt::automaton::{Dfa, StateId};
+/// use bolt::monitor::{CompileConfig, CompiledDfa, Verdict};
+/// // "some a has been read"
+/// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
+/// let a = ab.literal(ab.fluent("a").unwrap(), true);
+/// let mut dfa = Dfa::new(ab.clone(), 2, StateId(0));
+/// dfa.add_edge(StateId(0), a.not(), StateId(0));
+/// dfa.add_edge(StateId(0), a, StateId(1));
+/// dfa.add_edge(StateId(1), ab.tt(), StateId(1));
+/// dfa.set_accepting(StateId(1), true);
+/// let c = CompiledDfa::new(&dfa, &CompileConfig::default()).unwrap();
+/// assert_eq!(c.step(StateId(0), &[true, false]), StateId(1));
+/// assert_eq!(c.verdict_of(StateId(0)), Verdict::CurrentlyViolated);
+/// assert_eq!(c.verdict_of(StateId(1)), Verdict::PermanentlySatisfied);
+/// ```
+#[derive(Clone, Debug)]
+pub struct CompiledDfa {
+    alphabet: Arc<Alphabet>,
+    nodes: Vec<Node>,
+    roots: Vec<u32>,
+    table: Option<Table>,
+    class: Vec<Verdict>,
+    initial: StateId,
+    support: Vec<FluentId>,
+    state_names: Option<Vec<String>>,
+}
+
+/// The live edges of a state restricted to a sub-cube: (edge index, pointer into its guard),
+/// in edge order, `false` pointers dropped.
+type Key = Vec<(u32, BddPointer)>;
+
+impl CompiledDfa {
+    /// Compile `dfa`: one decision diagram per state, the verdict class of every state, and a
+    /// dense table when the config allows one. Cost: O(states + edges) graph work for the
+    /// verdict classes, plus the diagrams (see the module documentation).
+    pub fn new(dfa: &Dfa, config: &CompileConfig) -> Result<CompiledDfa, CompileError> {
+        let n = dfa.num_states();
+        if n >= LEAF as usize {
+            return Err(CompileError::TooManyStates(n));
+        }
+        let mut builder = Builder {
+            dfa,
+            nodes: Vec::new(),
+            unique: FxHashMap::default(),
+            limit: config.max_nodes,
+        };
+        let mut roots = Vec::with_capacity(n);
+        for s in dfa.states() {
+            roots.push(builder.state_root(s)?);
+        }
+        let nodes = builder.nodes;
+
+        let mut used = vec![false; dfa.alphabet().len()];
+        for node in &nodes {
+            used[node.var as usize] = true;
+        }
+        let support: Vec<FluentId> = used
+            .iter()
+            .enumerate()
+            .filter(|&(_, &u)| u)
+            .map(|(i, _)| FluentId(i as u16))
+            .collect();
+
+        let accepting_sinks = dfa.accepting_sinks();
+        let rejecting = dfa.rejecting_sinks();
+        let mut sink = vec![false; n];
+        let mut region = vec![false; n];
+        for s in accepting_sinks {
+            sink[s.index()] = true;
+        }
+        for s in rejecting {
+            region[s.index()] = true;
+        }
+        let class = dfa
+            .states()
+            .map(|s| Verdict::of_state(dfa.is_accepting(s), sink[s.index()], region[s.index()]))
+            .collect();
+
+        let state_names = dfa.state_name(dfa.initial()).map(|_| {
+            dfa.states()
+                .map(|s| {
+                    dfa.state_name(s)
+                        .map_or_else(|| format!("q{}", s.0), str::to_owned)
+                })
+                .collect()
+        });
+
+        let mut compiled = CompiledDfa {
+            alphabet: dfa.alphabet().clone(),
+            nodes,
+            roots,
+            table: None,
+            class,
+            initial: dfa.initial(),
+            support,
+            state_names,
+        };
+        compiled.table = compiled.build_table(config);
+        Ok(compiled)
+    }
+
+    fn build_table(&self, config: &CompileConfig) -> Option<Table> {
+        let bits = self.support.len() as u32;
+        if config.table_max_fluents == 0 || bits > config.table_max_fluents {
+            return None;
+        }
+        let entries_needed = self.roots.len().checked_mul(1usize << bits)?;
+        if entries_needed > config.table_max_entries {
+            return None;
+        }
+        let vars: Vec<u32> = self.support.iter().map(|f| f.0 as u32).collect();
+        let mut position = vec![0u32; self.alphabet.len()];
+        for (j, &v) in vars.iter().enumerate() {
+            position[v as usize] = j as u32;
+        }
+        let mut entries = Vec::with_capacity(entries_needed);
+        for &root in &self.roots {
+            for index in 0..1u32 << bits {
+                let mut r = root;
+                while r & LEAF == 0 {
+                    let node = &self.nodes[r as usize];
+                    r = node.next[(index >> position[node.var as usize] & 1) as usize];
+                }
+                entries.push(r & !LEAF);
+            }
+        }
+        Some(Table {
+            vars,
+            bits,
+            entries,
+        })
+    }
+
+    /// The successor of `s` on `letter` (one bool per fluent in alphabet order; missing fluents
+    /// are false, extra values are ignored). Uses the table when there is one, else walks the
+    /// diagram: O(support) at most, no allocation. Panics if `s` is not a state of this DFA.
+    #[inline]
+    pub fn step(&self, s: StateId, letter: &[bool]) -> StateId {
+        match &self.table {
+            Some(t) => {
+                let mut index = 0usize;
+                for (j, &v) in t.vars.iter().enumerate() {
+                    index |= (letter.get(v as usize).copied().unwrap_or(false) as usize) << j;
+                }
+                StateId(t.entries[(s.index() << t.bits) | index])
+            }
+            None => self.step_diagram(s, letter),
+        }
+    }
+
+    /// The successor of `s` by walking the decision diagram, never the table.
+    #[inline]
+    pub fn step_diagram(&self, s: StateId, letter: &[bool]) -> StateId {
+        let mut r = self.roots[s.index()];
+        while r & LEAF == 0 {
+            let node = &self.nodes[r as usize];
+            r = node.next[letter.get(node.var as usize).copied().unwrap_or(false) as usize];
+        }
+        StateId(r & !LEAF)
+    }
+
+    /// The successor of `s`, and in `tested` (cleared first) the fluents the decision diagram
+    /// tested on the way, with their values in `letter`: the fluents of the letter that decided
+    /// the transition. Does not allocate once `tested` has room for `support().len()` entries.
+    pub fn step_explained(
+        &self,
+        s: StateId,
+        letter: &[bool],
+        tested: &mut Vec<(FluentId, bool)>,
+    ) -> StateId {
+        tested.clear();
+        let mut r = self.roots[s.index()];
+        while r & LEAF == 0 {
+            let node = &self.nodes[r as usize];
+            let value = letter.get(node.var as usize).copied().unwrap_or(false);
+            tested.push((FluentId(node.var as u16), value));
+            r = node.next[value as usize];
+        }
+        StateId(r & !LEAF)
+    }
+
+    /// The verdict of a prefix that leads to `s`.
+    #[inline]
+    pub fn verdict_of(&self, s: StateId) -> Verdict {
+        self.class[s.index()]
+    }
+
+    /// The initial state (the state of the empty prefix).
+    pub fn initial(&self) -> StateId {
+        self.initial
+    }
+
+    /// Number of states.
+    pub fn num_states(&self) -> usize {
+        self.roots.len()
+    }
+
+    /// Number of inner decision-diagram nodes over all states (shared nodes counted once).
+    pub fn num_nodes(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True when stepping uses a dense table.
+    pub fn has_table(&self) -> bool {
+        self.table.is_some()
+    }
+
+    /// The fluents the DFA's transitions depend on, in alphabet order.
+    pub fn support(&self) -> &[FluentId] {
+        &self.support
+    }
+
+    /// The alphabet.
+    pub fn alphabet(&self) -> &Arc<Alphabet> {
+        &self.alphabet
+    }
+
+    /// The name of a state: the DFA's own name when it had names, else `None`.
+    pub fn state_name(&self, s: StateId) -> Option<&str> {
+        self.state_names
+            .as_ref()
+            .and_then(|n| n.get(s.index()))
+            .map(String::as_str)
+    }
+}
+
+struct Builder<'a> {
+    dfa: &'a Dfa,
+    nodes: Vec<Node>,
+    unique: FxHashMap<Node, u32>,
+    limit: usize,
+}
+
+/// A step of the iterative depth-first construction (an explicit stack: the depth is the support
+/// size, which may be large).
+enum Frame {
+    Enter(Key),
+    Exit {
+        key: Key,
+        var: u32,
+        low: Key,
+        high: Key,
+    },
+}
+
+impl Builder<'_> {
+    fn state_root(&mut self, s: StateId) -> Result<u32, CompileError> {
+        let edges = self.dfa.edges(s);
+        let start: Key = edges
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| !e.guard.is_false())
+            .map(|(i, e)| (i as u32, e.guard.root_pointer()))
+            .collect();
+        let mut memo: FxHashMap<Key, u32> = FxHashMap::default();
+        let mut stack = vec![Frame::Enter(start.clone())];
+        while let Some(frame) = stack.pop() {
+            match frame {
+                Frame::Enter(key) => {
+                    if memo.contains_key(&key) {
+                        continue;
+                    }
+                    match self.split(s, &key) {
+                        Ok(leaf) => {
+                            memo.insert(key, leaf);
+                        }
+                        Err((var, low, high)) => {
+                            stack.push(Frame::Exit {
+                                key,
+                                var,
+                                low: low.clone(),
+                                high: high.clone(),
+                            });
+                            stack.push(Frame::Enter(high));
+                            stack.push(Frame::Enter(low));
+                        }
+                    }
+                }
+                Frame::Exit {
+                    key,
+                    var,
+                    low,
+                    high,
+                } => {
+                    let next = [memo[&low], memo[&high]];
+                    let r = self.node(s, Node { var, next })?;
+                    memo.insert(key, r);
+                }
+            }
+        }
+        Ok(memo[&start])
+    }
+
+    /// Either the leaf this sub-cube decides (`Ok`), or the variable to test next and the two
+    /// restricted keys (`Err`). The first live edge wins, as in [`Dfa::step`].
+    #[allow(clippy::type_complexity)]
+    fn split(&self, s: StateId, key: &Key) -> Result<u32, (u32, Key, Key)> {
+        let edges = self.dfa.edges(s);
+        let Some(&(first, ptr)) = key.first() else {
+            return Ok(LEAF | s.0);
+        };
+        if ptr.is_one() {
+            return Ok(LEAF | edges[first as usize].target.0);
+        }
+        let var = key
+            .iter()
+            .filter(|(_, p)| !p.is_terminal())
+            .map(|&(i, p)| edges[i as usize].guard.var_of(p).to_index() as u32)
+            .min()
+            .unwrap_or(0);
+        let mut low = Key::with_capacity(key.len());
+        let mut high = Key::with_capacity(key.len());
+        for &(i, p) in key {
+            let g = &edges[i as usize].guard;
+            let (lo, hi) = if !p.is_terminal() && g.var_of(p).to_index() as u32 == var {
+                (g.low_link_of(p), g.high_link_of(p))
+            } else {
+                (p, p)
+            };
+            if !lo.is_zero() {
+                low.push((i, lo));
+            }
+            if !hi.is_zero() {
+                high.push((i, hi));
+            }
+        }
+        Err((var, low, high))
+    }
+
+    fn node(&mut self, s: StateId, node: Node) -> Result<u32, CompileError> {
+        if node.next[0] == node.next[1] {
+            return Ok(node.next[0]);
+        }
+        if let Some(&r) = self.unique.get(&node) {
+            return Ok(r);
+        }
+        if self.nodes.len() >= self.limit.min(LEAF as usize) {
+            return Err(CompileError::TooLarge {
+                state: s.0,
+                limit: self.limit,
+            });
+        }
+        let r = self.nodes.len() as u32;
+        self.nodes.push(node);
+        self.unique.insert(node, r);
+        Ok(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ab(names: &[&str]) -> Arc<Alphabet> {
+        Arc::new(Alphabet::new(names).unwrap())
+    }
+
+    #[test]
+    fn three_way_split_tests_each_fluent_once() {
+        // q0 --a--> q1, --!a&b--> q2, --!a&!b--> q0: the merged diagram tests a, then b only
+        // when a is false, so it has exactly two inner nodes.
+        let ab = ab(&["a", "b"]);
+        let a = ab.literal(FluentId(0), true);
+        let b = ab.literal(FluentId(1), true);
+        let mut d = Dfa::new(ab.clone(), 3, StateId(0));
+        d.add_edge(StateId(0), a.clone(), StateId(1));
+        d.add_edge(StateId(0), a.not().and(&b), StateId(2));
+        d.add_edge(StateId(0), a.not().and(&b.not()), StateId(0));
+        for s in [1, 2] {
+            d.add_edge(StateId(s), ab.tt(), StateId(s));
+        }
+        d.validate().unwrap();
+        let c = CompiledDfa::new(&d, &CompileConfig::default().table_max_fluents(0)).unwrap();
+        assert_eq!(c.num_nodes(), 2);
+        assert!(!c.has_table());
+        let mut tested = Vec::new();
+        assert_eq!(
+            c.step_explained(StateId(0), &[true, true], &mut tested),
+            StateId(1)
+        );
+        assert_eq!(tested, vec![(FluentId(0), true)]);
+        assert_eq!(
+            c.step_explained(StateId(0), &[false, true], &mut tested),
+            StateId(2)
+        );
+        assert_eq!(tested, vec![(FluentId(0), false), (FluentId(1), true)]);
+        assert_eq!(
+            c.step_explained(StateId(1), &[false, true], &mut tested),
+            StateId(1)
+        );
+        assert!(tested.is_empty());
+    }
+
+    #[test]
+    fn node_limit_is_a_typed_error() {
+        let ab = ab(&["a"]);
+        let a = ab.literal(FluentId(0), true);
+        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        d.add_edge(StateId(0), a.clone(), StateId(1));
+        d.add_edge(StateId(0), a.not(), StateId(0));
+        d.add_edge(StateId(1), ab.tt(), StateId(1));
+        let err = CompiledDfa::new(&d, &CompileConfig::default().max_nodes(0)).unwrap_err();
+        assert_eq!(err, CompileError::TooLarge { state: 0, limit: 0 });
+    }
+
+    #[test]
+    fn state_without_edges_stays_put_like_dfa_step() {
+        let ab = ab(&["a"]);
+        let d = Dfa::new(ab, 1, StateId(0));
+        let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
+        assert_eq!(c.step(StateId(0), &[true]), d.step(StateId(0), &[true]));
+        assert_eq!(c.step_diagram(StateId(0), &[false]), StateId(0));
+    }
+}

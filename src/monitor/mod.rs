@@ -1,0 +1,561 @@
+//! Runtime monitoring: step several DFAs on a stream of letters and report RV-LTL verdicts.
+//!
+//! A [`Monitor`] holds one [`CompiledDfa`] per formula (all over one alphabet), the current
+//! state of each, its [`Verdict`] and the step at which the verdict became permanent. Steps are
+//! counted in letters read: "step k" is the prefix of length k, so step 0 is the empty prefix and
+//! the letter that produced step k is the k-th letter (1-based).
+//!
+//! Costs: [`Monitor::step`] does one compiled step per formula (see [`compiled`]) and allocates
+//! nothing. With explanations on ([`MonitorConfig::explain`]) it also copies the letter and keeps,
+//! per formula, a ring buffer of the last [`MonitorConfig::path_limit`] segments of the state
+//! path; all buffers are allocated up front, so stepping still allocates nothing.
+//!
+//! Verdict classes are per state (accepting sink → permanently satisfied, rejecting region →
+//! permanently violated, else by acceptance), so they are exact for any DFA, minimal or not.
+
+pub mod compiled;
+mod verdict;
+
+use std::collections::VecDeque;
+use std::fmt;
+use std::sync::Arc;
+
+use crate::alphabet::{Alphabet, FluentId};
+use crate::automaton::{Dfa, StateId};
+
+pub use compiled::{CompileConfig, CompileError, CompiledDfa};
+pub use verdict::Verdict;
+
+/// Why a monitor could not be built.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MonitorError {
+    /// A monitor needs at least one DFA (it takes its alphabet from the first).
+    #[error("a monitor needs at least one formula")]
+    NoFormulas,
+    /// DFA `index` is over another alphabet than DFA 0.
+    #[error("formula {index} is over another alphabet than formula 0")]
+    AlphabetMismatch {
+        /// Position of the offending DFA.
+        index: usize,
+    },
+    /// DFA `index` could not be compiled.
+    #[error("formula {index}: {source}")]
+    Compile {
+        /// Position of the DFA.
+        index: usize,
+        /// Why.
+        source: CompileError,
+    },
+}
+
+/// Configuration of a [`Monitor`].
+///
+/// ```
+/// use bolt::monitor::MonitorConfig;
+/// let config = MonitorConfig::default().explain(true).path_limit(16);
+/// assert!(config.explains());
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MonitorConfig {
+    compile: CompileConfig,
+    explain: bool,
+    path_limit: usize,
+}
+
+impl Default for MonitorConfig {
+    /// No explanations; when turned on, the last 64 path segments are kept.
+    fn default() -> Self {
+        MonitorConfig {
+            compile: CompileConfig::default(),
+            explain: false,
+            path_limit: 64,
+        }
+    }
+}
+
+impl MonitorConfig {
+    /// How each DFA is compiled.
+    pub fn compile(mut self, compile: CompileConfig) -> Self {
+        self.compile = compile;
+        self
+    }
+
+    /// Record what [`Monitor::explain`] needs (state paths, the deciding letter).
+    pub fn explain(mut self, on: bool) -> Self {
+        self.explain = on;
+        self
+    }
+
+    /// Keep at most this many segments (runs of one state) of each state path, the latest ones;
+    /// at least 1.
+    pub fn path_limit(mut self, segments: usize) -> Self {
+        self.path_limit = segments.max(1);
+        self
+    }
+
+    /// True when explanations are recorded.
+    pub fn explains(&self) -> bool {
+        self.explain
+    }
+}
+
+/// One run of a state path: the DFA stayed in `state` for `repeat` consecutive prefixes.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct PathSegment {
+    /// The state.
+    pub state: StateId,
+    /// Its name in the DFA, when the DFA names its states.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// How many consecutive prefixes ended in this state (at least 1).
+    pub repeat: u64,
+}
+
+/// A fluent and its value in a letter.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct FluentValue {
+    /// The fluent's name.
+    pub fluent: String,
+    /// Its value.
+    pub value: bool,
+}
+
+/// Why a formula is violated on the prefix read so far.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Explanation {
+    /// The verdict explained (one of the two violations).
+    pub verdict: Verdict,
+    /// Length of the shortest violating prefix: where the DFA entered its rejecting region for
+    /// a permanent violation, the whole prefix read for a current one.
+    pub violating_prefix: u64,
+    /// The state path from the empty prefix to the violating prefix, as runs of one state;
+    /// the earliest `elided_segments` runs are left out when the path was longer than the limit.
+    pub path: Vec<PathSegment>,
+    /// Runs of the path left out at its start.
+    pub elided_segments: u64,
+    /// The fluents of the last letter of the violating prefix that decided its transition
+    /// (those tested on the decision path from the state before); empty for the empty prefix.
+    pub decisive: Vec<FluentValue>,
+}
+
+impl fmt::Display for Explanation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} after {} letter(s); path: ",
+            self.verdict, self.violating_prefix
+        )?;
+        if self.elided_segments > 0 {
+            write!(f, "… ({} earlier) → ", self.elided_segments)?;
+        }
+        for (i, seg) in self.path.iter().enumerate() {
+            if i > 0 {
+                f.write_str(" → ")?;
+            }
+            match &seg.name {
+                Some(n) => write!(f, "{n}")?,
+                None => write!(f, "q{}", seg.state.0)?,
+            }
+            if seg.repeat > 1 {
+                write!(f, " ×{}", seg.repeat)?;
+            }
+        }
+        if self.violating_prefix > 0 {
+            write!(f, "; letter {} decided by ", self.violating_prefix)?;
+            if self.decisive.is_empty() {
+                f.write_str("no fluent")?;
+            }
+            for (i, fv) in self.decisive.iter().enumerate() {
+                if i > 0 {
+                    f.write_str(", ")?;
+                }
+                write!(f, "{}={}", fv.fluent, fv.value)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The per-formula records behind [`Monitor::explain`], all allocated up front.
+#[derive(Clone, Debug)]
+struct Recorder {
+    path_limit: usize,
+    paths: Vec<VecDeque<(StateId, u64)>>,
+    elided: Vec<u64>,
+    previous: Vec<StateId>,
+    last_letter: Vec<bool>,
+    /// For a formula that became permanently violated: the tested fluents of the entering letter.
+    decisive: Vec<Vec<(FluentId, bool)>>,
+}
+
+/// A runtime monitor of several formulas over one alphabet.
+///
+/// ```
+/// use std::sync::Arc;
+/// use bolt::alphabet::Alphabet;
+/// use bolt::automaton::{Dfa, StateId};
+/// use bolt::monitor::{Monitor, MonitorConfig, Verdict};
+/// // G !a over fluents a, b: q0 (accepting) until an a, then the rejecting sink q1.
+/// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
+/// let a = ab.literal(ab.fluent("a").unwrap(), true);
+/// let mut dfa = Dfa::new(ab.clone(), 2, StateId(0));
+/// dfa.add_edge(StateId(0), a.not(), StateId(0));
+/// dfa.add_edge(StateId(0), a, StateId(1));
+/// dfa.add_edge(StateId(1), ab.tt(), StateId(1));
+/// dfa.set_accepting(StateId(0), true);
+/// let mut m = Monitor::new([&dfa], &MonitorConfig::default().explain(true)).unwrap();
+/// m.step(&[false, true]);
+/// assert_eq!(m.verdicts(), &[Verdict::CurrentlySatisfied]);
+/// m.step(&[true, false]);
+/// m.step(&[false, false]);
+/// assert_eq!(m.verdicts(), &[Verdict::PermanentlyViolated]);
+/// assert_eq!(m.permanent_at(), &[Some(2)]);
+/// let why = m.explain(0).unwrap();
+/// assert_eq!(why.violating_prefix, 2);
+/// assert_eq!(why.to_string(), "permanently violated after 2 letter(s); path: q0 ×2 → q1; letter 2 decided by a=true");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Monitor {
+    alphabet: Arc<Alphabet>,
+    dfas: Vec<CompiledDfa>,
+    states: Vec<StateId>,
+    verdicts: Vec<Verdict>,
+    permanent_at: Vec<Option<u64>>,
+    steps: u64,
+    recorder: Option<Recorder>,
+}
+
+impl Monitor {
+    /// A monitor of these DFAs (one per formula, in this order), all over the same alphabet,
+    /// positioned on the empty prefix.
+    pub fn new<'a>(
+        dfas: impl IntoIterator<Item = &'a Dfa>,
+        config: &MonitorConfig,
+    ) -> Result<Monitor, MonitorError> {
+        let mut compiled = Vec::new();
+        let mut alphabet: Option<Arc<Alphabet>> = None;
+        for (index, dfa) in dfas.into_iter().enumerate() {
+            match &alphabet {
+                None => alphabet = Some(dfa.alphabet().clone()),
+                Some(ab) if !ab.same_as(dfa.alphabet()) => {
+                    return Err(MonitorError::AlphabetMismatch { index });
+                }
+                Some(_) => {}
+            }
+            compiled.push(
+                CompiledDfa::new(dfa, &config.compile)
+                    .map_err(|source| MonitorError::Compile { index, source })?,
+            );
+        }
+        let alphabet = alphabet.ok_or(MonitorError::NoFormulas)?;
+        let k = compiled.len();
+        let recorder = config.explain.then(|| Recorder {
+            path_limit: config.path_limit,
+            paths: (0..k)
+                .map(|_| VecDeque::with_capacity(config.path_limit))
+                .collect(),
+            elided: vec![0; k],
+            previous: compiled.iter().map(CompiledDfa::initial).collect(),
+            last_letter: vec![false; alphabet.len()],
+            decisive: compiled
+                .iter()
+                .map(|c| Vec::with_capacity(c.support().len()))
+                .collect(),
+        });
+        let mut m = Monitor {
+            alphabet,
+            states: vec![StateId(0); k],
+            verdicts: vec![Verdict::CurrentlyViolated; k],
+            permanent_at: vec![None; k],
+            dfas: compiled,
+            steps: 0,
+            recorder,
+        };
+        m.reset();
+        Ok(m)
+    }
+
+    /// Go back to the empty prefix (every DFA in its initial state). Allocates nothing.
+    pub fn reset(&mut self) {
+        self.steps = 0;
+        for (i, dfa) in self.dfas.iter().enumerate() {
+            let s = dfa.initial();
+            self.states[i] = s;
+            self.verdicts[i] = dfa.verdict_of(s);
+            self.permanent_at[i] = self.verdicts[i].is_permanent().then_some(0);
+        }
+        if let Some(rec) = &mut self.recorder {
+            for (i, dfa) in self.dfas.iter().enumerate() {
+                rec.paths[i].clear();
+                rec.paths[i].push_back((dfa.initial(), 1));
+                rec.elided[i] = 0;
+                rec.previous[i] = dfa.initial();
+                rec.decisive[i].clear();
+            }
+            rec.last_letter.fill(false);
+        }
+    }
+
+    /// Read one letter (one bool per fluent in alphabet order; missing fluents are false, extra
+    /// values ignored). Allocates nothing.
+    #[inline]
+    pub fn step(&mut self, letter: &[bool]) {
+        self.steps += 1;
+        let now = self.steps;
+        if let Some(rec) = &mut self.recorder {
+            rec.previous.copy_from_slice(&self.states);
+            let n = rec.last_letter.len().min(letter.len());
+            rec.last_letter[..n].copy_from_slice(&letter[..n]);
+            rec.last_letter[n..].fill(false);
+        }
+        for (((dfa, state), verdict), permanent) in self
+            .dfas
+            .iter()
+            .zip(&mut self.states)
+            .zip(&mut self.verdicts)
+            .zip(&mut self.permanent_at)
+        {
+            let next = dfa.step(*state, letter);
+            *state = next;
+            let v = dfa.verdict_of(next);
+            if v.is_permanent() && permanent.is_none() {
+                *permanent = Some(now);
+            }
+            *verdict = v;
+        }
+        if let Some(rec) = &mut self.recorder {
+            rec.record(&self.dfas, &self.states, &self.permanent_at, now);
+        }
+    }
+
+    /// Reset, then read every letter of `word`; returns the verdicts at its end.
+    pub fn run<L: AsRef<[bool]>>(&mut self, word: &[L]) -> &[Verdict] {
+        self.reset();
+        for letter in word {
+            self.step(letter.as_ref());
+        }
+        &self.verdicts
+    }
+
+    /// The verdict of every formula on the prefix read so far.
+    pub fn verdicts(&self) -> &[Verdict] {
+        &self.verdicts
+    }
+
+    /// The current DFA state of every formula.
+    pub fn states(&self) -> &[StateId] {
+        &self.states
+    }
+
+    /// For every formula, the step (prefix length) at which its verdict became permanent, if it
+    /// has.
+    pub fn permanent_at(&self) -> &[Option<u64>] {
+        &self.permanent_at
+    }
+
+    /// The number of letters read since the last reset.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Number of formulas.
+    pub fn len(&self) -> usize {
+        self.dfas.len()
+    }
+
+    /// Always false: a monitor has at least one formula.
+    pub fn is_empty(&self) -> bool {
+        self.dfas.is_empty()
+    }
+
+    /// The compiled DFA of formula `i`.
+    pub fn dfa(&self, i: usize) -> &CompiledDfa {
+        &self.dfas[i]
+    }
+
+    /// The shared alphabet.
+    pub fn alphabet(&self) -> &Arc<Alphabet> {
+        &self.alphabet
+    }
+
+    /// The length of the shortest violating prefix of formula `i`: the step at which it became
+    /// permanently violated, or the whole prefix when it is currently violated; `None` when the
+    /// formula is satisfied.
+    pub fn violating_prefix(&self, i: usize) -> Option<u64> {
+        match self.verdicts[i] {
+            Verdict::PermanentlyViolated => self.permanent_at[i],
+            Verdict::CurrentlyViolated => Some(self.steps),
+            Verdict::PermanentlySatisfied | Verdict::CurrentlySatisfied => None,
+        }
+    }
+
+    /// Why formula `i` is violated: `None` when it is satisfied, or when the monitor was built
+    /// without [`MonitorConfig::explain`]. Allocates the explanation.
+    pub fn explain(&self, i: usize) -> Option<Explanation> {
+        let rec = self.recorder.as_ref()?;
+        let violating_prefix = self.violating_prefix(i)?;
+        let dfa = &self.dfas[i];
+        let decisive_ids = if violating_prefix == 0 {
+            Vec::new()
+        } else if self.verdicts[i] == Verdict::PermanentlyViolated {
+            rec.decisive[i].clone()
+        } else {
+            let mut tested = Vec::new();
+            dfa.step_explained(rec.previous[i], &rec.last_letter, &mut tested);
+            tested
+        };
+        Some(Explanation {
+            verdict: self.verdicts[i],
+            violating_prefix,
+            path: rec.paths[i]
+                .iter()
+                .map(|&(state, repeat)| PathSegment {
+                    state,
+                    name: dfa.state_name(state).map(str::to_owned),
+                    repeat,
+                })
+                .collect(),
+            elided_segments: rec.elided[i],
+            decisive: decisive_ids
+                .into_iter()
+                .map(|(f, value)| FluentValue {
+                    fluent: self.alphabet.name(f).to_owned(),
+                    value,
+                })
+                .collect(),
+        })
+    }
+}
+
+impl Recorder {
+    /// Extend the paths of the formulas that were not yet permanent before step `now`; note the
+    /// decisive fluents of those that have just become permanently violated.
+    fn record(
+        &mut self,
+        dfas: &[CompiledDfa],
+        states: &[StateId],
+        permanent_at: &[Option<u64>],
+        now: u64,
+    ) {
+        for i in 0..dfas.len() {
+            if permanent_at[i].is_some_and(|p| p < now) {
+                continue;
+            }
+            let s = states[i];
+            let path = &mut self.paths[i];
+            match path.back_mut() {
+                Some((last, repeat)) if *last == s => *repeat += 1,
+                _ => {
+                    if path.len() == self.path_limit {
+                        path.pop_front();
+                        self.elided[i] += 1;
+                    }
+                    path.push_back((s, 1));
+                }
+            }
+            if permanent_at[i] == Some(now) && dfas[i].verdict_of(s) == Verdict::PermanentlyViolated
+            {
+                dfas[i].step_explained(self.previous[i], &self.last_letter, &mut self.decisive[i]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `F a` over {a, b}: q0 waits (rejecting), q1 the accepting sink.
+    fn eventually_a() -> Dfa {
+        let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
+        let a = ab.literal(FluentId(0), true);
+        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        d.add_edge(StateId(0), a.not(), StateId(0));
+        d.add_edge(StateId(0), a, StateId(1));
+        d.add_edge(StateId(1), ab.tt(), StateId(1));
+        d.set_accepting(StateId(1), true);
+        d
+    }
+
+    #[test]
+    fn currently_violated_explanation_names_the_last_letter() {
+        let d = eventually_a();
+        let mut m = Monitor::new([&d], &MonitorConfig::default().explain(true)).unwrap();
+        m.run(&[[false, true], [false, false], [false, true]]);
+        // No a yet: currently violated, the whole 3-letter prefix violates, and the last letter's
+        // transition from q0 only looked at a.
+        assert_eq!(m.verdicts(), &[Verdict::CurrentlyViolated]);
+        let why = m.explain(0).unwrap();
+        assert_eq!(why.violating_prefix, 3);
+        assert_eq!(
+            why.path,
+            vec![PathSegment {
+                state: StateId(0),
+                name: None,
+                repeat: 4
+            }]
+        );
+        assert_eq!(
+            why.decisive,
+            vec![FluentValue {
+                fluent: "a".into(),
+                value: false
+            }]
+        );
+        m.step(&[true, true]);
+        assert_eq!(m.verdicts(), &[Verdict::PermanentlySatisfied]);
+        assert_eq!(m.permanent_at(), &[Some(4)]);
+        assert_eq!(m.explain(0), None);
+    }
+
+    #[test]
+    fn empty_prefix_explanation_has_no_letter() {
+        let d = eventually_a();
+        let m = Monitor::new([&d], &MonitorConfig::default().explain(true)).unwrap();
+        let why = m.explain(0).unwrap();
+        assert_eq!(
+            (why.violating_prefix, why.decisive.len(), why.path.len()),
+            (0, 0, 1)
+        );
+        assert_eq!(
+            why.to_string(),
+            "currently violated after 0 letter(s); path: q0"
+        );
+    }
+
+    #[test]
+    fn path_ring_buffer_keeps_the_latest_segments() {
+        // Alternate between q0 and q1 of a two-state toggle on a: 6 letters, 7 segments of one
+        // position each; with room for 3, the first 4 are elided.
+        let ab = Arc::new(Alphabet::new(["a"]).unwrap());
+        let a = ab.literal(FluentId(0), true);
+        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        d.add_edge(StateId(0), a.clone(), StateId(1));
+        d.add_edge(StateId(0), a.not(), StateId(0));
+        d.add_edge(StateId(1), a.clone(), StateId(0));
+        d.add_edge(StateId(1), a.not(), StateId(1));
+        d.set_accepting(StateId(1), true);
+        let mut m =
+            Monitor::new([&d], &MonitorConfig::default().explain(true).path_limit(3)).unwrap();
+        m.run(&[[true]; 6]);
+        let why = m.explain(0).unwrap();
+        assert_eq!(why.elided_segments, 4);
+        let states: Vec<u32> = why.path.iter().map(|p| p.state.0).collect();
+        assert_eq!(states, vec![0, 1, 0]);
+    }
+
+    #[test]
+    fn mismatched_alphabets_and_no_formulas_are_errors() {
+        let d = eventually_a();
+        let other = Dfa::new(Arc::new(Alphabet::new(["b", "a"]).unwrap()), 1, StateId(0));
+        assert_eq!(
+            Monitor::new([&d, &other], &MonitorConfig::default()).unwrap_err(),
+            MonitorError::AlphabetMismatch { index: 1 }
+        );
+        assert_eq!(
+            Monitor::new([], &MonitorConfig::default()).unwrap_err(),
+            MonitorError::NoFormulas
+        );
+    }
+}
