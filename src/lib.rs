@@ -17,6 +17,7 @@ pub mod trace;
 pub use error::{Error, Result};
 pub mod alphabet;
 pub mod automaton;
+pub mod monitor;
 pub mod export;
 pub mod product;
 pub mod env;
