@@ -11,11 +11,15 @@
 //! - reward ([`RewardMode`]): r_i when DFA i *enters* an accepting state (default); or on every
 //!   step whose target is accepting; or once, at the episode's last step, if accepting then;
 //! - shaping (default on): F = γΦ(q′) − Φ(q) with Φ(q) = Σ_i Φ_i(q_i) and
-//!   Φ_i(q) = −κ · r_i · L_i(q) / max(1, L_i(q0_i)), L_i the shortest distance (in letters) to
-//!   acceptance; states that cannot reach acceptance get L = (largest finite distance) + 1, a
-//!   finite penalty as in temprl. Φ is 0 at accepting states and is taken as 0 at terminal
-//!   steps, which makes the shaping potential-based (Ng et al. 1999): optimal policies do not
-//!   change. Rules with negative reward are shaped *away* from acceptance by the same formula;
+//!   Φ_i(q) = κ · r_i · (L_i(q0_i) − L_i(q)) / max(1, L_i(q0_i)), L_i the shortest distance (in
+//!   letters) to acceptance; states that cannot reach acceptance get L = (largest finite
+//!   distance) + 1, a finite penalty (temprl's choice, here with the γ that makes it exact).
+//!   Φ is 0 at the initial states, κ·r_i at acceptance, and is taken as 0 at terminal steps,
+//!   which makes the shaping potential-based (Ng et al. 1999): optimal policies do not change.
+//!   Because Φ(q0) = 0, the shaped return of an episode that terminates equals its unshaped
+//!   return; the alternative Φ = −(distance) would pay (1 − γ)·|Φ| for every step spent
+//!   loitering and a bonus for dying, which slows learning. Rules with negative reward are
+//!   shaped *away* from acceptance by the same formula;
 //! - termination: when every DFA accepts, when any DFA is in a state that cannot reach
 //!   acceptance, when the environment terminates; truncation when the environment truncates or
 //!   at a step cap.
@@ -73,7 +77,7 @@ pub struct BoltConfig {
     pub reward_mode: RewardMode,
     /// Potential-based shaping from the distance to acceptance.
     pub shaping: bool,
-    /// κ, the scale of the potential (1: the potential at the start is −r_i).
+    /// κ, the scale of the potential (1: the potential at acceptance is r_i).
     pub shaping_scale: f64,
     /// γ used by the shaping term; must be the learner's discount (`train` sets it).
     pub gamma: f64,
@@ -663,9 +667,10 @@ impl Machine {
         let max_finite = distance.iter().flatten().copied().max().unwrap_or(0);
         let level = |d: Option<u32>| f64::from(d.unwrap_or(max_finite + 1));
         let start = level(distance[dfa.initial().index()]).max(1.0);
+        let l0 = level(distance[dfa.initial().index()]);
         let potential = distance
             .iter()
-            .map(|&d| -scale * rule.reward * level(d) / start)
+            .map(|&d| scale * rule.reward * (l0 - level(d)) / start)
             .collect();
         let accepting = dfa.states().map(|q| dfa.is_accepting(q)).collect();
         let dead = distance.iter().map(Option::is_none).collect();
