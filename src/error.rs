@@ -16,6 +16,12 @@ pub enum Error {
     /// A trace file is malformed.
     #[error(transparent)]
     Trace(#[from] crate::trace::TraceError),
+    /// A product of DFAs failed (alphabet mismatch, state limit).
+    #[error(transparent)]
+    Product(#[from] crate::product::ProductError),
+    /// A DFA could not be exported or read back.
+    #[error(transparent)]
+    Export(#[from] crate::export::ExportError),
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {
