@@ -508,3 +508,41 @@ fn deep_formulas_do_not_overflow() {
         assert_eq!(holds_at(&ar, h, &trace, i), holds_at(&ar, f, &trace, i));
     }
 }
+
+#[test]
+fn empty_trace_for_the_remaining_operators() {
+    let mut x = Fx::new();
+    let (a, b) = (x.a, x.b);
+    let (f, ff) = (x.ar.false_(), x.ar.ff());
+    let na = x.ar.not(a);
+    let nb = x.ar.not(b);
+    // false and ff never hold, not even at the end.
+    assert_eq!(x.on_empty(f), (false, false));
+    assert_eq!(x.on_empty(ff), (false, false));
+    // At the end a and b are false: a & b fails, !a & !b holds, a | b fails.
+    let and = x.ar.and2(a, b);
+    let nand = x.ar.and2(na, nb);
+    let or = x.ar.or2(a, b);
+    assert_eq!(x.on_empty(and), (false, false));
+    assert_eq!(x.on_empty(nand), (false, true));
+    assert_eq!(x.on_empty(or), (false, false));
+    // a -> b and a <-> b hold (both sides false); a ^ b fails.
+    let imp = x.ar.implies(a, b);
+    let eqv = x.ar.equiv(a, b);
+    let xor = x.ar.xor(a, b);
+    assert_eq!(x.on_empty(imp), (false, true));
+    assert_eq!(x.on_empty(eqv), (false, true));
+    assert_eq!(x.on_empty(xor), (false, false));
+    // Past formulas, even those true at position 0 = n (H !a, !a S tt), reject ε.
+    let hna = x.n(Node::Historically(na));
+    let tt = x.ar.tt();
+    let s = x.ar.since(na, tt);
+    assert!(holds_at(&x.ar, hna, &[], 0));
+    assert_eq!(x.on_empty(hna), (false, false));
+    assert_eq!(x.on_empty(s), (false, false));
+    // A mixed formula is future: G(a -> Y b) holds vacuously at the end of ε.
+    let yb = x.ar.yesterday(b);
+    let a_yb = x.ar.implies(a, yb);
+    let g = x.ar.always(a_yb);
+    assert_eq!(x.on_empty(g), (false, true));
+}

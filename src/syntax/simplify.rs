@@ -8,15 +8,20 @@
 //! letter (an atom, `X[!]`, `U`, `F`, …); `φ & !φ` never holds, but `φ | !φ` is `tt`, not
 //! `true` (`!a` holds at the end).
 //!
-//! The rules: constant folding of `!`, `&`, `|`, `->`, `<->`, `^`; idempotence (the arena merges
-//! duplicate children); `!!φ = φ`; complementary pairs; `F F φ = F φ`, `G G φ = G φ`,
-//! `O O φ = O φ`, `H H φ = H φ`; temporal operators with constant arguments: `F ff = ff`,
-//! `F tt = F true = true`, `G tt = G true = tt`, `G ff = end`, `X[!] ff = ff`, `WX tt = tt`,
-//! `φ U ff = ff`, `φ U tt = φ U true = true`, `ff U ψ = true & ψ`, `φ U φ = true & φ`, `tt U ψ = F ψ`,
-//! `φ R tt = φ R true = tt`, `ff R ψ = G ψ`, `φ R ff = end`, `φ W tt = φ W true = tt W ψ = true W ψ = tt`, `φ W ff = G φ`,
-//! `φ M ff = ff M ψ = ff`, `tt M ψ = true M ψ = true & ψ`, `<ρ>ff = ff`, `[ρ]tt = tt`, `Y ff = ff`,
-//! `WY tt = tt`, `φ S ff = ff`, `φ S tt = tt`, `ff S ψ = ψ`, `O ff = H ff = ff`,
-//! `O tt = H tt = tt`; in regular expressions `tt?;ρ = ρ;tt? = ρ` and `(ρ*)* = ρ*`.
+//! The rules: constant folding of `!`, `&`, `|`, `->`, `<->`, `^`; idempotence (the arena
+//! merges duplicate children); `!!φ = φ`; complementary pairs; `F F φ = F φ`, `G G φ = G φ`,
+//! `O O φ = O φ`, `H H φ = H φ`; temporal operators with constant arguments:
+//! - `F ff = ff`, `F tt = F true = true`, `G tt = G true = tt`, `G ff = end`;
+//! - `X[!] ff = ff`, `WX tt = tt`;
+//! - `φ U ff = ff`, `φ U tt = φ U true = true`, `ff U ψ = true & ψ`, `φ U φ = true & φ`,
+//!   `tt U ψ = true U ψ = F ψ`;
+//! - `φ R tt = φ R true = tt`, `ff R ψ = G ψ`, `φ R ff = end`;
+//! - `φ W tt = φ W true = tt W ψ = true W ψ = tt`, `φ W ff = G φ`;
+//! - `φ M ff = ff M ψ = ff`, `tt M ψ = true M ψ = true & ψ`;
+//! - `<ρ>ff = ff`, `[ρ]tt = tt`, and in regular expressions `tt?;ρ = ρ;tt? = ρ`, `(ρ*)* = ρ*`;
+//! - `Y ff = ff`, `WY tt = tt`, `φ S ff = ff`, `φ S tt = tt`, `ff S ψ = ψ`,
+//!   `O ff = H ff = ff`, `O tt = H tt = tt`.
+//!
 //! Letters of regular expressions are read only where a letter exists (`i < n`), so they are
 //! simplified with `true`/`false` as their constants and stay propositional.
 //!
@@ -24,7 +29,8 @@
 //! the last past operator (`tt | Y a` becomes `tt`) or the last future one (`Y a & G tt`
 //! becomes `Y a`); the result then gets a neutral conjunct, `WY tt` or `WX tt` respectively
 //! (both hold everywhere), so the classification, and with it the verdict in both empty-trace
-//! modes, is kept.
+//! modes, is kept. The one exception is a result that never holds (`ff`, `false`), which rejects
+//! every trace however it is read.
 //!
 //! Cost: linear in the number of distinct subformulas (one memoized pass, iterative over the
 //! formula), plus the sizes of the n-ary nodes for the pair checks.
