@@ -401,10 +401,10 @@ impl Lexer<'_> {
         if let Some(tok) = formula_keyword(word, self.dialect) {
             return Ok((start, tok, end));
         }
-        if self.mode == Mode::Spec {
-            if let Some(tok) = spec_keyword(word) {
-                return Ok((start, tok, end));
-            }
+        if self.mode == Mode::Spec
+            && let Some(tok) = spec_keyword(word)
+        {
+            return Ok((start, tok, end));
         }
         if word.starts_with(|c: char| c.is_ascii_lowercase() || c == '_') {
             return Ok((start, Tok::Ident(word.to_owned()), end));

@@ -295,17 +295,17 @@ impl<'a> Lowerer<'a> {
         if let Some(def) = self.visible_let(defs, n) {
             return self.expand(n, def, Vec::new(), span);
         }
-        if let Some(dims) = defs.families.get(n) {
-            if !dims.is_empty() {
-                let brackets = "[…]".repeat(dims.len());
-                return err(
-                    span,
-                    format!(
-                        "`{n}` is a fluent family with {} indices: write `{n}{brackets}`",
-                        dims.len()
-                    ),
-                );
-            }
+        if let Some(dims) = defs.families.get(n)
+            && !dims.is_empty()
+        {
+            let brackets = "[…]".repeat(dims.len());
+            return err(
+                span,
+                format!(
+                    "`{n}` is a fluent family with {} indices: write `{n}{brackets}`",
+                    dims.len()
+                ),
+            );
         }
         if defs.fluents.contains(n) {
             return Ok(Lowered::F(self.arena.atom_formula(n)));

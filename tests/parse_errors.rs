@@ -1,0 +1,144 @@
+//! Parse errors: positions, messages and expected tokens for typical mistakes, and robustness on
+//! hostile inputs (deep nesting, arbitrary strings and token sequences).
+
+use bolt::syntax::{Arena, Dialect, ParseError, Span, parse_formula};
+use proptest::prelude::*;
+
+fn error(text: &str) -> ParseError {
+    let mut ar = Arena::new();
+    match parse_formula(&mut ar, text, Dialect::Default) {
+        Ok(_) => panic!("{text:?} parsed"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn missing_operand() {
+    let e = error("a &");
+    assert_eq!(e.span, Span::new(3, 3));
+    assert!(
+        e.expected.contains(&"a formula".to_owned()),
+        "{:?}",
+        e.expected
+    );
+}
+
+#[test]
+fn glued_operators() {
+    let e = error("G GFa");
+    assert_eq!(e.span, Span::new(2, 5));
+    assert!(e.message.contains("`G F a`"), "{}", e.message);
+}
+
+#[test]
+fn uppercase_atom_must_be_quoted() {
+    let e = error("a U Foo");
+    assert_eq!(e.span, Span::new(4, 7));
+    assert!(e.message.contains("\"Foo\""), "{}", e.message);
+}
+
+#[test]
+fn unclosed_parenthesis() {
+    let e = error("(a");
+    assert_eq!(e.span, Span::new(2, 2));
+    assert!(e.expected.contains(&"`)`".to_owned()), "{:?}", e.expected);
+}
+
+#[test]
+fn unterminated_string() {
+    let e = error("a & \"b");
+    assert_eq!(e.span, Span::new(4, 5));
+    assert!(e.message.contains("unterminated"));
+}
+
+#[test]
+fn unexpected_token_names_it() {
+    let e = error("a b");
+    assert_eq!(e.span, Span::new(2, 3));
+    assert!(e.message.contains("`b`"), "{}", e.message);
+    assert!(e.expected.contains(&"`&`".to_owned()), "{:?}", e.expected);
+}
+
+#[test]
+fn regex_letters_must_be_propositional() {
+    let e = error("<a ; F b>c");
+    assert_eq!(e.span, Span::new(5, 8));
+    assert!(e.message.contains("test"), "{}", e.message);
+    let e = error("<tt>a");
+    assert_eq!(e.span, Span::new(1, 3));
+    // A regular expression is not a formula.
+    let e = error("a ; b");
+    assert_eq!(e.span, Span::new(0, 5));
+    let e = error("a & (b ; c)");
+    assert_eq!(e.span, Span::new(5, 10));
+}
+
+#[test]
+fn spec_constructs_are_rejected_in_plain_formulas() {
+    let e = error("p[1]");
+    assert!(e.message.contains("spec documents"), "{}", e.message);
+    let e = error("f(2)");
+    assert!(e.message.contains("spec documents"), "{}", e.message);
+}
+
+#[test]
+fn strong_next_needs_its_four_characters_together() {
+    // `X [!] a` is X applied to a box whose regex is `!` alone: a syntax error at `]`.
+    let e = error("X [!] a");
+    assert_eq!(e.span, Span::new(4, 5));
+}
+
+#[test]
+fn hundred_thousand_parentheses() {
+    let n = 100_000;
+    let text = format!("{}a{}", "(".repeat(n), ")".repeat(n));
+    let mut ar = Arena::new();
+    let a = ar.atom_formula("a");
+    assert_eq!(parse_formula(&mut ar, &text, Dialect::Default), Ok(a));
+    let unbalanced = format!("{}a", "(".repeat(n));
+    assert!(parse_formula(&mut ar, &unbalanced, Dialect::Default).is_err());
+}
+
+#[test]
+fn operator_nesting_limit_is_an_error_not_a_crash() {
+    let mut ar = Arena::new();
+    for text in [
+        format!("{}a", "!".repeat(100_000)),
+        format!("{}a{}", "G (".repeat(50_000), ")".repeat(50_000)),
+        format!("a{}", " -> a".repeat(100_000)),
+        format!("<{}a{}>tt", "(".repeat(100_000), ")*".repeat(100_000)),
+    ] {
+        let e = parse_formula(&mut ar, &text, Dialect::Default).unwrap_err();
+        assert!(e.message.contains("deeper"), "{}", e.message);
+    }
+}
+
+const TOKENS: &[&str] = &[
+    "a", "b", "\"Q\"", "true", "tt", "last", "end", "start", "!", "X", "X[!]", "WX", "F", "G", "Y",
+    "O", "H", "U", "R", "W", "M", "S", "&", "|", "^", "->", "<->", "(", ")", "<", ">", "[", "]",
+    ";", "+", "*", "?", "1", "..", ",", "-", "p[1]", "f(2)", "#c\n",
+];
+
+proptest! {
+    #[test]
+    fn arbitrary_strings_never_panic(s in "\\PC{0,60}") {
+        let mut ar = Arena::new();
+        for d in Dialect::ALL {
+            let _ = parse_formula(&mut ar, &s, d);
+        }
+    }
+
+    #[test]
+    fn arbitrary_token_sequences_never_panic(
+        idx in proptest::collection::vec(0..TOKENS.len(), 0..40)
+    ) {
+        let text: Vec<&str> = idx.into_iter().map(|i| TOKENS[i]).collect();
+        let text = text.join(" ");
+        let mut ar = Arena::new();
+        for d in Dialect::ALL {
+            if let Err(e) = parse_formula(&mut ar, &text, d) {
+                prop_assert!(e.span.start <= e.span.end && e.span.end <= text.len());
+            }
+        }
+    }
+}
