@@ -105,7 +105,7 @@ impl<R: BufRead> FlloatReader<R> {
             match outcome {
                 Ok(None) => {}
                 Ok(Some((event, at))) => {
-                    let line = self.lines.locate(self.text.as_bytes(), at).0;
+                    let line = self.lines.line(self.text.as_bytes(), at);
                     match event {
                         Event::Step => cx.step(line),
                         Event::End => cx.end_trace(line),
@@ -154,7 +154,7 @@ impl<R: BufRead> FlloatReader<R> {
         match scanner.peek() {
             None => {
                 self.phase = Phase::Done;
-                let line = self.lines.locate(self.text.as_bytes(), self.pos).0;
+                let line = self.lines.line(self.text.as_bytes(), self.pos);
                 cx.end_trace(line);
                 Ok(Some(Event::End))
             }
@@ -295,8 +295,9 @@ impl LineCounter {
         }
     }
 
-    /// The 1-based line and column (in characters) of byte `pos` of `bytes`.
-    fn locate(&mut self, bytes: &[u8], pos: usize) -> (usize, usize) {
+    /// The 1-based line of byte `pos` of `bytes`, in time linear in the distance from the
+    /// previous call's `pos` (events only need the line).
+    fn line(&mut self, bytes: &[u8], pos: usize) -> usize {
         let pos = pos.min(bytes.len());
         if pos < self.counted {
             *self = LineCounter::default();
@@ -308,9 +309,14 @@ impl LineCounter {
             }
         }
         self.counted = pos;
-        (
-            self.newlines + 1,
-            column_of(&bytes[self.line_start..], pos - self.line_start),
-        )
+        self.newlines + 1
+    }
+
+    /// The 1-based line and column (in characters) of byte `pos` of `bytes`; the column costs
+    /// time linear in the length of the line, so it is only computed for errors.
+    fn locate(&mut self, bytes: &[u8], pos: usize) -> (usize, usize) {
+        let pos = pos.min(bytes.len());
+        let line = self.line(bytes, pos);
+        (line, column_of(&bytes[self.line_start..], pos - self.line_start))
     }
 }
