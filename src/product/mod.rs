@@ -246,9 +246,10 @@ pub fn product_with_config(
     } else {
         (vec![None; a.num_states()], vec![None; b.num_states()])
     };
+    // Without collapsing no side is decided, so every pair stays a pair.
     let classify = |p: StateId, q: StateId| match decided(op, va[p.index()], vb[q.index()]) {
-        Some(v) if config.collapse_sinks => Key::Sink(v),
-        _ => Key::Pair(p, q),
+        Some(v) => Key::Sink(v),
+        None => Key::Pair(p, q),
     };
     let alphabet: Arc<Alphabet> = a.alphabet().clone();
     let mut numbering = Numbering {
