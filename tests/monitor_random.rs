@@ -195,10 +195,21 @@ fn monitor_agrees_with_run_and_brute_force_permanence() {
                 let why = m.explain(i);
                 assert_eq!(why.as_ref().map(|e| e.violating_prefix), violating);
                 if let Some(why) = why {
-                    // The path's runs add up to the positions 0..=violating prefix, and end in
-                    // the state the DFA reached on the violating prefix.
+                    // The path's runs cover the positions 0..=violating prefix in order, each run
+                    // starts in the state the DFA reaches there, and the path ends where the
+                    // violating prefix leads.
                     let total: u64 = why.path.iter().map(|p| p.repeat).sum();
                     assert_eq!(total, why.violating_prefix + 1);
+                    assert_eq!(
+                        why.elided_segments, 0,
+                        "64 runs are kept and words are short"
+                    );
+                    let mut next = 0;
+                    for seg in &why.path {
+                        assert_eq!(seg.from, next);
+                        assert_eq!(d.run(&word[..seg.from as usize]), seg.state);
+                        next += seg.repeat;
+                    }
                     let end = d.run(&word[..why.violating_prefix as usize]);
                     assert_eq!(why.path.last().map(|p| p.state), Some(end));
                 }

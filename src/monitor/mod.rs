@@ -100,7 +100,7 @@ impl MonitorConfig {
     }
 }
 
-/// One run of a state path: the DFA stayed in `state` for `repeat` consecutive prefixes.
+/// One run of a state path: the prefixes of lengths `from .. from + repeat` all end in `state`.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct PathSegment {
     /// The state.
@@ -108,6 +108,8 @@ pub struct PathSegment {
     /// Its name in the DFA, when the DFA names its states.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    /// The first step (prefix length) of the run.
+    pub from: u64,
     /// How many consecutive prefixes ended in this state (at least 1).
     pub repeat: u64,
 }
@@ -139,39 +141,64 @@ pub struct Explanation {
     pub decisive: Vec<FluentValue>,
 }
 
+impl Explanation {
+    /// The state path as text: `q0 (steps 0–1) → q1 (step 2)`, with state names when the DFA
+    /// has them, each run of one state shown once with its steps, elided runs as a leading
+    /// `… (N earlier runs) →`.
+    pub fn path_to_string(&self) -> String {
+        let mut out = String::new();
+        if self.elided_segments > 0 {
+            out.push_str(&format!("… ({} earlier runs) → ", self.elided_segments));
+        }
+        for (i, seg) in self.path.iter().enumerate() {
+            if i > 0 {
+                out.push_str(" → ");
+            }
+            match &seg.name {
+                Some(n) => out.push_str(n),
+                None => out.push_str(&format!("q{}", seg.state.0)),
+            }
+            let last = seg.from + seg.repeat - 1;
+            if seg.repeat > 1 {
+                out.push_str(&format!(" (steps {}–{last})", seg.from));
+            } else {
+                out.push_str(&format!(" (step {last})"));
+            }
+        }
+        out
+    }
+
+    /// The decisive fluents as text: `a=true, b=false`, or `any letter` when the transition
+    /// tested no fluent.
+    pub fn decisive_to_string(&self) -> String {
+        if self.decisive.is_empty() {
+            return "any letter".to_owned();
+        }
+        let parts: Vec<String> = self
+            .decisive
+            .iter()
+            .map(|fv| format!("{}={}", fv.fluent, fv.value))
+            .collect();
+        parts.join(", ")
+    }
+}
+
 impl fmt::Display for Explanation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} after {} letter(s); path: ",
-            self.verdict, self.violating_prefix
+            "{} after {} letter(s); path: {}",
+            self.verdict,
+            self.violating_prefix,
+            self.path_to_string()
         )?;
-        if self.elided_segments > 0 {
-            write!(f, "… ({} earlier) → ", self.elided_segments)?;
-        }
-        for (i, seg) in self.path.iter().enumerate() {
-            if i > 0 {
-                f.write_str(" → ")?;
-            }
-            match &seg.name {
-                Some(n) => write!(f, "{n}")?,
-                None => write!(f, "q{}", seg.state.0)?,
-            }
-            if seg.repeat > 1 {
-                write!(f, " ×{}", seg.repeat)?;
-            }
-        }
         if self.violating_prefix > 0 {
-            write!(f, "; letter {} decided by ", self.violating_prefix)?;
-            if self.decisive.is_empty() {
-                f.write_str("no fluent")?;
-            }
-            for (i, fv) in self.decisive.iter().enumerate() {
-                if i > 0 {
-                    f.write_str(", ")?;
-                }
-                write!(f, "{}={}", fv.fluent, fv.value)?;
-            }
+            write!(
+                f,
+                "; letter {} decided by {}",
+                self.violating_prefix,
+                self.decisive_to_string()
+            )?;
         }
         Ok(())
     }
@@ -213,7 +240,7 @@ struct Recorder {
 /// assert_eq!(m.permanent_at(), &[Some(2)]);
 /// let why = m.explain(0).unwrap();
 /// assert_eq!(why.violating_prefix, 2);
-/// assert_eq!(why.to_string(), "permanently violated after 2 letter(s); path: q0 ×2 → q1; letter 2 decided by a=true");
+/// assert_eq!(why.to_string(), "permanently violated after 2 letter(s); path: q0 (steps 0–1) → q1 (step 2); letter 2 decided by a=true");
 /// ```
 #[derive(Clone, Debug)]
 pub struct Monitor {
@@ -405,17 +432,26 @@ impl Monitor {
             dfa.step_explained(rec.previous[i], &rec.last_letter, &mut tested);
             tested
         };
+        // The path is contiguous and ends at the violating prefix, which fixes where it starts.
+        let recorded: u64 = rec.paths[i].iter().map(|&(_, repeat)| repeat).sum();
+        let mut from = (violating_prefix + 1).saturating_sub(recorded);
+        let path = rec.paths[i]
+            .iter()
+            .map(|&(state, repeat)| {
+                let seg = PathSegment {
+                    state,
+                    name: dfa.state_name(state).map(str::to_owned),
+                    from,
+                    repeat,
+                };
+                from += repeat;
+                seg
+            })
+            .collect();
         Some(Explanation {
             verdict: self.verdicts[i],
             violating_prefix,
-            path: rec.paths[i]
-                .iter()
-                .map(|&(state, repeat)| PathSegment {
-                    state,
-                    name: dfa.state_name(state).map(str::to_owned),
-                    repeat,
-                })
-                .collect(),
+            path,
             elided_segments: rec.elided[i],
             decisive: decisive_ids
                 .into_iter()
@@ -493,6 +529,7 @@ mod tests {
             vec![PathSegment {
                 state: StateId(0),
                 name: None,
+                from: 0,
                 repeat: 4
             }]
         );
@@ -520,7 +557,7 @@ mod tests {
         );
         assert_eq!(
             why.to_string(),
-            "currently violated after 0 letter(s); path: q0"
+            "currently violated after 0 letter(s); path: q0 (step 0)"
         );
     }
 
@@ -543,6 +580,12 @@ mod tests {
         assert_eq!(why.elided_segments, 4);
         let states: Vec<u32> = why.path.iter().map(|p| p.state.0).collect();
         assert_eq!(states, vec![0, 1, 0]);
+        let froms: Vec<u64> = why.path.iter().map(|p| p.from).collect();
+        assert_eq!(froms, vec![4, 5, 6]);
+        assert_eq!(
+            why.path_to_string(),
+            "… (4 earlier runs) → q0 (step 4) → q1 (step 5) → q0 (step 6)"
+        );
     }
 
     #[test]
