@@ -18,6 +18,8 @@ struct Cli {
 enum Command {
     /// Parse a formula or a spec document and print it back with explicit operators.
     Parse(cli::parse::Args),
+    /// Check traces against a spec or formula: RV-LTL verdicts, violating prefixes, explanations.
+    Check(cli::check::Args),
 }
 
 fn main() -> ExitCode {
@@ -25,6 +27,10 @@ fn main() -> ExitCode {
     match cli.command {
         None => ExitCode::SUCCESS,
         Some(Command::Parse(args)) => cli::parse::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Check(args)) => cli::check::run(&args).unwrap_or_else(|e| {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }),

@@ -1,4 +1,5 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
 
+pub mod check;
 pub mod diagnostic;
 pub mod parse;
