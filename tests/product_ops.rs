@@ -390,3 +390,21 @@ fn intersect_all_stops_at_an_empty_product() {
     assert!(all.is_empty());
     assert_eq!(products, 1);
 }
+
+#[test]
+fn operators_have_their_truth_tables() {
+    // Rows (a, b) = (F, F), (F, T), (T, F), (T, T), written out by hand: the product tests use
+    // `apply` as their oracle, so it must be right on its own.
+    let table = [
+        (BoolOp::And, [false, false, false, true]),
+        (BoolOp::Or, [false, true, true, true]),
+        (BoolOp::Xor, [false, true, true, false]),
+        (BoolOp::Implies, [true, true, false, true]),
+        (BoolOp::Equiv, [true, false, false, true]),
+    ];
+    for (op, expected) in table {
+        let got = [(false, false), (false, true), (true, false), (true, true)]
+            .map(|(a, b)| op.apply(a, b));
+        assert_eq!(got, expected, "{op:?}");
+    }
+}
