@@ -51,13 +51,13 @@ impl Field<'_> {
     }
 
     fn boolean(&self) -> Option<bool> {
-        let t = self.text.as_bytes();
-        if t == b"1" || t.eq_ignore_ascii_case(b"true") {
-            Some(true)
-        } else if t == b"0" || t.eq_ignore_ascii_case(b"false") {
-            Some(false)
-        } else {
-            None
+        // Single digits first: they are what machine-written CSV holds.
+        match self.text.as_bytes() {
+            [b'1'] => Some(true),
+            [b'0'] => Some(false),
+            t if t.eq_ignore_ascii_case(b"true") => Some(true),
+            t if t.eq_ignore_ascii_case(b"false") => Some(false),
+            _ => None,
         }
     }
 
@@ -179,11 +179,11 @@ impl<R: BufRead> CsvReader<R> {
                 }),
                 Ok(_) => None,
             };
-            let starts_trace = self.steps_in_trace > 0 && self.row_id != self.trace_id;
+            let starts_trace = id_read && self.steps_in_trace > 0 && self.row_id != self.trace_id;
             if let Some(failure) = failure {
                 let mut error = cx.scan_failure(&line, failure);
                 // A bad row whose id was read belongs to the trace that id starts.
-                if id_read && starts_trace {
+                if starts_trace {
                     error.trace += 1;
                 }
                 return Err(error);
@@ -312,10 +312,13 @@ fn split<'a>(line: &'a str, mut visit: impl FnMut(usize, Field<'a>) -> Scan<()>)
                     _ => pos += 1,
                 }
             }
-            let text = line[start..pos].trim_end_matches([' ', '\t']);
+            let mut end = pos;
+            while end > start && matches!(bytes[end - 1], b' ' | b'\t') {
+                end -= 1;
+            }
             Field {
                 at: start,
-                text,
+                text: &line[start..end],
                 quoted: false,
             }
         };
