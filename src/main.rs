@@ -20,6 +20,10 @@ enum Command {
     Parse(cli::parse::Args),
     /// Check traces against a spec or formula: RV-LTL verdicts, violating prefixes, explanations.
     Check(cli::check::Args),
+    /// Train a tabular learner restrained by a bolt; write curve.csv, curve.png, policy.json.
+    Train(cli::train::Args),
+    /// Replay a policy written by `bolt train`, printing states, fluents and DFA states.
+    Run(cli::run::Args),
 }
 
 fn main() -> ExitCode {
@@ -31,6 +35,14 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }),
         Some(Command::Check(args)) => cli::check::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Train(args)) => cli::train::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Run(args)) => cli::run::run(&args).unwrap_or_else(|e| {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }),

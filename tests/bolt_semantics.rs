@@ -304,3 +304,32 @@ fn encoding_is_mixed_radix() {
     assert_eq!(b.encode(Observation(5), 7), AgentState(5));
     assert!(b.num_agent_states(u64::MAX / 2).is_err());
 }
+
+#[test]
+fn score_counts_new_live_dfa_states() {
+    let letters: Vec<Vec<bool>> = [&["a"][..], &["a"], &[], &["c"]]
+        .iter()
+        .map(|l| letter(&ABC, l))
+        .collect();
+    let mut env = TraceEnv::new(&ABC, letters);
+    let config = BoltConfig {
+        end_on_rejecting_sink: false,
+        ..BoltConfig::default()
+    };
+    let mut b = Bolt::new(rules(), config, &env.info().fluents).unwrap();
+    env.reset(0);
+    b.reset();
+    for _ in 0..4 {
+        let r = env.step(ActionId(0));
+        b.step(&FluentView::new(&env), &r);
+    }
+    // a-then-b entered state 1 once (repeats do not count); never-c entered only its dead
+    // state, which does not count.
+    let s = b.summary();
+    assert_eq!(
+        (s.score, s.goal, s.states),
+        (1, false, vec![StateId(1), StateId(1)])
+    );
+    b.reset();
+    assert_eq!(b.summary().score, 0, "reset clears the score");
+}

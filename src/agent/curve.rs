@@ -117,6 +117,11 @@ pub fn write_png(
         chart
             .draw_series(LineSeries::new(data.iter().copied(), colour))
             .map_err(|e| plot_err(&e))?;
+        let (y0, y1) = (lo - pad, hi + pad);
+        let frame = [(0.0, y0), (max_x, y0), (max_x, y1), (0.0, y1), (0.0, y0)];
+        chart
+            .draw_series(LineSeries::new(frame, &BLACK))
+            .map_err(|e| plot_err(&e))?;
     }
     root.present().map_err(|e| plot_err(&e))
 }

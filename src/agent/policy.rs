@@ -17,24 +17,15 @@ use crate::env::ActionId;
 /// The `format` field of files this version writes.
 pub const FORMAT: &str = "bolt-policy-1";
 
-/// Where a run's bolt came from.
+/// Where a run's bolt came from: a spec document, kept whole so a replay needs no other file.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case", tag = "kind")]
-pub enum BoltSource {
-    /// A built-in bolt ([`crate::bolt::builtin_rules`]).
-    Builtin {
-        /// Its name.
-        name: String,
-    },
-    /// A spec document.
-    Spec {
-        /// The file it was read from.
-        path: String,
-        /// Its full text.
-        text: String,
-        /// The `-D name=value` overrides.
-        overrides: BTreeMap<String, String>,
-    },
+pub struct BoltSource {
+    /// The file it was read from (or `<env default>`).
+    pub path: String,
+    /// Its full text.
+    pub text: String,
+    /// The `-D name=value` overrides of its parameters.
+    pub overrides: Vec<(String, i64)>,
 }
 
 /// How a policy was made.

@@ -32,11 +32,15 @@
 //! other combination of DFA states on the same letters, in terms of learner states and
 //! rewards only: learner code never sees a fluent.
 //!
-//! Costs: DFAs over at most [`TABLE_MAX_FLUENTS`] fluents are compiled to transition tables at
-//! construction (states × 2^fluents entries), so a step costs one table read per DFA; larger
-//! alphabets step by walking BDD guards. Stepping allocates nothing.
+//! Costs: DFAs whose guards test at most [`TABLE_MAX_FLUENTS`] fluents are compiled to
+//! transition tables at construction (states × 2^fluents entries), so a step costs one table
+//! read per DFA; others step by walking BDD guards. Stepping allocates nothing.
 
 use std::sync::Arc;
+
+mod spec;
+
+pub use spec::rules_from_spec;
 
 use crate::automaton::{Dfa, InvalidDfa, StateId};
 use crate::env::{Environment, FluentView, Observation, StepResult};
@@ -186,12 +190,12 @@ pub struct Experience {
 struct Machine {
     rule: Rule,
     fluent_map: Vec<usize>,
+    table_fluents: Vec<usize>,
     bits: u32,
     table: Option<Vec<u32>>,
     accepting: Vec<bool>,
     dead: Vec<bool>,
     potential: Vec<f64>,
-    distance: Vec<Option<u32>>,
     reachable: Vec<StateId>,
 }
 
@@ -207,7 +211,11 @@ impl Machine {
 /// Summary of the current episode, for learning curves.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EpisodeSummary {
-    /// Progress: Σ_i (L_i(q0) − the smallest distance to acceptance reached this episode).
+    /// Progress: the number of distinct DFA states (over all DFAs) entered this episode, other
+    /// than the initial ones and those that cannot reach acceptance. For a DFA that advances
+    /// one state per achieved sub-goal (bricks columns, colours) it counts sub-goals; it is not
+    /// the distance to acceptance, which counts *letters* and so treats sub-goals that one
+    /// letter could achieve together as one step.
     pub score: u32,
     /// Every DFA accepts now.
     pub goal: bool,
@@ -245,7 +253,9 @@ pub struct Bolt {
     dfa_space: u64,
     current: Vec<StateId>,
     next: Vec<StateId>,
-    best: Vec<u32>,
+    visited: Vec<Vec<u64>>,
+    episode: u64,
+    progress: Vec<u32>,
     exp: Experience,
     combos: Option<Vec<StateId>>,
 }
@@ -302,7 +312,12 @@ impl Bolt {
             dfa_space,
             next: current.clone(),
             current,
-            best: vec![0; n],
+            visited: machines
+                .iter()
+                .map(|m| vec![0; m.rule.dfa.num_states()])
+                .collect(),
+            episode: 0,
+            progress: vec![0; n],
             exp: Experience {
                 sensed: vec![false; fluents.len()],
                 codes: vec![0; n],
@@ -358,10 +373,13 @@ impl Bolt {
 
     /// Put every DFA in its initial state and start a new episode.
     pub fn reset(&mut self) {
+        // Stamping visited states with the episode number avoids clearing them every episode.
+        self.episode += 1;
         for (i, m) in self.machines.iter().enumerate() {
             let q0 = m.rule.dfa.initial();
             self.current[i] = q0;
-            self.best[i] = m.distance[q0.index()].unwrap_or(0);
+            self.visited[i][q0.index()] = self.episode;
+            self.progress[i] = 0;
         }
         self.exp.step = 0;
     }
@@ -388,7 +406,7 @@ impl Bolt {
         for (i, m) in self.machines.iter().enumerate() {
             if m.table.is_some() {
                 let mut code = 0u32;
-                for (bit, &f) in m.fluent_map.iter().enumerate() {
+                for (bit, &f) in m.table_fluents.iter().enumerate() {
                     code |= u32::from(self.exp.sensed[f]) << bit;
                 }
                 self.exp.codes[i] = code;
@@ -410,8 +428,12 @@ impl Bolt {
         );
         std::mem::swap(&mut self.current, &mut self.next);
         for (i, m) in self.machines.iter().enumerate() {
-            if let Some(d) = m.distance[self.current[i].index()] {
-                self.best[i] = self.best[i].min(d);
+            let q = self.current[i].index();
+            if self.visited[i][q] != self.episode {
+                self.visited[i][q] = self.episode;
+                if !m.dead[q] {
+                    self.progress[i] += 1;
+                }
             }
         }
         self.exp.step += 1;
@@ -431,16 +453,7 @@ impl Bolt {
 
     /// The current episode's summary.
     pub fn summary(&self) -> EpisodeSummary {
-        let score = self
-            .machines
-            .iter()
-            .zip(&self.best)
-            .map(|(m, &b)| {
-                m.distance[m.rule.dfa.initial().index()]
-                    .unwrap_or(0)
-                    .saturating_sub(b)
-            })
-            .sum();
+        let score = self.progress.iter().sum();
         let goal = self
             .machines
             .iter()
@@ -648,14 +661,24 @@ impl Machine {
                 }
             }
         }
+        // Tables range over the fluents some guard actually tests, which for DFAs translated
+        // over a whole spec's alphabet is often far fewer than the alphabet.
+        let mut support: Vec<usize> = dfa
+            .states()
+            .flat_map(|q| dfa.edges(q).iter())
+            .flat_map(|e| e.guard.support_set())
+            .map(|v| v.to_index())
+            .collect();
+        support.sort_unstable();
+        support.dedup();
         let n = dfa.num_states();
-        let k = fluent_map.len();
+        let k = support.len();
         let table = (k <= TABLE_MAX_FLUENTS && n << k <= TABLE_MAX_ENTRIES).then(|| {
             let mut t = vec![0u32; n << k];
-            let mut letter = vec![false; k];
+            let mut letter = vec![false; fluent_map.len()];
             for code in 0..1usize << k {
-                for (b, slot) in letter.iter_mut().enumerate() {
-                    *slot = code >> b & 1 == 1;
+                for (b, &v) in support.iter().enumerate() {
+                    letter[v] = code >> b & 1 == 1;
                 }
                 for q in dfa.states() {
                     t[(q.index() << k) | code] = dfa.step(q, &letter).0;
@@ -663,6 +686,7 @@ impl Machine {
             }
             t
         });
+        let table_fluents = support.iter().map(|&v| fluent_map[v]).collect();
         let distance = dfa.distances_to_acceptance().0;
         let max_finite = distance.iter().flatten().copied().max().unwrap_or(0);
         let level = |d: Option<u32>| f64::from(d.unwrap_or(max_finite + 1));
@@ -677,12 +701,12 @@ impl Machine {
         let reachable = dfa.bfs_order();
         Ok(Machine {
             fluent_map,
+            table_fluents,
             bits: k as u32,
             table,
             accepting,
             dead,
             potential,
-            distance,
             reachable,
             rule,
         })

@@ -3,3 +3,5 @@
 pub mod check;
 pub mod diagnostic;
 pub mod parse;
+pub mod run;
+pub mod train;

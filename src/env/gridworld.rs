@@ -131,7 +131,18 @@ impl Environment for GridWorld {
     fn render(&self) -> String {
         format!("({}, {})", self.x, self.y)
     }
+
+    fn default_spec(&self) -> Option<String> {
+        Some(DEFAULT_SPEC.to_owned())
+    }
 }
+
+/// The grid world's default bolt: visit red, then green, then blue.
+pub const DEFAULT_SPEC: &str = "\
+# The grid world's default bolt: visit red, then green, then blue.
+fluent red, green, blue;
+formula rgb reward 1: F (red & F (green & F blue));
+";
 
 #[cfg(test)]
 mod tests {

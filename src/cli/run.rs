@@ -1,0 +1,100 @@
+//! `bolt run POLICY`: replay a saved greedy policy for one episode, printing every step.
+//!
+//! The environment and bolt are rebuilt from the policy's metadata (environment name and
+//! options, the spec text and overrides, the bolt configuration). Each line shows the step,
+//! the action, the environment's state, the fluents that hold, the DFA states, and the reward;
+//! a state the training never wrote is marked `(unseen)` and gets action 0.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use bolt::agent::policy::Policy;
+use bolt::env::{AgentView, FluentView};
+
+use super::train::{Setup, setup};
+
+/// Arguments of `bolt run`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// A `policy.json` written by `bolt train`.
+    pub policy: PathBuf,
+    /// The reset seed of the episode.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+/// Run `bolt run`.
+pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    let policy = Policy::load(&args.policy)?;
+    let m = &policy.meta;
+    let src = &m.bolt_source;
+    let spec = Some((src.path.clone(), src.text.clone()));
+    let Some(Setup {
+        mut env, mut bolt, ..
+    }) = setup(&m.env, &m.env_options, spec, &src.overrides, m.bolt.clone())?
+    else {
+        return Ok(ExitCode::from(2));
+    };
+    if env.info().num_observations != policy.num_observations
+        || env.info().num_actions != policy.num_actions
+    {
+        anyhow::bail!(
+            "{}: the rebuilt environment does not match the policy's sizes",
+            args.policy.display()
+        );
+    }
+    let n_obs = env.info().num_observations;
+    let names = env.info().fluents.clone();
+    let actions = env.info().action_names.clone();
+    let mut fluents = vec![false; names.len()];
+    let obs = AgentView::new(env.as_mut()).reset(args.seed);
+    bolt.reset();
+    let mut s = bolt.encode(obs, n_obs);
+    println!(
+        "start  {}  q={:?}",
+        env.render(),
+        bolt.states().iter().map(|q| q.0).collect::<Vec<_>>()
+    );
+    let mut total = 0.0;
+    let mut step = 0u64;
+    loop {
+        let (a, seen) = match policy.action(s) {
+            Some(a) => (a, ""),
+            None => (bolt::env::ActionId(0), " (unseen)"),
+        };
+        let r = AgentView::new(env.as_mut()).step(a);
+        let b = bolt.step(&FluentView::new(env.as_ref()), &r);
+        FluentView::new(env.as_ref()).sense(&mut fluents);
+        let on: Vec<&str> = names
+            .iter()
+            .zip(&fluents)
+            .filter(|(_, v)| **v)
+            .map(|(n, _)| n.as_str())
+            .collect();
+        step += 1;
+        total += r.reward + b.reward;
+        println!(
+            "{step:>5}  {}{seen}  {}  {{{}}}  q={:?}  reward {}",
+            actions.get(a.index()).map_or("?", String::as_str),
+            env.render(),
+            on.join(", "),
+            bolt.states().iter().map(|q| q.0).collect::<Vec<_>>(),
+            r.reward + b.reward,
+        );
+        if b.terminated || b.truncated {
+            break;
+        }
+        s = bolt.encode(r.observation, n_obs);
+    }
+    let summary = bolt.summary();
+    println!(
+        "{step} steps, return {total}, score {}, goal {}",
+        summary.score,
+        if summary.goal {
+            "reached"
+        } else {
+            "not reached"
+        }
+    );
+    Ok(ExitCode::SUCCESS)
+}
