@@ -92,14 +92,14 @@ fn compiled_step_agrees_with_dfa_step_on_every_letter() {
 }
 
 #[test]
-fn decisive_fluents_alone_determine_the_transition() {
+fn tested_fluents_determine_the_transition_and_decisive_ones_flip_it() {
     // Whatever the untested fluents are, the letter goes to the same state: flip each untested
     // fluent and check `Dfa::step` does not change.
     let mut rng = Pcg64::seed_from_u64(11);
     let k = 5;
     let names: Vec<String> = (0..k).map(|i| format!("p{i}")).collect();
     let ab = Arc::new(Alphabet::new(&names).unwrap());
-    let mut tested = Vec::new();
+    let (mut tested, mut decisive) = (Vec::new(), Vec::new());
     for _ in 0..50 {
         let d = random_dfa(&mut rng, &ab, 5);
         let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
@@ -117,6 +117,20 @@ fn decisive_fluents_alone_determine_the_transition() {
                 for &(g, v) in &tested {
                     assert_eq!(l[g.index()], v);
                 }
+                // A tested fluent is decisive iff flipping it alone changes `Dfa::step`.
+                let mut scratch = l.clone();
+                c.decisive_fluents(s, &mut scratch, &tested, &mut decisive);
+                assert_eq!(scratch, l);
+                let want: Vec<(FluentId, bool)> = tested
+                    .iter()
+                    .copied()
+                    .filter(|&(g, _)| {
+                        let mut flipped = l.clone();
+                        flipped[g.index()] = !flipped[g.index()];
+                        d.step(s, &flipped) != t
+                    })
+                    .collect();
+                assert_eq!(decisive, want);
             }
         }
     }

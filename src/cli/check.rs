@@ -6,10 +6,12 @@
 //!
 //! Text output, per trace: a header `FILE, trace N: K steps`, then one line per formula
 //! `  name: VERDICT` (with `, permanent at step P` when the verdict became permanent), and for a
-//! violated formula three indented lines: the shortest violating prefix, the DFA state path up to
-//! it (runs of one state as `q3 ×4`), and the fluents that decided its last letter. A final line
+//! violated formula indented lines: the shortest violating prefix, the DFA state path up to it
+//! (runs of one state as `q3 (steps 2–5)`), then for its last letter the fluents that decided the
+//! transition (flipping one alone would change it) and all the fluents it tested. A final line
 //! counts the checks. JSON output (`--format json`) is JSON Lines: one object per trace
-//! (`"event": "trace"`), and with `--watch` also one per step (`"event": "step"`).
+//! (`"event": "trace"`), and with `--watch` also one per step (`"event": "step"`, with an object
+//! of formula name → verdict).
 //!
 //! Exit codes: 0 when every formula is satisfied at the end of every trace, 1 when some is not,
 //! 2 for usage and input errors (spec errors are rendered at their place in the document; trace
@@ -104,7 +106,24 @@ struct StepReport<'a> {
     event: &'static str,
     trace: usize,
     step: u64,
+    verdicts: NamedVerdicts<'a>,
+}
+
+/// Formula name → verdict, as a JSON object in formula order.
+struct NamedVerdicts<'a> {
+    names: &'a [String],
     verdicts: &'a [Verdict],
+}
+
+impl serde::Serialize for NamedVerdicts<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.names.len()))?;
+        for (name, verdict) in self.names.iter().zip(self.verdicts) {
+            map.serialize_entry(name, verdict)?;
+        }
+        map.end()
+    }
 }
 
 /// Run `bolt check`.
@@ -268,7 +287,10 @@ impl<W: Write> Checker<'_, W> {
                     event: "step",
                     trace,
                     step: monitor.steps(),
-                    verdicts: monitor.verdicts(),
+                    verdicts: NamedVerdicts {
+                        names: self.names,
+                        verdicts: monitor.verdicts(),
+                    },
                 };
                 serde_json::to_writer(&mut self.out, &report)?;
                 writeln!(self.out)?;
@@ -360,20 +382,12 @@ impl<W: Write> Checker<'_, W> {
 }
 
 fn write_explanation(out: &mut impl Write, e: &Explanation) -> io::Result<()> {
-    writeln!(
-        out,
-        "    shortest violating prefix: {} step{}",
-        e.violating_prefix,
-        plural(e.violating_prefix)
-    )?;
+    let k = e.violating_prefix;
+    writeln!(out, "    shortest violating prefix: {k} step{}", plural(k))?;
     writeln!(out, "    path: {}", e.path_to_string())?;
-    if e.violating_prefix > 0 {
-        writeln!(
-            out,
-            "    step {} decided by: {}",
-            e.violating_prefix,
-            e.decisive_to_string()
-        )?;
+    if k > 0 {
+        writeln!(out, "    step {k} decided by: {}", e.decisive_to_string())?;
+        writeln!(out, "    step {k} tested: {}", e.tested_to_string())?;
     }
     Ok(())
 }

@@ -304,6 +304,33 @@ impl CompiledDfa {
         StateId(r & !LEAF)
     }
 
+    /// Of the fluents `tested` on the way from `s` on `letter` (as [`Self::step_explained`]
+    /// returns them), those whose value alone decides the transition: flipping it sends the
+    /// letter to another state. They are written to `out` (cleared first). `letter` is flipped
+    /// in place and restored; fluents beyond its end are skipped. Cost O(tested × support), no
+    /// allocation once `out` has room.
+    pub fn decisive_fluents(
+        &self,
+        s: StateId,
+        letter: &mut [bool],
+        tested: &[(FluentId, bool)],
+        out: &mut Vec<(FluentId, bool)>,
+    ) {
+        out.clear();
+        let target = self.step_diagram(s, letter);
+        for &(f, value) in tested {
+            let Some(slot) = letter.get_mut(f.index()) else {
+                continue;
+            };
+            *slot = !*slot;
+            let flipped = self.step_diagram(s, letter);
+            letter[f.index()] = value;
+            if flipped != target {
+                out.push((f, value));
+            }
+        }
+    }
+
     /// The verdict of a prefix that leads to `s`.
     #[inline]
     pub fn verdict_of(&self, s: StateId) -> Verdict {
@@ -514,6 +541,35 @@ mod tests {
             StateId(1)
         );
         assert!(tested.is_empty());
+    }
+
+    #[test]
+    fn decisive_fluents_are_those_whose_flip_changes_the_target() {
+        // q0 --a&b--> q1, else q0. On a=1,b=1 flipping either leaves a&b: both decide. On
+        // a=0,b=1 the diagram tests only a, and flipping it makes a&b true: a decides. On
+        // a=0,b=0 flipping a alone still misses a&b: no single fluent decides.
+        let ab = ab(&["a", "b"]);
+        let g = ab
+            .literal(FluentId(0), true)
+            .and(&ab.literal(FluentId(1), true));
+        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        d.add_edge(StateId(0), g.clone(), StateId(1));
+        d.add_edge(StateId(0), g.not(), StateId(0));
+        d.add_edge(StateId(1), ab.tt(), StateId(1));
+        let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
+        let (mut tested, mut out) = (Vec::new(), Vec::new());
+        let cases: [([bool; 2], Vec<(FluentId, bool)>); 3] = [
+            ([true, true], vec![(FluentId(0), true), (FluentId(1), true)]),
+            ([false, true], vec![(FluentId(0), false)]),
+            ([false, false], vec![]),
+        ];
+        for (mut letter, want) in cases {
+            let before = letter;
+            c.step_explained(StateId(0), &letter, &mut tested);
+            c.decisive_fluents(StateId(0), &mut letter, &tested, &mut out);
+            assert_eq!(out, want, "letter {before:?}");
+            assert_eq!(letter, before, "the letter is restored");
+        }
     }
 
     #[test]

@@ -136,8 +136,11 @@ pub struct Explanation {
     pub path: Vec<PathSegment>,
     /// Runs of the path left out at its start.
     pub elided_segments: u64,
-    /// The fluents of the last letter of the violating prefix that decided its transition
-    /// (those tested on the decision path from the state before); empty for the empty prefix.
+    /// The fluents of the last letter of the violating prefix that its transition tested (on
+    /// the decision path from the state before), in alphabet order; empty for the empty prefix.
+    pub tested: Vec<FluentValue>,
+    /// Those of `tested` whose value alone decided the transition: flipping one of them would
+    /// have led to another state.
     pub decisive: Vec<FluentValue>,
 }
 
@@ -168,19 +171,28 @@ impl Explanation {
         out
     }
 
-    /// The decisive fluents as text: `a=true, b=false`, or `any letter` when the transition
-    /// tested no fluent.
+    /// The decisive fluents as text: `a=true, b=false`, or `no single fluent` when no flip of
+    /// one tested fluent changes the transition.
     pub fn decisive_to_string(&self) -> String {
-        if self.decisive.is_empty() {
-            return "any letter".to_owned();
-        }
-        let parts: Vec<String> = self
-            .decisive
-            .iter()
-            .map(|fv| format!("{}={}", fv.fluent, fv.value))
-            .collect();
-        parts.join(", ")
+        fluents_to_string(&self.decisive, "no single fluent")
     }
+
+    /// The tested fluents as text: `a=true, b=false`, or `no fluent` when the transition
+    /// tested none (every letter goes the same way).
+    pub fn tested_to_string(&self) -> String {
+        fluents_to_string(&self.tested, "no fluent")
+    }
+}
+
+fn fluents_to_string(fluents: &[FluentValue], none: &str) -> String {
+    if fluents.is_empty() {
+        return none.to_owned();
+    }
+    let parts: Vec<String> = fluents
+        .iter()
+        .map(|fv| format!("{}={}", fv.fluent, fv.value))
+        .collect();
+    parts.join(", ")
 }
 
 impl fmt::Display for Explanation {
@@ -212,7 +224,9 @@ struct Recorder {
     elided: Vec<u64>,
     previous: Vec<StateId>,
     last_letter: Vec<bool>,
-    /// For a formula that became permanently violated: the tested fluents of the entering letter.
+    /// For a formula that became permanently violated: the tested and the decisive fluents of
+    /// the letter that entered the rejecting region.
+    tested: Vec<Vec<(FluentId, bool)>>,
     decisive: Vec<Vec<(FluentId, bool)>>,
 }
 
@@ -285,6 +299,10 @@ impl Monitor {
             elided: vec![0; k],
             previous: compiled.iter().map(CompiledDfa::initial).collect(),
             last_letter: vec![false; alphabet.len()],
+            tested: compiled
+                .iter()
+                .map(|c| Vec::with_capacity(c.support().len()))
+                .collect(),
             decisive: compiled
                 .iter()
                 .map(|c| Vec::with_capacity(c.support().len()))
@@ -318,6 +336,7 @@ impl Monitor {
                 rec.paths[i].push_back((dfa.initial(), 1));
                 rec.elided[i] = 0;
                 rec.previous[i] = dfa.initial();
+                rec.tested[i].clear();
                 rec.decisive[i].clear();
             }
             rec.last_letter.fill(false);
@@ -423,14 +442,25 @@ impl Monitor {
         let rec = self.recorder.as_ref()?;
         let violating_prefix = self.violating_prefix(i)?;
         let dfa = &self.dfas[i];
-        let decisive_ids = if violating_prefix == 0 {
-            Vec::new()
+        let (tested, decisive) = if violating_prefix == 0 {
+            (Vec::new(), Vec::new())
         } else if self.verdicts[i] == Verdict::PermanentlyViolated {
-            rec.decisive[i].clone()
+            (rec.tested[i].clone(), rec.decisive[i].clone())
         } else {
-            let mut tested = Vec::new();
-            dfa.step_explained(rec.previous[i], &rec.last_letter, &mut tested);
-            tested
+            let (mut tested, mut decisive) = (Vec::new(), Vec::new());
+            let mut letter = rec.last_letter.clone();
+            dfa.step_explained(rec.previous[i], &letter, &mut tested);
+            dfa.decisive_fluents(rec.previous[i], &mut letter, &tested, &mut decisive);
+            (tested, decisive)
+        };
+        let named = |fluents: Vec<(FluentId, bool)>| -> Vec<FluentValue> {
+            fluents
+                .into_iter()
+                .map(|(f, value)| FluentValue {
+                    fluent: self.alphabet.name(f).to_owned(),
+                    value,
+                })
+                .collect()
         };
         // The path is contiguous and ends at the violating prefix, which fixes where it starts.
         let recorded: u64 = rec.paths[i].iter().map(|&(_, repeat)| repeat).sum();
@@ -453,13 +483,8 @@ impl Monitor {
             violating_prefix,
             path,
             elided_segments: rec.elided[i],
-            decisive: decisive_ids
-                .into_iter()
-                .map(|(f, value)| FluentValue {
-                    fluent: self.alphabet.name(f).to_owned(),
-                    value,
-                })
-                .collect(),
+            tested: named(tested),
+            decisive: named(decisive),
         })
     }
 }
@@ -492,7 +517,14 @@ impl Recorder {
             }
             if permanent_at[i] == Some(now) && dfas[i].verdict_of(s) == Verdict::PermanentlyViolated
             {
-                dfas[i].step_explained(self.previous[i], &self.last_letter, &mut self.decisive[i]);
+                let (prev, tested) = (self.previous[i], &mut self.tested[i]);
+                dfas[i].step_explained(prev, &self.last_letter, tested);
+                dfas[i].decisive_fluents(
+                    prev,
+                    &mut self.last_letter,
+                    tested,
+                    &mut self.decisive[i],
+                );
             }
         }
     }
@@ -524,6 +556,10 @@ mod tests {
         assert_eq!(m.verdicts(), &[Verdict::CurrentlyViolated]);
         let why = m.explain(0).unwrap();
         assert_eq!(why.violating_prefix, 3);
+        assert_eq!(
+            why.tested, why.decisive,
+            "from q0 only a is tested, and flipping it moves"
+        );
         assert_eq!(
             why.path,
             vec![PathSegment {
