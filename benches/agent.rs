@@ -68,7 +68,7 @@ fn env_steps(c: &mut Criterion) {
         b.iter(|| {
             world.reset(0);
             for i in 0..STEPS {
-                let r = world.step(ActionId((i * 2_654_435_761 >> 7) as u32 & 3));
+                let r = world.step(ActionId(((i * 2_654_435_761) >> 7) as u32 & 3));
                 world.sense(&mut fluents);
                 std::hint::black_box((r, fluents));
             }

@@ -56,9 +56,12 @@ pub fn write_csv(rows: &[CurveRow], path: &Path) -> Result<(), AgentError> {
     })
 }
 
+/// Points (x, y) of one plotted line.
+pub type Series = Vec<(f64, f64)>;
+
 /// The plotted series: (env steps, moving-average training return) and (env steps, best
 /// greedy score so far).
-pub fn series(rows: &[CurveRow]) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+pub fn series(rows: &[CurveRow]) -> (Series, Series) {
     let mut avg = Vec::new();
     let mut window = std::collections::VecDeque::new();
     let mut sum = 0.0;

@@ -200,7 +200,7 @@ pub fn train_with<E: Environment + ?Sized>(
         };
         on_row(&row);
         curve.push(row);
-        if run.eval_every > 0 && episodes % run.eval_every == 0 {
+        if run.eval_every > 0 && episodes.is_multiple_of(run.eval_every) {
             for _ in 0..run.eval_episodes {
                 let seed = rng.random::<u64>();
                 let mut row = evaluate(env, bolt, &learner, seed);

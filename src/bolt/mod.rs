@@ -509,7 +509,7 @@ impl Bolt {
                 digits[i] = 0;
             }
         }
-        let n = if m == 0 { 0 } else { combos.len() / m };
+        let n = combos.len().checked_div(m).unwrap_or(0);
         self.combos = Some(combos);
         Ok(n)
     }
