@@ -86,6 +86,10 @@ fn compiled_step_agrees_with_dfa_step_on_every_letter() {
                     want,
                     "round {round}, state {s:?}, letter {l:?} (diagram)"
                 );
+                // The verdict packed in a table entry is the target's verdict class.
+                for c in [&table, &diagram] {
+                    assert_eq!(c.step_with_verdict(s, &l), (want, c.verdict_of(want)));
+                }
             }
         }
     }

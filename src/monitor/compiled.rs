@@ -34,6 +34,21 @@ use super::Verdict;
 /// The bit that marks a diagram reference as a leaf; the remaining bits are a state id.
 const LEAF: u32 = 1 << 31;
 
+/// Verdicts by the 2-bit code packed into table entries.
+const VERDICTS: [Verdict; 4] = [
+    Verdict::PermanentlySatisfied,
+    Verdict::PermanentlyViolated,
+    Verdict::CurrentlySatisfied,
+    Verdict::CurrentlyViolated,
+];
+
+/// The low bits of a table entry: the target state.
+const TARGET_MASK: u32 = (1 << 30) - 1;
+
+fn verdict_code(v: Verdict) -> u32 {
+    VERDICTS.iter().position(|&w| w == v).unwrap_or(0) as u32
+}
+
 /// Limits and choices for [`CompiledDfa::new`].
 ///
 /// ```
@@ -67,9 +82,10 @@ impl CompileConfig {
         self
     }
 
-    /// Build a dense table only when it has at most `n` entries (states × 2^support).
+    /// Build a dense table only when it has at most `n` entries (states × 2^support; at most
+    /// 2^24).
     pub fn table_max_entries(mut self, n: usize) -> Self {
-        self.table_max_entries = n;
+        self.table_max_entries = n.min(1 << 24);
         self
     }
 
@@ -110,7 +126,9 @@ struct Node {
 }
 
 /// Dense successor table: `entries[state << bits | index]`, where bit `j` of `index` is the
-/// value of fluent `vars[j]`.
+/// value of fluent `vars[j]`. An entry packs the target state (low 30 bits; a table has at most
+/// 2^24 entries, hence fewer states) and the target's verdict code (top 2 bits, [`VERDICTS`]), so
+/// a monitor step needs no second lookup.
 #[derive(Clone, Debug)]
 struct Table {
     vars: Vec<u32>,
@@ -246,7 +264,8 @@ impl CompiledDfa {
                     let node = &self.nodes[r as usize];
                     r = node.next[(index >> position[node.var as usize] & 1) as usize];
                 }
-                entries.push(r & !LEAF);
+                let target = r & !LEAF;
+                entries.push(target | verdict_code(self.class[target as usize]) << 30);
             }
         }
         Some(Table {
@@ -261,15 +280,29 @@ impl CompiledDfa {
     /// diagram: O(support) at most, no allocation. Panics if `s` is not a state of this DFA.
     #[inline]
     pub fn step(&self, s: StateId, letter: &[bool]) -> StateId {
+        self.step_with_verdict(s, letter).0
+    }
+
+    /// The successor of `s` on `letter` and its verdict, as [`Self::step`] and
+    /// [`Self::verdict_of`] together (one table lookup gives both).
+    #[inline]
+    pub fn step_with_verdict(&self, s: StateId, letter: &[bool]) -> (StateId, Verdict) {
         match &self.table {
             Some(t) => {
                 let mut index = 0usize;
                 for (j, &v) in t.vars.iter().enumerate() {
                     index |= (letter.get(v as usize).copied().unwrap_or(false) as usize) << j;
                 }
-                StateId(t.entries[(s.index() << t.bits) | index])
+                let entry = t.entries[(s.index() << t.bits) | index];
+                (
+                    StateId(entry & TARGET_MASK),
+                    VERDICTS[(entry >> 30) as usize],
+                )
             }
-            None => self.step_diagram(s, letter),
+            None => {
+                let t = self.step_diagram(s, letter);
+                (t, self.class[t.index()])
+            }
         }
     }
 

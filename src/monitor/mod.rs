@@ -362,9 +362,8 @@ impl Monitor {
             .zip(&mut self.verdicts)
             .zip(&mut self.permanent_at)
         {
-            let next = dfa.step(*state, letter);
+            let (next, v) = dfa.step_with_verdict(*state, letter);
             *state = next;
-            let v = dfa.verdict_of(next);
             if v.is_permanent() && permanent.is_none() {
                 *permanent = Some(now);
             }
