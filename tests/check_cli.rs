@@ -2,8 +2,9 @@
 //! `specs/minecraft.bolt`, and on formula texts.
 //!
 //! Every expected verdict was worked out by hand from the formula's meaning (the reasons are in
-//! the comments); the DFA state numbers in paths are the translator's breadth-first numbering, and
-//! their sequence is checked for shape (one state change per delivery event) rather than value.
+//! the comments). State numbers in paths are the translator's business (the minimal DFA is unique
+//! only up to renaming), so golden texts are compared after [`canonical`] renames states in order
+//! of first appearance: which positions share a state is checked, not the numbers.
 
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
@@ -24,6 +25,44 @@ fn bolt(args: &[&str], stdin: &str) -> Output {
         .write_all(stdin.as_bytes())
         .expect("stdin accepts the input");
     child.wait_with_output().expect("bolt finishes")
+}
+
+/// Rename every `q<digits>` state token to `s<k>`, k its rank of first appearance in `text`.
+fn canonical(text: &str) -> String {
+    let mut names: Vec<String> = Vec::new();
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(pos) = rest.find('q') {
+        let (before, from_q) = rest.split_at(pos);
+        out.push_str(before);
+        let digits = from_q[1..].chars().take_while(char::is_ascii_digit).count();
+        let starts_word = !out
+            .chars()
+            .last()
+            .is_some_and(|c| c.is_alphanumeric() || c == '_');
+        if digits > 0 && starts_word {
+            let token = &from_q[..1 + digits];
+            let k = names.iter().position(|n| n == token).unwrap_or_else(|| {
+                names.push(token.to_owned());
+                names.len() - 1
+            });
+            out.push_str(&format!("s{k}"));
+            rest = &from_q[1 + digits..];
+        } else {
+            out.push('q');
+            rest = &from_q[1..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+#[test]
+fn canonical_renames_states_by_first_appearance() {
+    assert_eq!(
+        canonical("q0 → q16 → q0, deliver_q1 q8"),
+        "s0 → s1 → s0, deliver_q1 s2"
+    );
 }
 
 fn stdout(o: &Output) -> String {
@@ -83,7 +122,7 @@ fn cocktail_text_golden() {
         "",
     );
     assert_eq!(stderr(&o), "");
-    assert_eq!(stdout(&o), COCKTAIL_TEXT);
+    assert_eq!(canonical(&stdout(&o)), canonical(COCKTAIL_TEXT));
     assert_eq!(o.status.code(), Some(1), "some trace violates the formula");
 }
 
@@ -269,7 +308,7 @@ trace 2, step 1: formula=currently satisfied
   formula: currently satisfied
 1 of 2 checks satisfied
 ";
-    assert_eq!(stdout(&o), want);
+    assert_eq!(canonical(&stdout(&o)), canonical(want));
     assert_eq!(o.status.code(), Some(1));
     let json = bolt(
         &["check", "G(a -> F b)", "--watch", "--format", "json"],

@@ -172,6 +172,9 @@ pub struct CompiledDfa {
 /// in edge order, `false` pointers dropped.
 type Key = Vec<(u32, BddPointer)>;
 
+/// A sub-cube that is not decided yet: the fluent to test and the keys of its two cofactors.
+type Split = (u32, Key, Key);
+
 impl CompiledDfa {
     /// Compile `dfa`: one decision diagram per state, the verdict class of every state, and a
     /// dense table when the config allows one. Cost: O(states + edges) graph work for the
@@ -478,8 +481,7 @@ impl Builder<'_> {
 
     /// Either the leaf this sub-cube decides (`Ok`), or the variable to test next and the two
     /// restricted keys (`Err`). The first live edge wins, as in [`Dfa::step`].
-    #[allow(clippy::type_complexity)]
-    fn split(&self, s: StateId, key: &Key) -> Result<u32, (u32, Key, Key)> {
+    fn split(&self, s: StateId, key: &Key) -> Result<u32, Split> {
         let edges = self.dfa.edges(s);
         let Some(&(first, ptr)) = key.first() else {
             return Ok(LEAF | s.0);
@@ -591,7 +593,7 @@ mod tests {
         d.add_edge(StateId(1), ab.tt(), StateId(1));
         let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
         let (mut tested, mut out) = (Vec::new(), Vec::new());
-        let cases: [([bool; 2], Vec<(FluentId, bool)>); 3] = [
+        let cases = [
             ([true, true], vec![(FluentId(0), true), (FluentId(1), true)]),
             ([false, true], vec![(FluentId(0), false)]),
             ([false, false], vec![]),
