@@ -68,6 +68,11 @@ struct Progress {
     has_past: bool,
     obligations: Vec<(Formula, Kind)>,
     obligation_index: FxHashMap<(Formula, Kind), usize>,
+    /// For each obligation, the others known to imply it (see [`Progress::close_up`]).
+    implied_by: Vec<Vec<usize>>,
+    /// Set when `implied_by` grew: progressions computed before hold literals closed under
+    /// fewer implications, so the transition is computed again (see `transition`).
+    implications_changed: bool,
     capacity: usize,
     cache: FxHashMap<Formula, Bdd>,
     visiting: Vec<(Regex, Formula)>,
@@ -107,10 +112,112 @@ impl Progress {
                 }
                 self.obligations.push((f, kind));
                 self.obligation_index.insert((f, kind), i);
+                self.implied_by.push(Vec::new());
+                let mut changed = false;
+                for j in 0..i {
+                    if self.obligation_implies(j, i) {
+                        self.implied_by[i].push(j);
+                        changed = true;
+                    }
+                    if self.obligation_implies(i, j) {
+                        self.implied_by[j].push(i);
+                        changed = true;
+                    }
+                }
+                if changed {
+                    self.close_implications();
+                    self.implications_changed = true;
+                }
                 i
             }
         };
-        Ok(self.lit(self.obligation_base() + i, true))
+        // Emitted already closed under the known implications (see `close_up`), so that the
+        // transition BDD stays small instead of being built large and closed afterwards.
+        let ob = self.obligation_base();
+        let mut v = self.lit(ob + i, true);
+        for &a in &self.implied_by[i] {
+            v = v.or(&self.lit(ob + a, true));
+        }
+        Ok(v)
+    }
+
+    /// Does obligation `a` imply obligation `b` (checked syntactically, soundly)?
+    fn obligation_implies(&mut self, a: usize, b: usize) -> bool {
+        let ((fa, ka), (fb, kb)) = (self.obligations[a], self.obligations[b]);
+        let letters = || implies_at_letters(&self.arena, fa, fb, IMPLICATION_DEPTH);
+        match (ka, kb) {
+            (Kind::Strong, _) | (Kind::Weak, Kind::Weak) | (Kind::Plain, Kind::Weak) => letters(),
+            (Kind::Plain, Kind::Plain) => {
+                letters()
+                    && !self.arena.has_past(fa)
+                    && !self.arena.has_past(fb)
+                    && (!self.at_end(fa) || self.at_end(fb))
+            }
+            _ => false,
+        }
+    }
+
+    /// Make `implied_by` transitive, so that closing up (below) is idempotent and canonical.
+    fn close_implications(&mut self) {
+        loop {
+            let mut changed = false;
+            for b in 0..self.implied_by.len() {
+                let mut add = Vec::new();
+                for &a in &self.implied_by[b] {
+                    for &c in &self.implied_by[a] {
+                        if c != b && !self.implied_by[b].contains(&c) && !add.contains(&c) {
+                            add.push(c);
+                        }
+                    }
+                }
+                if !add.is_empty() {
+                    self.implied_by[b].extend(add);
+                    changed = true;
+                }
+            }
+            if !changed {
+                return;
+            }
+        }
+    }
+
+    /// Close a state upwards under the known implications between obligations: every variable
+    /// `b` becomes `b ∨ (the obligations implying b)`. The result agrees with `s` on every
+    /// assignment consistent with the implications — the only ones that can occur — and is the
+    /// same for any two states that agree there, so states equal up to these implications are
+    /// interned once (nested untils would otherwise give 2^n propositionally distinct states).
+    fn close_up(&self, s: &Bdd) -> Bdd {
+        let ob = self.obligation_base();
+        let support = s.support_set();
+        let touched = support
+            .iter()
+            .any(|v| v.to_index() >= ob && !self.implied_by[v.to_index() - ob].is_empty());
+        if !touched {
+            return s.clone();
+        }
+        let n = s.size();
+        let mut result: Vec<Bdd> = Vec::with_capacity(n);
+        for i in 0..n {
+            let p = BddPointer::from_index(i);
+            let b = if p.is_zero() {
+                self.vars.mk_false()
+            } else if p.is_one() {
+                self.vars.mk_true()
+            } else {
+                let var = s.var_of(p).to_index();
+                let mut cond = self.lit(var, true);
+                if var >= ob {
+                    for &a in &self.implied_by[var - ob] {
+                        cond = cond.or(&self.lit(ob + a, true));
+                    }
+                }
+                let hi = &result[s.high_link_of(p).to_index()];
+                let lo = &result[s.low_link_of(p).to_index()];
+                Bdd::if_then_else(&cond, hi, lo)
+            };
+            result.push(b);
+        }
+        result.pop().map_or_else(|| s.clone(), |r| canonical(&r))
     }
 
     fn remembered(&self, f: Formula) -> bool {
@@ -210,6 +317,84 @@ impl Progress {
             self.cache.insert(f, b.clone());
         }
         Ok(b)
+    }
+
+    /// Create, ahead of progression, every obligation that progressing `f` can ever create (its
+    /// Fischer–Ladner closure), so that the implications between obligations are all known
+    /// before the first transition is built: built with missing implications, a transition BDD
+    /// can be exponentially larger than the closed one.
+    fn discover(&mut self, f: Formula) -> Result<(), Overflow> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut seen_diamonds = rustc_hash::FxHashSet::default();
+        let mut stack = vec![f];
+        while let Some(g) = stack.pop() {
+            if !seen.insert(g) {
+                continue;
+            }
+            let node = self.arena.node(g).clone();
+            match node {
+                Node::Last => {
+                    let ff = self.arena.ff();
+                    self.obligation(ff, Kind::Weak)?;
+                }
+                Node::Next(a) => {
+                    self.obligation(a, Kind::Strong)?;
+                }
+                Node::WeakNext(a) => {
+                    self.obligation(a, Kind::Weak)?;
+                }
+                Node::Until(..) | Node::StrongRelease(..) | Node::Eventually(_) => {
+                    self.obligation(g, Kind::Strong)?;
+                }
+                Node::Release(..) | Node::WeakUntil(..) | Node::Always(_) => {
+                    self.obligation(g, Kind::Weak)?;
+                }
+                Node::Diamond(r, a) => {
+                    self.discover_diamond(r, a, &mut seen_diamonds, &mut stack)?
+                }
+                Node::Box(r, a) => {
+                    let na = self.arena.not(a);
+                    self.discover_diamond(r, na, &mut seen_diamonds, &mut stack)?;
+                }
+                _ => {}
+            }
+            stack.extend(self.arena.children(g));
+        }
+        Ok(())
+    }
+
+    fn discover_diamond(
+        &mut self,
+        r: Regex,
+        phi: Formula,
+        seen: &mut rustc_hash::FxHashSet<(Regex, Formula)>,
+        stack: &mut Vec<Formula>,
+    ) -> Result<(), Overflow> {
+        if !seen.insert((r, phi)) {
+            return Ok(());
+        }
+        stack.push(phi);
+        match self.arena.regex_node(r).clone() {
+            RegexNode::Letter(p) => {
+                stack.push(p);
+                self.obligation(phi, Kind::Plain)?;
+            }
+            RegexNode::Test(psi) => stack.push(psi),
+            RegexNode::Choice(x, y) => {
+                self.discover_diamond(x, phi, seen, stack)?;
+                self.discover_diamond(y, phi, seen, stack)?;
+            }
+            RegexNode::Seq(x, y) => {
+                let rest = self.arena.diamond(y, phi);
+                stack.push(rest);
+                self.discover_diamond(x, rest, seen, stack)?;
+            }
+            RegexNode::Star(x) => {
+                let again = self.arena.diamond(r, phi);
+                self.discover_diamond(x, again, seen, stack)?;
+            }
+        }
+        Ok(())
     }
 
     /// `δ(<r>φ)`.
@@ -348,10 +533,20 @@ impl Progress {
     /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
     /// conjoined with the memory update.
     fn transition(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
-        if self.has_past {
-            // Progressions read the memory, which differs from state to state.
-            self.cache.clear();
+        loop {
+            if self.has_past || self.implications_changed {
+                // Progressions read the memory, which differs from state to state.
+                self.cache.clear();
+            }
+            self.implications_changed = false;
+            let t = self.transition_once(obligations)?;
+            if !self.implications_changed {
+                return Ok(t);
+            }
         }
+    }
+
+    fn transition_once(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
         let ob = self.obligation_base();
         let n = obligations.size();
         let mut result: Vec<Bdd> = Vec::with_capacity(n);
@@ -380,6 +575,46 @@ impl Progress {
             }
         }
         Ok(t)
+    }
+}
+
+const IMPLICATION_DEPTH: u32 = 8;
+
+/// Does `a` imply `b` at every position that has a letter (i < n)? A sound, incomplete
+/// syntactic check (monotonicity of the temporal operators and the unfolding laws), bounded in
+/// depth so that it stays cheap.
+fn implies_at_letters(arena: &Arena, a: Formula, b: Formula, depth: u32) -> bool {
+    if a == b {
+        return true;
+    }
+    if depth == 0 {
+        return false;
+    }
+    let d = depth - 1;
+    let rec = |x: Formula, y: Formula| implies_at_letters(arena, x, y, d);
+    match arena.node(b) {
+        Node::Tt | Node::True => return true,
+        Node::Or(cs) if cs.iter().any(|&c| rec(a, c)) => return true,
+        Node::Until(_, y) | Node::WeakUntil(_, y) | Node::Eventually(y) if rec(a, *y) => {
+            return true;
+        }
+        _ => {}
+    }
+    match (arena.node(a), arena.node(b)) {
+        (Node::Ff | Node::False, _) => true,
+        (Node::And(cs), _) if cs.iter().any(|&c| rec(c, b)) => true,
+        (Node::Always(x), _) if rec(*x, b) => true,
+        (Node::Release(_, y) | Node::StrongRelease(_, y), _) if rec(*y, b) => true,
+        (Node::Until(x1, y1), Node::Until(x2, y2) | Node::WeakUntil(x2, y2)) => {
+            rec(*x1, *x2) && rec(*y1, *y2)
+        }
+        (Node::Until(_, y1), Node::Eventually(y2)) => rec(*y1, *y2),
+        (Node::Eventually(x), Node::Eventually(y)) | (Node::Always(x), Node::Always(y)) => {
+            rec(*x, *y)
+        }
+        (Node::Next(x), Node::Next(y) | Node::WeakNext(y))
+        | (Node::WeakNext(x), Node::WeakNext(y)) => rec(*x, *y),
+        _ => false,
     }
 }
 
@@ -480,6 +715,8 @@ fn run(
         has_past,
         obligations: Vec::new(),
         obligation_index: FxHashMap::default(),
+        implied_by: Vec::new(),
+        implications_changed: false,
         capacity,
         cache: FxHashMap::default(),
         visiting: Vec::new(),
@@ -491,6 +728,7 @@ fn run(
     // State 0 is the initial state, kept apart from every other state because it alone decides
     // the empty trace (a later state with the same obligations may accept where it must not).
     let root_obligation = canonical(&p.obligation(root, Kind::Plain)?);
+    p.discover(root)?;
     let initial_accepting = match config.empty_trace {
         EmptyTrace::Exclude => false,
         EmptyTrace::Include => !arena.is_pure_past(root) && p.accepting(&root_obligation),
@@ -517,7 +755,10 @@ fn run(
         if next > 0 {
             accepting.push(p.accepting(&obligations));
         }
+        // Closing the whole transition before cutting it keeps its fluent part small: successors
+        // equal up to the implications are one sub-diagram instead of many.
         let t = p.transition(&obligations)?;
+        let t = p.close_up(&t);
         let parts = split_at_level(&t, k, &tt, |var, value| {
             alphabet.literal(FluentId(var as u16), value)
         });
@@ -538,7 +779,10 @@ fn run(
                     id
                 }
             };
-            out.push(Edge { guard, target: id });
+            match out.iter_mut().find(|e: &&mut Edge| e.target == id) {
+                Some(e) => e.guard = e.guard.or(&guard),
+                None => out.push(Edge { guard, target: id }),
+            }
         }
         edges.push(out);
         next += 1;
