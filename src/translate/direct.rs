@@ -642,12 +642,18 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 }
 
 /// Translate `f` over `alphabet` by progression (unminimized; states are reachable).
+/// Figures of one construction, for scaling studies.
+pub(crate) struct Construction {
+    pub peak_bdd_nodes: usize,
+    pub obligations: usize,
+}
+
 pub(crate) fn translate_direct(
     arena: &Arena,
     f: Formula,
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
-) -> Result<Dfa, TranslateError> {
+) -> Result<(Dfa, Construction), TranslateError> {
     let mut arena = arena.clone();
     // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ).
     let root = if arena.is_pure_past(f) {
@@ -681,7 +687,7 @@ pub(crate) fn translate_direct(
         ) {
             Err(Fail::Overflow) => capacity *= 2,
             Err(Fail::Error(e)) => return Err(e),
-            Ok(dfa) => return Ok(dfa),
+            Ok(done) => return Ok(done),
         }
     }
 }
@@ -696,7 +702,7 @@ fn run(
     has_past: bool,
     capacity: usize,
     config: &TranslateConfig,
-) -> Result<Dfa, Fail> {
+) -> Result<(Dfa, Construction), Fail> {
     let k = alphabet.len();
     let total = k + 1 + memory.len() + capacity;
     if total >= u16::MAX as usize {
@@ -749,6 +755,7 @@ fn run(
     let mut edges: Vec<Vec<Edge>> = Vec::new();
     let tt = alphabet.tt();
     let mut next = 0;
+    let mut peak = 0;
     while next < states.len() {
         let s = states[next].clone();
         let obligations = p.load_state(&s);
@@ -759,6 +766,7 @@ fn run(
         // equal up to the implications are one sub-diagram instead of many.
         let t = p.transition(&obligations)?;
         let t = p.close_up(&t);
+        peak = peak.max(t.size());
         let parts = split_at_level(&t, k, &tt, |var, value| {
             alphabet.literal(FluentId(var as u16), value)
         });
@@ -792,5 +800,11 @@ fn run(
         dfa.set_accepting(StateId(i as u32), accepting[i]);
         dfa.set_edges(StateId(i as u32), out);
     }
-    Ok(dfa)
+    Ok((
+        dfa,
+        Construction {
+            peak_bdd_nodes: peak,
+            obligations: p.obligations.len(),
+        },
+    ))
 }

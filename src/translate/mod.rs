@@ -128,12 +128,61 @@ pub fn translate_with_alphabet(
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
 ) -> Result<Dfa, TranslateError> {
-    let dfa = match config.strategy {
+    translate_with_stats(arena, f, alphabet, config).map(|(dfa, _)| dfa)
+}
+
+/// What a translation cost, for scaling studies.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct TranslateStats {
+    /// States before minimization.
+    pub raw_states: usize,
+    /// Largest transition BDD built during construction (nodes).
+    pub peak_bdd_nodes: usize,
+    /// Obligations (temporal subformulas tracked for the next position).
+    pub obligations: usize,
+    /// Wall time of the construction, seconds.
+    pub construct_seconds: f64,
+    /// Wall time of minimization, seconds.
+    pub minimize_seconds: f64,
+}
+
+/// [`translate_with_alphabet`], also returning what the construction cost.
+///
+/// ```
+/// use std::sync::Arc;
+/// use bolt::{alphabet::Alphabet, syntax::Arena};
+/// use bolt::translate::{translate_with_stats, TranslateConfig};
+/// let mut arena = Arena::new();
+/// let p = arena.atom_formula("p");
+/// let f = arena.eventually(p);
+/// let ab = Arc::new(Alphabet::new(["p"]).unwrap());
+/// let (dfa, stats) = translate_with_stats(&arena, f, &ab, &TranslateConfig::default()).unwrap();
+/// assert_eq!(dfa.num_states(), 2);
+/// assert!(stats.raw_states >= 2);
+/// ```
+pub fn translate_with_stats(
+    arena: &Arena,
+    f: Formula,
+    alphabet: &Arc<Alphabet>,
+    config: &TranslateConfig,
+) -> Result<(Dfa, TranslateStats), TranslateError> {
+    let start = std::time::Instant::now();
+    let (dfa, construction) = match config.strategy {
         Strategy::Direct => direct::translate_direct(arena, f, alphabet, config)?,
         Strategy::Compositional => direct::translate_direct(arena, f, alphabet, config)?,
     };
     debug_assert_eq!(dfa.validate(), Ok(()));
-    Ok(minimize::minimize(&dfa, config.minimization))
+    let construct_seconds = start.elapsed().as_secs_f64();
+    let start = std::time::Instant::now();
+    let minimal = minimize::minimize(&dfa, config.minimization);
+    let stats = TranslateStats {
+        raw_states: dfa.num_states(),
+        peak_bdd_nodes: construction.peak_bdd_nodes,
+        obligations: construction.obligations,
+        construct_seconds,
+        minimize_seconds: start.elapsed().as_secs_f64(),
+    };
+    Ok((minimal, stats))
 }
 
 /// Translate without minimizing (for tests and studies of the construction itself).
@@ -143,7 +192,7 @@ pub fn translate_unminimized(
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
 ) -> Result<Dfa, TranslateError> {
-    direct::translate_direct(arena, f, alphabet, config)
+    direct::translate_direct(arena, f, alphabet, config).map(|(dfa, _)| dfa)
 }
 
 #[cfg(test)]
