@@ -61,9 +61,12 @@ fn sapientino_s2_pairs_cells_of_one_colour() {
     assert_eq!(&spec.fluents[19..], ["purple_1", "purple_2", "purple_3"]);
     // The red part, written out by hand, must occur as a subformula of the expansion.
     let mut spec = spec;
-    let red = "<(((bip & red_1) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_1) ; (!bip)*)
-               + ((bip & red_2) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_2) ; (!bip)*))
-               + ((bip & red_3) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_3) ; (!bip)*)>tt";
+    // The first bip of a pair names its cell exclusively (`only(f, k)`, added so that letters
+    // with two cells of one colour at once, which the sensor never produces, do not add states
+    // to the minimal DFA: 30 states instead of 58).
+    let red = "<(((bip & (red_1 & !red_2 & !red_3)) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_1) ; (!bip)*)
+               + ((bip & (red_2 & !red_3 & !red_1)) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_2) ; (!bip)*))
+               + ((bip & (red_3 & !red_1 & !red_2)) ; (!bip)* ; (bip & (red_1 | red_2 | red_3) & !red_3) ; (!bip)*)>tt";
     let red = parse_formula(&mut spec.arena, red, Dialect::Default).expect("parses");
     let bolt::syntax::Node::Diamond(want, _) = *spec.arena.node(red) else {
         panic!("not a diamond")
