@@ -24,6 +24,8 @@ enum Command {
     Train(cli::train::Args),
     /// Replay a policy written by `bolt train`, printing states, fluents and DFA states.
     Run(cli::run::Args),
+    /// Scaling studies of formula families or spec documents: scale.csv, scale.png; --emit.
+    Scale(cli::scale::Args),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +45,10 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }),
         Some(Command::Run(args)) => cli::run::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Scale(args)) => cli::scale::run(&args).unwrap_or_else(|e| {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }),

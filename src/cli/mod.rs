@@ -4,4 +4,5 @@ pub mod check;
 pub mod diagnostic;
 pub mod parse;
 pub mod run;
+pub mod scale;
 pub mod train;

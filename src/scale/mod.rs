@@ -1,5 +1,21 @@
 //! Scaling studies: formula families and measurements of their automata.
+//!
+//! [`Family`] builds the members of the built-in families; [`run_study`] / [`measure`]
+//! translate them (or the members of a parameterised spec document, [`Subject::Spec`]) and
+//! record sizes and times; [`write_csv`] and [`write_png`] save a study; [`emit`] prints members
+//! as text for other tools.
 
+mod emit;
 mod families;
+mod output;
+mod range;
+mod study;
 
+pub use emit::emit;
 pub use families::Family;
+pub use output::{COLOURS, CSV_COLUMNS, legend, write_csv, write_png};
+pub use range::{MAX_SIZES, parse_sizes};
+pub use study::{
+    Measurement, ScaleError, SpecSubject, Status, StudyConfig, StudyRow, Subject, measure,
+    peak_rss_kib, run_study, run_study_with,
+};

@@ -1,0 +1,331 @@
+//! `bolt scale SUBJECT… --n SIZES`: scaling studies, written to `DIR/scale.csv` and
+//! `DIR/scale.png`; `--emit` prints the members as formulas instead.
+//!
+//! A subject is a family name (`bolt scale --list`) or a spec document, whose parameter
+//! `--param NAME` member n sets to n. By default each member runs in a child process (this
+//! binary with the hidden `--single` flag, printing its rows as JSON lines): the parent kills it
+//! at the timeout, and `peak_rss_kib` is that member's own peak. `--in-process` measures on
+//! worker threads instead (peak memory is then the process's running maximum, and a timed-out
+//! worker keeps a core busy until the study ends). The CSV columns are documented in
+//! `docs/scaling.md` and `bolt::scale::CSV_COLUMNS`.
+
+use std::io::{BufRead, IsTerminal, Read};
+use std::path::PathBuf;
+use std::process::{Command, ExitCode, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use bolt::scale::{
+    Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, legend, measure,
+    parse_sizes, run_study_with, write_csv, write_png,
+};
+use bolt::syntax::Dialect;
+use bolt::translate::{Strategy, TranslateConfig};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Arguments of `bolt scale`.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Examples:\n  bolt scale conj_f gf_resp --n 1..12 --out study\n  bolt scale \
+specs/breakout.bolt --param cols --n 2..12\n  bolt scale --emit nth_last --n 1..8 --dialect ltlf2dfa"
+)]
+pub struct Args {
+    /// Family names or spec documents.
+    #[arg(required_unless_present = "list")]
+    pub subjects: Vec<String>,
+    /// List the families (with their closed-form sizes) and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// The members: `a..b`, `a..b:step`, or a comma-separated list of those and numbers.
+    #[arg(long, default_value = "1..10")]
+    pub n: String,
+    /// For a spec document: the integer parameter that member n sets to n.
+    #[arg(long)]
+    pub param: Option<String>,
+    /// Translation strategy: direct or compositional.
+    #[arg(long, default_value = "direct")]
+    pub strategy: Strategy,
+    /// Seconds to wait for one run of a member (0: no limit); a timeout ends the subject.
+    #[arg(long, default_value_t = 60.0)]
+    pub timeout: f64,
+    /// Runs per member; times are medians.
+    #[arg(long, default_value_t = 3)]
+    pub repeat: usize,
+    /// Output directory.
+    #[arg(long, default_value = "bolt-scale")]
+    pub out: PathBuf,
+    /// Print each member as one formula per line instead of measuring.
+    #[arg(long)]
+    pub emit: bool,
+    /// The dialect of `--emit`: default, ltlf2dfa (plain X is strong next) or lydia.
+    #[arg(long, default_value = "default")]
+    pub dialect: Dialect,
+    /// Seed of the random families.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Measure in this process (worker threads) instead of one child process per member.
+    #[arg(long)]
+    pub in_process: bool,
+    /// Internal: measure one member (`--n` a single size) without a timeout, print JSON rows.
+    #[arg(long, hide = true)]
+    pub single: bool,
+}
+
+fn subjects(args: &Args) -> anyhow::Result<Vec<Subject>> {
+    args.subjects
+        .iter()
+        .map(|s| {
+            if let Some(f) = Family::from_name(s) {
+                return Ok(Subject::Family(f));
+            }
+            let path = PathBuf::from(s);
+            if !path.is_file() {
+                bail!("`{s}` is neither a family (see `bolt scale --list`) nor a file");
+            }
+            let text =
+                std::fs::read_to_string(&path).with_context(|| format!("cannot read {s}"))?;
+            let Some(param) = args.param.clone() else {
+                bail!("{s}: a spec document needs --param NAME (the parameter to scale)");
+            };
+            let name = path
+                .file_name()
+                .map_or_else(|| s.clone(), |n| n.to_string_lossy().into_owned());
+            Ok(Subject::Spec(SpecSubject { name, text, param }))
+        })
+        .collect()
+}
+
+fn config(args: &Args) -> anyhow::Result<StudyConfig> {
+    if !(args.timeout.is_finite() && args.timeout >= 0.0) {
+        bail!("--timeout must be a non-negative number of seconds");
+    }
+    Ok(StudyConfig {
+        translate: TranslateConfig {
+            strategy: args.strategy,
+            ..TranslateConfig::default()
+        },
+        repeat: args.repeat.max(1),
+        timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
+        seed: args.seed,
+    })
+}
+
+/// Run `bolt scale`.
+pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    if args.list {
+        for f in Family::ALL {
+            let sizes: Vec<String> = (1..=5)
+                .map(|n| {
+                    f.expected_states(n)
+                        .map_or("?".to_owned(), |s| s.to_string())
+                })
+                .collect();
+            println!("{:<16} states for n = 1..5: {}", f.name(), sizes.join(", "));
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    let sizes = parse_sizes(&args.n)?;
+    let subjects = subjects(args)?;
+    let config = config(args)?;
+    if args.emit {
+        for s in &subjects {
+            for &n in &sizes {
+                let (arena, formulas) = s.member(n, config.seed).map_err(anyhow::Error::msg)?;
+                for (_, f) in formulas {
+                    println!("{}", emit(&arena, f, args.dialect));
+                }
+            }
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    if args.single {
+        let (Some(subject), [n]) = (subjects.first(), sizes.as_slice()) else {
+            bail!("--single measures one subject at one size");
+        };
+        let config = StudyConfig {
+            timeout: None,
+            ..config
+        };
+        for row in measure(subject, *n, &config) {
+            println!("{}", serde_json::to_string(&row)?);
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new((subjects.len() * sizes.len()) as u64);
+        b.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} members {msg} [{elapsed_precise}]")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let exe = std::env::current_exe().context("cannot find the bolt executable")?;
+    let mut done = 0u64;
+    let rows = run_study_with(
+        &subjects,
+        &sizes,
+        |s, n| {
+            bar.set_message(format!("{} n={n}", s.name()));
+            if args.in_process {
+                measure(s, n, &config)
+            } else {
+                // Subjects are in the order of the arguments they were read from.
+                let arg = subjects
+                    .iter()
+                    .position(|x| x == s)
+                    .and_then(|i| args.subjects.get(i))
+                    .map_or("", String::as_str);
+                measure_in_child(&exe, args, arg, s, n, &config)
+            }
+        },
+        |rows| {
+            done += 1;
+            bar.set_position(done);
+            for r in rows {
+                print_row(r);
+            }
+        },
+    );
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let csv = args.out.join("scale.csv");
+    let png = args.out.join("scale.png");
+    write_csv(&rows, &csv)?;
+    write_png(&rows, &png, 1800, 600)?;
+    let colours: Vec<String> = legend(&rows)
+        .into_iter()
+        .map(|(l, c)| format!("{l}={c}"))
+        .collect();
+    println!(
+        "wrote {} and {} (panels: states, peak BDD nodes, seconds; colours: {})",
+        csv.display(),
+        png.display(),
+        colours.join(", ")
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_row(r: &StudyRow) {
+    let name = if r.formula.is_empty() {
+        r.subject.clone()
+    } else {
+        format!("{}/{}", r.subject, r.formula)
+    };
+    match &r.measurement {
+        Some(m) => {
+            let check = match r.expected_states {
+                Some(e) if e != m.states as u64 => format!("  (expected {e}!)"),
+                _ => String::new(),
+            };
+            println!(
+                "{name:<20} n={:<4} states {:<9} raw {:<9} peak nodes {:<9} {:.4} s{check}",
+                r.n, m.states, m.raw_states, m.peak_bdd_nodes, m.total_seconds
+            );
+        }
+        None => println!("{name:<20} n={:<4} {}", r.n, r.status),
+    }
+}
+
+/// One row saying why member `n` has no measurement.
+fn failed(subject: &Subject, n: usize, config: &StudyConfig, status: Status) -> Vec<StudyRow> {
+    vec![StudyRow {
+        subject: subject.name().to_owned(),
+        formula: String::new(),
+        n,
+        status,
+        measurement: None,
+        expected_states: subject.expected_states(n),
+        peak_rss_kib: None,
+        repeats: 0,
+        strategy: config.translate.strategy,
+    }]
+}
+
+/// How often the parent looks at a running child.
+const POLL: Duration = Duration::from_millis(5);
+
+/// Measure member `n` in a child process, killed if a run exceeds the timeout (the child does
+/// `repeat` runs, so it gets `repeat` times the timeout in all).
+fn measure_in_child(
+    exe: &std::path::Path,
+    args: &Args,
+    arg: &str,
+    subject: &Subject,
+    n: usize,
+    config: &StudyConfig,
+) -> Vec<StudyRow> {
+    let fail = |m: String| failed(subject, n, config, Status::Error(m));
+    let mut cmd = Command::new(exe);
+    cmd.arg("scale")
+        .arg("--single")
+        .arg("--n")
+        .arg(n.to_string());
+    cmd.arg("--repeat").arg(config.repeat.to_string());
+    cmd.arg("--seed").arg(config.seed.to_string());
+    cmd.arg("--strategy").arg(match args.strategy {
+        Strategy::Direct => "direct",
+        Strategy::Compositional => "compositional",
+    });
+    match subject {
+        Subject::Family(f) => {
+            cmd.arg(f.name());
+        }
+        Subject::Spec(s) => {
+            cmd.arg(arg).arg("--param").arg(&s.param);
+        }
+    }
+    let mut child = match cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+    {
+        Ok(c) => c,
+        Err(e) => return fail(format!("cannot start a child process: {e}")),
+    };
+    // Drain stdout while waiting so that a large output cannot block the child.
+    let stdout = child.stdout.take();
+    let reader = std::thread::spawn(move || {
+        let mut lines = Vec::new();
+        if let Some(out) = stdout {
+            lines.extend(std::io::BufReader::new(out).lines().map_while(Result::ok));
+        }
+        lines
+    });
+    let deadline = config
+        .timeout
+        .and_then(|t| t.checked_mul(u32::try_from(config.repeat).unwrap_or(u32::MAX)))
+        .map(|t| Instant::now() + t);
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break status,
+            Ok(None) => {}
+            Err(e) => return fail(format!("cannot wait for the child process: {e}")),
+        }
+        if deadline.is_some_and(|d| Instant::now() >= d) {
+            // Killing an already exited child fails harmlessly; the wait reaps it either way.
+            let _ = child.kill();
+            let _ = child.wait();
+            return failed(subject, n, config, Status::Timeout);
+        }
+        std::thread::sleep(POLL);
+    };
+    let lines = reader.join().unwrap_or_default();
+    if !status.success() {
+        let mut err = String::new();
+        if let Some(mut e) = child.stderr.take() {
+            let _ = e.read_to_string(&mut err);
+        }
+        let last = err.lines().last().unwrap_or("no message").trim().to_owned();
+        return fail(format!("child process failed ({status}): {last}"));
+    }
+    let rows: Result<Vec<StudyRow>, _> = lines.iter().map(|l| serde_json::from_str(l)).collect();
+    match rows {
+        Ok(rows) if !rows.is_empty() => rows,
+        Ok(_) => fail("the child process printed no rows".to_owned()),
+        Err(e) => fail(format!("unreadable child output: {e}")),
+    }
+}
