@@ -36,7 +36,10 @@
 //! Costs: the views are zero-cost wrappers around a reference; `sense` should write into the
 //! caller's buffer without allocating, because it runs on every environment step.
 
+pub mod cocktail;
 pub mod gridworld;
+pub mod minecraft;
+pub mod sapientino;
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -225,6 +228,21 @@ pub fn registry() -> Vec<EnvEntry> {
         name: "gridworld",
         about: "a grid with coloured cells (options: size, seed-free); fluents red, green, blue",
         make: |o| Ok(Box::new(gridworld::GridWorld::from_options(o)?)),
+    },
+    EnvEntry {
+        name: "sapientino",
+        about: "7 × 5 board with 21 coloured cells (options: agent 0 omni / 1 differential, level 2 / 3); fluents bip, red_1 … purple_3",
+        make: |o| Ok(Box::new(sapientino::Sapientino::from_options(o)?)),
+    },
+    EnvEntry {
+        name: "cocktail",
+        about: "5 × 5 CocktailParty (option: minors 0 / 1); fluents deliver_ITEM_PERSON, PERSON_minor",
+        make: |o| Ok(Box::new(cocktail::CocktailParty::from_options(o)?)),
+    },
+    EnvEntry {
+        name: "minecraft",
+        about: "10 × 10 Minecraft with ten crafting tasks; fluents get_wood … use_axe",
+        make: |o| Ok(Box::new(minecraft::Minecraft::from_options(o)?)),
     }]
 }
 
