@@ -12,12 +12,17 @@ use bolt::minimize::{Algorithm, minimize};
 use bolt::semantics::{EmptyTrace, holds};
 use bolt::syntax::random::{RandomConfig, atom_pool, random_formula, random_trace};
 use bolt::syntax::{Arena, Atom, Formula};
-use bolt::translate::{TranslateConfig, TranslateError, translate_unminimized, translate_with_alphabet};
+use bolt::translate::{
+    TranslateConfig, TranslateError, translate_unminimized, translate_with_alphabet,
+};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
 fn letters(trace: &[Vec<Atom>], pool: &[Atom]) -> Vec<Vec<bool>> {
-    trace.iter().map(|l| pool.iter().map(|a| l.contains(a)).collect()).collect()
+    trace
+        .iter()
+        .map(|l| pool.iter().map(|a| l.contains(a)).collect())
+        .collect()
 }
 
 struct Case {
@@ -33,7 +38,12 @@ fn case(rng: &mut Pcg64, config: &RandomConfig) -> Case {
     let pool = atom_pool(&mut arena, config.atoms);
     let names: Vec<&str> = pool.iter().map(|&a| arena.atom_name(a)).collect();
     let alphabet = Arc::new(Alphabet::new(names).unwrap());
-    Case { arena, f, pool, alphabet }
+    Case {
+        arena,
+        f,
+        pool,
+        alphabet,
+    }
 }
 
 fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) -> usize {
@@ -42,7 +52,10 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
     for _ in 0..formulas {
         let c = case(&mut rng, config);
         for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
-            let tc = TranslateConfig { empty_trace: mode, ..TranslateConfig::default() };
+            let tc = TranslateConfig {
+                empty_trace: mode,
+                ..TranslateConfig::default()
+            };
             let dfa = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &tc) {
                 Ok(d) => d,
                 Err(TranslateError::FutureUnderPast) => continue,
@@ -55,7 +68,8 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
                 let expected = holds(&c.arena, c.f, &trace, mode);
                 let got = dfa.accepts(&letters(&trace, &c.pool));
                 assert_eq!(
-                    got, expected,
+                    got,
+                    expected,
                     "formula #{} ({mode:?}) on trace {trace:?}: dfa {got}, evaluator {expected}",
                     c.f.index()
                 );
@@ -68,32 +82,62 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
 
 #[test]
 fn ltlf_formulas_agree_with_the_evaluator() {
-    let config = RandomConfig { atoms: 3, max_depth: 5, future: true, past: false, ldlf: false };
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 5,
+        future: true,
+        past: false,
+        ldlf: false,
+    };
     assert!(check_against_evaluator(1, 600, &config) >= 1000);
 }
 
 #[test]
 fn ldlf_formulas_agree_with_the_evaluator() {
-    let config = RandomConfig { atoms: 3, max_depth: 4, future: false, past: false, ldlf: true };
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 4,
+        future: false,
+        past: false,
+        ldlf: true,
+    };
     assert!(check_against_evaluator(2, 500, &config) >= 800);
 }
 
 #[test]
 fn pure_past_formulas_agree_with_the_evaluator() {
-    let config = RandomConfig { atoms: 3, max_depth: 5, future: false, past: true, ldlf: false };
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 5,
+        future: false,
+        past: true,
+        ldlf: false,
+    };
     assert!(check_against_evaluator(3, 500, &config) >= 800);
 }
 
 #[test]
 fn mixed_formulas_agree_with_the_evaluator() {
-    let config = RandomConfig { atoms: 4, max_depth: 6, future: true, past: true, ldlf: true };
+    let config = RandomConfig {
+        atoms: 4,
+        max_depth: 6,
+        future: true,
+        past: true,
+        ldlf: true,
+    };
     // Past operators over future ones are rejected; enough of the rest must remain.
     assert!(check_against_evaluator(4, 700, &config) >= 300);
 }
 
 #[test]
 fn wide_alphabets_agree_with_the_evaluator() {
-    let config = RandomConfig { atoms: 6, max_depth: 6, future: true, past: false, ldlf: true };
+    let config = RandomConfig {
+        atoms: 6,
+        max_depth: 6,
+        future: true,
+        past: false,
+        ldlf: true,
+    };
     assert!(check_against_evaluator(5, 300, &config) >= 500);
 }
 
@@ -101,15 +145,22 @@ fn same_language_on_random_words(a: &Dfa, b: &Dfa, rng: &mut Pcg64) {
     let k = a.alphabet().len();
     for _ in 0..200 {
         let len = rng.random_range(0..=10);
-        let w: Vec<Vec<bool>> =
-            (0..len).map(|_| (0..k).map(|_| rng.random_bool(0.5)).collect()).collect();
+        let w: Vec<Vec<bool>> = (0..len)
+            .map(|_| (0..k).map(|_| rng.random_bool(0.5)).collect())
+            .collect();
         assert_eq!(a.accepts(&w), b.accepts(&w));
     }
 }
 
 #[test]
 fn minimization_laws() {
-    let config = RandomConfig { atoms: 3, max_depth: 5, future: true, past: true, ldlf: true };
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 5,
+        future: true,
+        past: true,
+        ldlf: true,
+    };
     let mut rng = Pcg64::seed_from_u64(6);
     let mut checked = 0;
     for _ in 0..400 {
@@ -129,11 +180,70 @@ fn minimization_laws() {
         assert_eq!(moore.num_states(), hop.num_states());
         assert!(moore.num_states() <= raw.num_states());
         // Minimizing a minimal DFA changes nothing.
-        assert_eq!(minimize(&moore, Algorithm::Moore).num_states(), moore.num_states());
-        assert_eq!(minimize(&hop, Algorithm::Hopcroft).num_states(), hop.num_states());
+        assert_eq!(
+            minimize(&moore, Algorithm::Moore).num_states(),
+            moore.num_states()
+        );
+        assert_eq!(
+            minimize(&hop, Algorithm::Hopcroft).num_states(),
+            hop.num_states()
+        );
         same_language_on_random_words(&raw, &moore, &mut rng);
         same_language_on_random_words(&raw, &hop, &mut rng);
         checked += 1;
     }
     assert!(checked > 200);
+}
+
+#[test]
+fn direct_and_compositional_strategies_agree() {
+    use bolt::product::equivalent;
+    use bolt::translate::Strategy;
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 5,
+        future: true,
+        past: true,
+        ldlf: true,
+    };
+    let mut rng = Pcg64::seed_from_u64(7);
+    let mut checked = 0;
+    for _ in 0..400 {
+        let c = case(&mut rng, &config);
+        for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
+            let direct = TranslateConfig {
+                empty_trace: mode,
+                ..TranslateConfig::default()
+            };
+            let comp = TranslateConfig {
+                strategy: Strategy::Compositional,
+                ..direct.clone()
+            };
+            let a = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &direct) {
+                Ok(d) => d,
+                Err(TranslateError::FutureUnderPast) => continue,
+                Err(e) => panic!("{e}"),
+            };
+            let b = translate_with_alphabet(&c.arena, c.f, &c.alphabet, &comp).unwrap();
+            b.validate().unwrap();
+            assert_eq!(
+                equivalent(&a, &b).unwrap(),
+                None,
+                "formula #{} ({mode:?})",
+                c.f.index()
+            );
+            // Both are minimal, and the minimal DFA is unique.
+            assert_eq!(a.num_states(), b.num_states());
+            for _ in 0..20 {
+                let len = rng.random_range(0..=10);
+                let trace = random_trace(&mut rng, &c.pool, len);
+                assert_eq!(
+                    b.accepts(&letters(&trace, &c.pool)),
+                    holds(&c.arena, c.f, &trace, mode)
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 400);
 }

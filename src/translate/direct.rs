@@ -653,10 +653,12 @@ pub(crate) fn translate_direct(
     f: Formula,
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
+    at_last: bool,
 ) -> Result<(Dfa, Construction), TranslateError> {
     let mut arena = arena.clone();
-    // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ).
-    let root = if arena.is_pure_past(f) {
+    // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ). The
+    // compositional strategy reads pure-past parts of a future formula at position 0 instead.
+    let root = if at_last {
         let last = arena.intern(Node::Last);
         let body = arena.and2(last, f);
         arena.eventually(body)
@@ -737,7 +739,7 @@ fn run(
     p.discover(root)?;
     let initial_accepting = match config.empty_trace {
         EmptyTrace::Exclude => false,
-        EmptyTrace::Include => !arena.is_pure_past(root) && p.accepting(&root_obligation),
+        EmptyTrace::Include => p.accepting(&root_obligation),
     };
     let initial_state = if has_past {
         let mut s = root_obligation.and(&p.lit(k, true));

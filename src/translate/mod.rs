@@ -12,6 +12,7 @@
 //! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory.
 
 mod bdd_util;
+mod compositional;
 mod direct;
 mod order;
 
@@ -91,6 +92,9 @@ pub enum TranslateError {
     /// The formula needs more BDD variables than available.
     #[error("the formula needs {0} BDD variables, more than the 65,534 available")]
     TooManyVariables(usize),
+    /// A product of the compositional strategy failed.
+    #[error(transparent)]
+    Product(#[from] crate::product::ProductError),
     /// The alphabet could not be built.
     #[error(transparent)]
     Alphabet(#[from] AlphabetError),
@@ -168,8 +172,12 @@ pub fn translate_with_stats(
 ) -> Result<(Dfa, TranslateStats), TranslateError> {
     let start = std::time::Instant::now();
     let (dfa, construction) = match config.strategy {
-        Strategy::Direct => direct::translate_direct(arena, f, alphabet, config)?,
-        Strategy::Compositional => direct::translate_direct(arena, f, alphabet, config)?,
+        Strategy::Direct => {
+            direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))?
+        }
+        Strategy::Compositional => {
+            compositional::translate_compositional(arena, f, alphabet, config)?
+        }
     };
     debug_assert_eq!(dfa.validate(), Ok(()));
     let construct_seconds = start.elapsed().as_secs_f64();
@@ -192,7 +200,15 @@ pub fn translate_unminimized(
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
 ) -> Result<Dfa, TranslateError> {
-    direct::translate_direct(arena, f, alphabet, config).map(|(dfa, _)| dfa)
+    match config.strategy {
+        Strategy::Direct => {
+            direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))
+        }
+        Strategy::Compositional => {
+            compositional::translate_compositional(arena, f, alphabet, config)
+        }
+    }
+    .map(|(dfa, _)| dfa)
 }
 
 #[cfg(test)]
