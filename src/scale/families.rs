@@ -19,7 +19,7 @@ pub enum Family {
     GConjF,
     /// `G(p1 -> F q1) & … & G(pn -> F qn)`: 2^n + 1 states.
     GfResp,
-    /// `p1 U (p2 U (… U pn))`: n + 1 states for n ≥ 2 (2 for n = 1).
+    /// `p1 U (p2 U (… U pn))`: n + 1 states for n ≥ 2 (3 for n = 1: `p1` alone).
     NestedUntil,
     /// `X[!] X[!] … X[!] p` (n strong nexts): n + 3 states.
     Xn,
@@ -88,7 +88,7 @@ impl Family {
             Family::ConjF => pow(n),
             Family::GConjF => pow(n.checked_sub(1)?).map(|p| p + 1 + u64::from(n == 1)),
             Family::GfResp => pow(n).map(|p| p + 1),
-            Family::NestedUntil => Some(if n == 1 { 2 } else { n as u64 + 1 }),
+            Family::NestedUntil => Some(if n == 1 { 3 } else { n as u64 + 1 }),
             Family::Xn => Some(n as u64 + 3),
             Family::NthLast => pow(n + 1),
             Family::BreakoutR2 | Family::BreakoutR3 => Some(if n == 1 { 2 } else { 3 }),

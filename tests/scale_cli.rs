@@ -1,0 +1,250 @@
+//! `bolt scale`: the CSV's columns and units, the plot file, `--emit` in both dialects, spec
+//! documents, timeouts in child processes, and argument errors.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use bolt::scale::{CSV_COLUMNS, Family, emit};
+use bolt::syntax::{Arena, Dialect, parse_formula};
+use bolt::translate::{TranslateConfig, translate};
+
+fn bolt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bolt"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("bolt-scale-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// The CSV as a header and rows of (column name → cell).
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<(String, String)>>) {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let header: Vec<String> = r.headers().unwrap().iter().map(str::to_owned).collect();
+    let rows = r
+        .records()
+        .map(|rec| {
+            let rec = rec.unwrap();
+            header
+                .iter()
+                .cloned()
+                .zip(rec.iter().map(str::to_owned))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+fn cell<'a>(row: &'a [(String, String)], col: &str) -> &'a str {
+    &row.iter().find(|(c, _)| c == col).unwrap().1
+}
+
+#[test]
+fn csv_columns_units_and_plot() {
+    let dir = out_dir("csv");
+    let o = bolt(&[
+        "scale",
+        "conj_f",
+        "xn",
+        "--n",
+        "1..4",
+        "--repeat",
+        "2",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (header, rows) = read_csv(&dir.join("scale.csv"));
+    assert_eq!(header, CSV_COLUMNS);
+    // Units are in the names: seconds end in _s, memory in _kib.
+    assert!(header.iter().filter(|c| c.ends_with("_s")).count() == 3);
+    assert_eq!(rows.len(), 8);
+    for row in &rows {
+        assert_eq!(cell(row, "status"), "ok");
+        assert_eq!(cell(row, "formula"), "");
+        assert_eq!(cell(row, "repeats"), "2");
+        assert_eq!(cell(row, "strategy"), "direct");
+        let n: u64 = cell(row, "n").parse().unwrap();
+        let states: u64 = cell(row, "states").parse().unwrap();
+        // Hand-worked sizes: F p1 & … & F pn remembers which pi were seen (2^n); X[!]^n p counts
+        // n letters, then p or not, with an accepting and a rejecting sink (n + 3).
+        let by_hand = match cell(row, "subject") {
+            "conj_f" => 1 << n,
+            "xn" => n + 3,
+            other => panic!("unexpected subject {other}"),
+        };
+        assert_eq!(states, by_hand);
+        assert_eq!(cell(row, "expected_states"), by_hand.to_string());
+        let secs = |c: &str| cell(row, c).parse::<f64>().unwrap();
+        // Seconds, not milliseconds: these members take far less than a second each.
+        for c in ["construct_s", "minimize_s", "total_s"] {
+            assert!((0.0..1.0).contains(&secs(c)), "{c} = {}", secs(c));
+        }
+        // KiB: a running bolt needs more than 100 KiB and (here) less than 4 GiB.
+        let kib: u64 = cell(row, "peak_rss_kib").parse().unwrap();
+        assert!((100..4 << 20).contains(&kib), "{kib}");
+        let raw: u64 = cell(row, "raw_states").parse().unwrap();
+        assert!(raw >= states);
+    }
+    let png = std::fs::read(dir.join("scale.png")).unwrap();
+    assert!(png.len() > 1000);
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("conj_f=blue, xn=orange"), "{stdout}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn emit_parses_back_to_the_same_automaton_in_both_dialects() {
+    for family in Family::ALL {
+        for dialect in [Dialect::Default, Dialect::Ltlf2dfa] {
+            let o = bolt(&[
+                "scale",
+                "--emit",
+                family.name(),
+                "--n",
+                "1..4",
+                "--dialect",
+                dialect.name(),
+            ]);
+            assert!(o.status.success());
+            let text = String::from_utf8(o.stdout).unwrap();
+            let lines: Vec<&str> = text.lines().collect();
+            assert_eq!(lines.len(), 4, "{}", family.name());
+            for (i, line) in lines.iter().enumerate() {
+                let n = i + 1;
+                let mut arena = Arena::new();
+                let built = family.build(&mut arena, n, 0);
+                let parsed = parse_formula(&mut arena, line, dialect).unwrap();
+                // Hash-consing: the text denotes exactly the family's formula.
+                assert_eq!(parsed, built, "{} n = {n} {dialect}: {line}", family.name());
+                let config = TranslateConfig::default();
+                let a = translate(&arena, parsed, &config).unwrap();
+                let mut fresh = Arena::new();
+                let again = parse_formula(&mut fresh, line, dialect).unwrap();
+                let b = translate(&fresh, again, &config).unwrap();
+                assert_eq!(a.num_states(), b.num_states());
+                if let Some(e) = family.expected_states(n) {
+                    assert_eq!(b.num_states() as u64, e);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn ltlf2dfa_dialect_uses_plain_strong_next() {
+    let mut arena = Arena::new();
+    let f = Family::NthLast.build(&mut arena, 2, 0);
+    assert_eq!(emit(&arena, f, Dialect::Ltlf2dfa), "F (p & X X last)");
+    // Read in the default dialect, plain X would be weak next: another formula.
+    let weak = parse_formula(&mut arena, "F (p & X X last)", Dialect::Default).unwrap();
+    assert_ne!(weak, f);
+}
+
+#[test]
+fn a_spec_document_scales_along_its_parameter() {
+    let dir = out_dir("spec");
+    let spec = dir.join("cols.bolt");
+    std::fs::create_dir_all(&dir).unwrap();
+    // Columns are cleared left to right: the DFA counts the cleared columns 0 … cols, the last
+    // count accepting, plus a rejecting sink (a later column touched first): cols + 2 states.
+    // The second formula, F done_1, has 2 states at every size (waiting, done).
+    std::fs::write(
+        &spec,
+        "param cols = 3;\nfluent b[1..cols];\n\
+         formula order reward 1: (&&[c in 1..cols-1] (!b[c+1] U b[c])) & F b[cols];\n\
+         formula early reward 1: F b[1];\n",
+    )
+    .unwrap();
+    let o = bolt(&[
+        "scale",
+        spec.to_str().unwrap(),
+        "--param",
+        "cols",
+        "--n",
+        "2..4",
+        "--repeat",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    let got: Vec<(String, String, String)> = rows
+        .iter()
+        .map(|r| {
+            (
+                cell(r, "formula").to_owned(),
+                cell(r, "n").to_owned(),
+                cell(r, "states").to_owned(),
+            )
+        })
+        .collect();
+    let want: Vec<(String, String, String)> = [2, 3, 4]
+        .into_iter()
+        .flat_map(|n: u32| {
+            [
+                ("order".to_owned(), n.to_string(), (n + 2).to_string()),
+                ("early".to_owned(), n.to_string(), "2".to_owned()),
+            ]
+        })
+        .collect();
+    assert_eq!(got, want);
+    assert!(rows.iter().all(|r| cell(r, "subject") == "cols.bolt"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_timeout_kills_the_child_and_ends_the_family() {
+    let dir = out_dir("timeout");
+    // conj_f 16 has 65,536 states: many seconds of work, far over the half-second limit.
+    let o = bolt(&[
+        "scale",
+        "conj_f",
+        "xn",
+        "--n",
+        "1,16,17",
+        "--timeout",
+        "0.5",
+        "--repeat",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    let got: Vec<(&str, &str, &str)> = rows
+        .iter()
+        .map(|r| (cell(r, "subject"), cell(r, "n"), cell(r, "status")))
+        .collect();
+    assert_eq!(got[0], ("conj_f", "1", "ok"));
+    assert_eq!(got[1], ("conj_f", "16", "timeout"));
+    assert_eq!(cell(&rows[1], "states"), "");
+    // 17 is not tried; xn goes on (its members are tiny).
+    assert_eq!(
+        &got[2..],
+        [("xn", "1", "ok"), ("xn", "16", "ok"), ("xn", "17", "ok")]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn argument_errors_exit_with_2() {
+    for args in [
+        &["scale", "no_such_family"][..],
+        &["scale", "conj_f", "--n", "3..1"],
+        &["scale", "conj_f", "--n", "0"],
+        &["scale", "Cargo.toml"],
+        &["scale", "conj_f", "--timeout", "-1"],
+        &["scale", "conj_f", "--strategy", "magic"],
+    ] {
+        let o = bolt(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(!o.stderr.is_empty());
+    }
+}
