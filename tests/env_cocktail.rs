@@ -135,3 +135,29 @@ fn truncation_after_250_actions() {
     }
     assert!(env.step(ActionId(LEFT)).truncated);
 }
+
+#[test]
+fn shaping_pays_for_each_delivery() {
+    // With "one delivery per step" in the spec, the shortest way to acceptance from the start
+    // is 4 letters, so the potential of "mary has her drink" is 1000 · (4 − 3) / 4 = 250 and
+    // the delivery step's shaping term is γ·250 − 0 (every other step keeps Φ = 0).
+    let mut env = CocktailParty::new(true);
+    let spec = Spec::parse(&env.default_spec().expect("spec"), &[]).expect("parses");
+    let mut bolt = Bolt::from_spec(
+        &spec,
+        &TranslateConfig::default(),
+        BoltConfig::default(),
+        &env.info().fluents,
+    )
+    .expect("bolt");
+    env.reset(0);
+    bolt.reset();
+    let mut shaping = Vec::new();
+    for &a in &COKE_TO_MARY {
+        let r = env.step(ActionId(a));
+        shaping.push(bolt.step(&FluentView::new(&env), &r).shaping);
+    }
+    let gamma = BoltConfig::default().gamma;
+    assert_eq!(&shaping[..6], &[0.0; 6]);
+    assert!((shaping[6] - gamma * 250.0).abs() < 1e-9, "{shaping:?}");
+}
