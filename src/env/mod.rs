@@ -36,6 +36,7 @@
 //! Costs: the views are zero-cost wrappers around a reference; `sense` should write into the
 //! caller's buffer without allocating, because it runs on every environment step.
 
+pub mod breakout;
 pub mod cocktail;
 pub mod gridworld;
 pub mod minecraft;
@@ -228,6 +229,11 @@ pub fn registry() -> Vec<EnvEntry> {
         name: "gridworld",
         about: "a grid with coloured cells (options: size, seed-free); fluents red, green, blue",
         make: |o| Ok(Box::new(gridworld::GridWorld::from_options(o)?)),
+    },
+    EnvEntry {
+        name: "breakout",
+        about: "Breakout with rows × cols bricks (options: rows, cols, fire 0 / 1); fluents brick_r_c (removed)",
+        make: |o| Ok(Box::new(breakout::Breakout::from_options(o)?)),
     },
     EnvEntry {
         name: "sapientino",
