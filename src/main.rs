@@ -18,6 +18,10 @@ struct Cli {
 enum Command {
     /// Parse a formula or a spec document and print it back with explicit operators.
     Parse(cli::parse::Args),
+    /// Evaluate formulas on a trace file with the reference semantics (true/false per formula).
+    Eval(cli::eval::Args),
+    /// Translate formulas to minimal DFAs: dot, json, hoa, mona or stats.
+    Translate(cli::translate::Args),
     /// Check traces against a spec or formula: RV-LTL verdicts, violating prefixes, explanations.
     Check(cli::check::Args),
     /// Train a tabular learner restrained by a bolt; write curve.csv, curve.png, policy.json.
@@ -33,6 +37,14 @@ fn main() -> ExitCode {
     match cli.command {
         None => ExitCode::SUCCESS,
         Some(Command::Parse(args)) => cli::parse::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Eval(args)) => cli::eval::run(&args).unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
+        Some(Command::Translate(args)) => cli::translate::run(&args).unwrap_or_else(|e| {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
         }),

@@ -25,12 +25,3 @@ pub fn render(name: &str, source: &str, span: Span, message: &str, notes: &[Stri
     }
     String::from_utf8_lossy(&out.into_inner()).into_owned()
 }
-
-/// The 1-based line and column (in characters) of a byte offset.
-pub fn line_column(source: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(source.len());
-    let before = &source[..source.floor_char_boundary(offset)];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, column)
-}

@@ -6,3 +6,6 @@ pub mod parse;
 pub mod run;
 pub mod scale;
 pub mod train;
+pub mod eval;
+pub mod input;
+pub mod translate;

@@ -1,0 +1,114 @@
+//! `bolt eval`: the reference semantics on a trace file — the oracle, from the command line.
+//!
+//! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating
+//! `DESIGN.md` §2 directly (no automaton). Exit code 0 when every formula holds on every trace,
+//! 1 when one does not, 2 on a usage or input error.
+
+use std::io::BufReader;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context;
+use bolt::semantics::{EmptyTrace, holds};
+use bolt::spec::parse_define;
+use bolt::syntax::{Atom, Dialect};
+use bolt::trace::{TraceFormat, UnknownFluents, read_all};
+
+use super::input::load;
+
+/// Arguments of `bolt eval`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// A formula, a file holding one formula, or a spec document (`*.bolt`).
+    pub input: String,
+    /// The trace file: JSON Lines (`.jsonl`), CSV (`.csv`) or flloat JSON (`.json`).
+    pub trace: PathBuf,
+    /// How the empty trace is decided.
+    #[arg(long, default_value = "exclude")]
+    pub empty_trace: EmptyTrace,
+    /// Ignore fluents of the trace that the formula does not know.
+    #[arg(long)]
+    pub ignore_unknown: bool,
+    /// Trace format, when the extension does not say.
+    #[arg(long)]
+    pub trace_format: Option<TraceFormat>,
+    /// Dialect of a formula given as text.
+    #[arg(long, default_value = "default")]
+    pub dialect: Dialect,
+    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
+    #[arg(short = 'D', value_parser = parse_define)]
+    pub define: Vec<(String, i64)>,
+}
+
+/// Run `bolt eval`.
+pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    let input = match load(&args.input, args.dialect, &args.define) {
+        Ok(i) => i,
+        Err(e) => {
+            eprint!("{}", e.0);
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let format = match args
+        .trace_format
+        .or_else(|| TraceFormat::from_path(&args.trace))
+    {
+        Some(f) => f,
+        None => anyhow::bail!(
+            "{}: cannot tell the trace format from the extension; use --trace-format jsonl|csv|json",
+            args.trace.display()
+        ),
+    };
+    let file = std::fs::File::open(&args.trace)
+        .with_context(|| format!("opening {}", args.trace.display()))?;
+    let unknown = if args.ignore_unknown {
+        UnknownFluents::Ignore
+    } else {
+        UnknownFluents::Error
+    };
+    let name = args.trace.display().to_string();
+    let traces = match read_all(BufReader::new(file), &name, format, &input.fluents, unknown) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let atoms: Vec<Option<Atom>> = input
+        .fluents
+        .iter()
+        .map(|n| input.arena.find_atom(n))
+        .collect();
+    let mut all = true;
+    for (t, trace) in traces.iter().enumerate() {
+        let letters: Vec<Vec<Atom>> = trace
+            .iter()
+            .map(|step| {
+                step.iter()
+                    .zip(&atoms)
+                    .filter(|(v, _)| **v)
+                    .filter_map(|(_, a)| *a)
+                    .collect()
+            })
+            .collect();
+        for nf in &input.formulas {
+            let value = holds(&input.arena, nf.formula, &letters, args.empty_trace);
+            all &= value;
+            let prefix = if traces.len() > 1 {
+                format!("trace {}: ", t + 1)
+            } else {
+                String::new()
+            };
+            if input.formulas.len() == 1 && nf.name == "formula" {
+                println!("{prefix}{value}");
+            } else {
+                println!("{prefix}{}: {value}", nf.name);
+            }
+        }
+    }
+    Ok(if all {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

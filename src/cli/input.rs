@@ -1,0 +1,96 @@
+//! Reading what a command is about: a formula given as text, a file holding one formula, or a
+//! spec document (`*.bolt`) with named formulas. Errors are rendered with their location.
+
+use std::path::Path;
+
+use bolt::spec::Spec;
+use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
+
+use super::diagnostic::render;
+
+/// One formula to work on, with its name and reward (a spec's; `formula` and 0 otherwise).
+pub struct Named {
+    pub name: String,
+    pub formula: Formula,
+    pub reward: f64,
+}
+
+/// Formulas sharing one arena, and the fluents they are over (for a spec document every
+/// declared fluent, in declaration order; otherwise the formula's atoms).
+pub struct Input {
+    pub arena: Arena,
+    pub formulas: Vec<Named>,
+    pub fluents: Vec<String>,
+}
+
+/// Why loading failed; the text is already rendered for the terminal.
+pub struct LoadError(pub String);
+
+fn notes(expected: &[String]) -> Vec<String> {
+    match expected {
+        [] => Vec::new(),
+        [one] => vec![format!("expected {one}")],
+        many => vec![format!("expected one of {}", many.join(", "))],
+    }
+}
+
+/// Load `input` (formula text, formula file or `.bolt` spec document).
+pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Result<Input, LoadError> {
+    let path = Path::new(input);
+    let (name, text) = if path.is_file() {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| LoadError(format!("error: {}: {e}\n", path.display())))?;
+        (path.display().to_string(), text)
+    } else {
+        ("<formula>".to_owned(), input.to_owned())
+    };
+    if path.is_file() && path.extension().is_some_and(|e| e == "bolt") {
+        let spec = Spec::parse(&text, defines).map_err(|e| {
+            LoadError(render(
+                &name,
+                &text,
+                e.span,
+                &e.message,
+                &notes(&e.expected),
+            ))
+        })?;
+        let formulas = spec
+            .formulas
+            .iter()
+            .map(|nf| Named {
+                name: nf.name.clone(),
+                formula: nf.formula,
+                reward: nf.reward,
+            })
+            .collect();
+        return Ok(Input {
+            arena: spec.arena,
+            formulas,
+            fluents: spec.fluents,
+        });
+    }
+    let mut arena = Arena::new();
+    let f = parse_formula(&mut arena, &text, dialect).map_err(|e| {
+        LoadError(render(
+            &name,
+            &text,
+            e.span,
+            &e.message,
+            &notes(&e.expected),
+        ))
+    })?;
+    let fluents = arena
+        .atoms(f)
+        .into_iter()
+        .map(|a| arena.atom_name(a).to_owned())
+        .collect();
+    Ok(Input {
+        arena,
+        formulas: vec![Named {
+            name: "formula".into(),
+            formula: f,
+            reward: 0.0,
+        }],
+        fluents,
+    })
+}
