@@ -7,6 +7,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 /// bolt: LTLf/LDLf/PLTLf to minimal symbolic DFAs, trace checking, restraining bolts.
+///
+/// Without a command, runs a short demonstration of the whole pipeline on built-in data.
 #[derive(Parser)]
 #[command(name = "bolt", version, about)]
 struct Cli {
@@ -35,7 +37,10 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        None => ExitCode::SUCCESS,
+        None => cli::demo::run().unwrap_or_else(|e| {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }),
         Some(Command::Parse(args)) => cli::parse::run(&args).unwrap_or_else(|e| {
             eprintln!("error: {e:#}");
             ExitCode::from(2)

@@ -1,6 +1,7 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
 
 pub mod check;
+pub mod demo;
 pub mod diagnostic;
 pub mod parse;
 pub mod run;
