@@ -64,7 +64,7 @@ fn learner(name: &str, gamma: f64) -> Result<(LearnerConfig, bool), String> {
     Ok((config, shaping))
 }
 
-fn median_range(mut xs: Vec<f64>) -> String {
+fn median_range(mut xs: Vec<f64>, digits: usize) -> String {
     if xs.is_empty() {
         return "-".into();
     }
@@ -75,7 +75,7 @@ fn median_range(mut xs: Vec<f64>) -> String {
     } else {
         (xs[n / 2 - 1] + xs[n / 2]) / 2.0
     };
-    format!("{med:.4} [{:.4}, {:.4}]", xs[0], xs[n - 1])
+    format!("{med:.digits$} [{:.digits$}, {:.digits$}]", xs[0], xs[n - 1])
 }
 
 /// Run the study: `make` builds a fresh environment, `spec` is the bolt's document with
@@ -139,8 +139,8 @@ pub fn run(
         println!(
             "## {name}: goal in {reached}/{} seeds; env steps to goal median [range] {}; seconds {}",
             budget.seeds,
-            median_range(steps),
-            median_range(secs)
+            median_range(steps, 0),
+            median_range(secs, 3)
         );
     }
     Ok(())
