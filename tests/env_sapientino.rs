@@ -48,7 +48,7 @@ fn omni_moves_clamp_and_bips_name_the_cell() {
     assert_eq!(env.reset(0).0, 3 + 7 * 2, "start (3, 2)");
     assert!(true_fluents(&env).is_empty(), "(3, 2) is blank");
     let mut bolt = bolt_for(&env);
-    let mut step = |env: &mut Sapientino, bolt: &mut Bolt, a| -> (StepResult, f64, bool) {
+    let step = |env: &mut Sapientino, bolt: &mut Bolt, a| -> (StepResult, f64, bool) {
         let r = env.step(a);
         let b = bolt.step(&FluentView::new(&*env), &r);
         (r, b.reward, b.terminated)

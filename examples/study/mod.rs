@@ -75,7 +75,11 @@ fn median_range(mut xs: Vec<f64>, digits: usize) -> String {
     } else {
         (xs[n / 2 - 1] + xs[n / 2]) / 2.0
     };
-    format!("{med:.digits$} [{:.digits$}, {:.digits$}]", xs[0], xs[n - 1])
+    format!(
+        "{med:.digits$} [{:.digits$}, {:.digits$}]",
+        xs[0],
+        xs[n - 1]
+    )
 }
 
 /// Run the study: `make` builds a fresh environment, `spec` is the bolt's document with

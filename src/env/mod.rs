@@ -225,31 +225,33 @@ impl fmt::Debug for EnvEntry {
 
 /// Every registered environment. To add one, append an entry here.
 pub fn registry() -> Vec<EnvEntry> {
-    vec![EnvEntry {
-        name: "gridworld",
-        about: "a grid with coloured cells (options: size, seed-free); fluents red, green, blue",
-        make: |o| Ok(Box::new(gridworld::GridWorld::from_options(o)?)),
-    },
-    EnvEntry {
-        name: "breakout",
-        about: "Breakout with rows × cols bricks (options: rows, cols, fire 0 / 1); fluents brick_r_c (removed)",
-        make: |o| Ok(Box::new(breakout::Breakout::from_options(o)?)),
-    },
-    EnvEntry {
-        name: "sapientino",
-        about: "7 × 5 board with 21 coloured cells (options: agent 0 omni / 1 differential, level 2 / 3); fluents bip, red_1 … purple_3",
-        make: |o| Ok(Box::new(sapientino::Sapientino::from_options(o)?)),
-    },
-    EnvEntry {
-        name: "cocktail",
-        about: "5 × 5 CocktailParty (option: minors 0 / 1); fluents deliver_ITEM_PERSON, PERSON_minor",
-        make: |o| Ok(Box::new(cocktail::CocktailParty::from_options(o)?)),
-    },
-    EnvEntry {
-        name: "minecraft",
-        about: "10 × 10 Minecraft with ten crafting tasks; fluents get_wood … use_axe",
-        make: |o| Ok(Box::new(minecraft::Minecraft::from_options(o)?)),
-    }]
+    vec![
+        EnvEntry {
+            name: "gridworld",
+            about: "a grid with coloured cells (options: size, seed-free); fluents red, green, blue",
+            make: |o| Ok(Box::new(gridworld::GridWorld::from_options(o)?)),
+        },
+        EnvEntry {
+            name: "breakout",
+            about: "Breakout with rows × cols bricks (options: rows, cols, fire 0 / 1); fluents brick_r_c (removed)",
+            make: |o| Ok(Box::new(breakout::Breakout::from_options(o)?)),
+        },
+        EnvEntry {
+            name: "sapientino",
+            about: "7 × 5 board with 21 coloured cells (options: agent 0 omni / 1 differential, level 2 / 3); fluents bip, red_1 … purple_3",
+            make: |o| Ok(Box::new(sapientino::Sapientino::from_options(o)?)),
+        },
+        EnvEntry {
+            name: "cocktail",
+            about: "5 × 5 CocktailParty (option: minors 0 / 1); fluents deliver_ITEM_PERSON, PERSON_minor",
+            make: |o| Ok(Box::new(cocktail::CocktailParty::from_options(o)?)),
+        },
+        EnvEntry {
+            name: "minecraft",
+            about: "10 × 10 Minecraft with ten crafting tasks; fluents get_wood … use_axe",
+            make: |o| Ok(Box::new(minecraft::Minecraft::from_options(o)?)),
+        },
+    ]
 }
 
 /// Build a registered environment by name. Options an environment does not know are ignored
