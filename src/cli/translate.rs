@@ -18,7 +18,7 @@ use bolt::export;
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
 use bolt::spec::parse_define;
-use bolt::syntax::{Arena, Dialect, Formula, parse_formula, print};
+use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
 
 use super::input::load;
@@ -34,7 +34,7 @@ pub enum Format {
     Hoa,
     /// MONA's `.dfa` text format.
     Mona,
-    /// One JSON object per formula: states, accepting, edges, bdd_nodes, fluents, seconds.
+    /// One JSON object per formula: name, states, accepting, edges, bdd_nodes, fluents, seconds.
     Stats,
 }
 
@@ -119,7 +119,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             match parse_formula(&mut arena, line, args.dialect) {
                 Ok(f) => {
                     let fluents = atoms_of(&arena, f);
-                    match one(&arena, f, &fluents, &config, args.format) {
+                    match one(
+                        &arena,
+                        f,
+                        &format!("line {}", i + 1),
+                        &fluents,
+                        &config,
+                        args.format,
+                    ) {
                         Ok(s) => push(&mut out, &s, args.format),
                         Err(e) => {
                             eprintln!("{}:{}: {e}", batch.display(), i + 1);
@@ -155,7 +162,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             } else {
                 config.order.arrange(&loaded.arena, nf.formula)?
             };
-            match one(&loaded.arena, nf.formula, &fluents, &config, args.format) {
+            match one(
+                &loaded.arena,
+                nf.formula,
+                &nf.name,
+                &fluents,
+                &config,
+                args.format,
+            ) {
                 Ok(s) => {
                     if is_spec && args.format != Format::Stats {
                         out.push_str(&format!("// {} (reward {})\n", nf.name, nf.reward));
@@ -198,6 +212,7 @@ fn push(out: &mut String, s: &str, format: Format) {
 fn one(
     arena: &Arena,
     f: Formula,
+    name: &str,
     fluents: &[String],
     config: &TranslateConfig,
     format: Format,
@@ -214,10 +229,7 @@ fn one(
         Format::Stats => {
             let mut v = serde_json::to_value(export::stats(&dfa, seconds))?;
             if let Some(obj) = v.as_object_mut() {
-                obj.insert(
-                    "formula".into(),
-                    print::to_string(arena, f, Dialect::Default).into(),
-                );
+                obj.insert("name".into(), name.into());
             }
             v.to_string()
         }
