@@ -123,9 +123,12 @@ fn line_col(text: &str, at: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// A spec text, its overrides, the expected (line, column) and a fragment of the message.
+type ErrorCase<'a> = (&'a str, &'a [(&'a str, i64)], (usize, usize), &'a str);
+
 #[test]
 fn errors_point_at_their_place() {
-    let cases: &[(&str, &[(&str, i64)], (usize, usize), &str)] = &[
+    let cases: &[ErrorCase] = &[
         (
             "param n = 2;\nfluent p[1..m];",
             &[],

@@ -421,10 +421,10 @@ impl Arena {
         let mut seen = rustc_hash::FxHashSet::default();
         let mut out = Vec::new();
         for g in self.subformulas(f) {
-            if let Node::Atom(a) = self.node(g) {
-                if seen.insert(*a) {
-                    out.push(*a);
-                }
+            if let Node::Atom(a) = self.node(g)
+                && seen.insert(*a)
+            {
+                out.push(*a);
             }
         }
         // `subformulas` is a post-order, which visits leaves left to right.

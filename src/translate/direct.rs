@@ -228,10 +228,8 @@ impl Progress {
     /// fluents and the obligations for the next position.
     fn delta(&mut self, f: Formula) -> Result<Bdd, Overflow> {
         let cacheable = self.visiting.is_empty();
-        if cacheable {
-            if let Some(b) = self.cache.get(&f) {
-                return Ok(b.clone());
-            }
+        if cacheable && let Some(b) = self.cache.get(&f) {
+            return Ok(b.clone());
         }
         let node = self.arena.node(f).clone();
         let b = match node {
