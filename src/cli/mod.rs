@@ -3,10 +3,10 @@
 pub mod check;
 pub mod demo;
 pub mod diagnostic;
+pub mod eval;
+pub mod input;
 pub mod parse;
 pub mod run;
 pub mod scale;
 pub mod train;
-pub mod eval;
-pub mod input;
 pub mod translate;

@@ -358,11 +358,26 @@ impl Arena {
         use Node::*;
         match self.node(f) {
             Atom(_) | True | False | Tt | Ff | Last | End | Start => vec![],
-            Not(a) | Next(a) | WeakNext(a) | Eventually(a) | Always(a) | Yesterday(a)
-            | WeakYesterday(a) | Once(a) | Historically(a) | Diamond(_, a) | Box(_, a) => vec![*a],
+            Not(a)
+            | Next(a)
+            | WeakNext(a)
+            | Eventually(a)
+            | Always(a)
+            | Yesterday(a)
+            | WeakYesterday(a)
+            | Once(a)
+            | Historically(a)
+            | Diamond(_, a)
+            | Box(_, a) => vec![*a],
             And(cs) | Or(cs) => cs.to_vec(),
-            Implies(a, b) | Equiv(a, b) | Xor(a, b) | Until(a, b) | Release(a, b)
-            | WeakUntil(a, b) | StrongRelease(a, b) | Since(a, b) => vec![*a, *b],
+            Implies(a, b)
+            | Equiv(a, b)
+            | Xor(a, b)
+            | Until(a, b)
+            | Release(a, b)
+            | WeakUntil(a, b)
+            | StrongRelease(a, b)
+            | Since(a, b) => vec![*a, *b],
         }
     }
 

@@ -9,7 +9,9 @@ use std::fmt;
 use std::str::FromStr;
 
 /// How a formula's text is to be read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 pub enum Dialect {
     /// tl-grammars / Spot: plain `X` is weak next, `U` binds tighter than `&`.
     #[default]

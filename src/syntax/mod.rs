@@ -21,7 +21,9 @@ pub use dialect::Dialect;
 pub use parse::{ParseError, parse_formula};
 
 /// A byte range `start..end` in some source text.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 pub struct Span {
     /// First byte.
     pub start: usize,

@@ -317,6 +317,9 @@ impl LineCounter {
     fn locate(&mut self, bytes: &[u8], pos: usize) -> (usize, usize) {
         let pos = pos.min(bytes.len());
         let line = self.line(bytes, pos);
-        (line, column_of(&bytes[self.line_start..], pos - self.line_start))
+        (
+            line,
+            column_of(&bytes[self.line_start..], pos - self.line_start),
+        )
     }
 }
