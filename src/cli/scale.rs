@@ -286,7 +286,7 @@ fn measure_in_child(
         Ok(c) => c,
         Err(e) => return fail(format!("cannot start a child process: {e}")),
     };
-    // Drain stdout while waiting so that a large output cannot block the child.
+    // Drain both pipes while waiting so that a large output cannot block the child.
     let stdout = child.stdout.take();
     let reader = std::thread::spawn(move || {
         let mut lines = Vec::new();
@@ -294,6 +294,15 @@ fn measure_in_child(
             lines.extend(std::io::BufReader::new(out).lines().map_while(Result::ok));
         }
         lines
+    });
+    let stderr = child.stderr.take();
+    let err_reader = std::thread::spawn(move || {
+        let mut err = String::new();
+        if let Some(mut e) = stderr {
+            // A read error leaves what was read so far, which is all the message there is.
+            let _ = e.read_to_string(&mut err);
+        }
+        err
     });
     let deadline = config
         .timeout
@@ -314,11 +323,8 @@ fn measure_in_child(
         std::thread::sleep(POLL);
     };
     let lines = reader.join().unwrap_or_default();
+    let err = err_reader.join().unwrap_or_default();
     if !status.success() {
-        let mut err = String::new();
-        if let Some(mut e) = child.stderr.take() {
-            let _ = e.read_to_string(&mut err);
-        }
         let last = err.lines().last().unwrap_or("no message").trim().to_owned();
         return fail(format!("child process failed ({status}): {last}"));
     }
