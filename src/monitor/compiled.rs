@@ -95,6 +95,11 @@ impl CompileConfig {
         self
     }
 
+    /// The largest support that gets a dense table (0: none).
+    pub fn table_fluent_limit(&self) -> u32 {
+        self.table_max_fluents
+    }
+
     /// The node limit in force.
     pub fn max_nodes_limit(&self) -> usize {
         self.max_nodes
@@ -371,6 +376,12 @@ impl CompiledDfa {
     #[inline]
     pub fn verdict_of(&self, s: StateId) -> Verdict {
         self.class[s.index()]
+    }
+
+    /// True when `s` goes to itself on every letter, so a monitor need not step it any more.
+    #[inline]
+    pub fn is_sink(&self, s: StateId) -> bool {
+        self.roots[s.index()] == LEAF | s.0
     }
 
     /// The initial state (the state of the empty prefix).

@@ -5,8 +5,9 @@
 //! counted in letters read: "step k" is the prefix of length k, so step 0 is the empty prefix and
 //! the letter that produced step k is the k-th letter (1-based).
 //!
-//! Costs: [`Monitor::step`] does one compiled step per formula (see [`compiled`]) and allocates
-//! nothing. With explanations on ([`MonitorConfig::explain`]) it also copies the letter and keeps,
+//! Costs: [`Monitor::step`] does one table lookup per group of small formulas (see
+//! [`MonitorConfig::group_max_entries`]) and one compiled step per other formula (see
+//! [`compiled`]); formulas whose state is a sink are not stepped at all. It allocates nothing. With explanations on ([`MonitorConfig::explain`]) it also copies the letter and keeps,
 //! per formula, a ring buffer of the last [`MonitorConfig::path_limit`] segments of the state
 //! path; all buffers are allocated up front, so stepping still allocates nothing.
 //!
@@ -14,6 +15,7 @@
 //! permanently violated, else by acceptance), so they are exact for any DFA, minimal or not.
 
 pub mod compiled;
+mod grouped;
 mod verdict;
 
 use std::collections::VecDeque;
@@ -22,6 +24,8 @@ use std::sync::Arc;
 
 use crate::alphabet::{Alphabet, FluentId};
 use crate::automaton::{Dfa, StateId};
+
+use grouped::{Limits, Plan};
 
 pub use compiled::{CompileConfig, CompileError, CompiledDfa};
 pub use verdict::Verdict;
@@ -61,15 +65,22 @@ pub struct MonitorConfig {
     compile: CompileConfig,
     explain: bool,
     path_limit: usize,
+    group_max_entries: usize,
 }
 
+/// The default product-table budget of a group: 2^14 two-byte entries (32 KiB), small enough
+/// that the tables of a few dozen groups stay in the L2 cache under random letters.
+const DEFAULT_GROUP_MAX_ENTRIES: usize = 1 << 14;
+
 impl Default for MonitorConfig {
-    /// No explanations; when turned on, the last 64 path segments are kept.
+    /// No explanations (when turned on, the last 64 path segments are kept); groups of small
+    /// formulas with product tables of at most 2^14 entries.
     fn default() -> Self {
         MonitorConfig {
             compile: CompileConfig::default(),
             explain: false,
             path_limit: 64,
+            group_max_entries: DEFAULT_GROUP_MAX_ENTRIES,
         }
     }
 }
@@ -91,6 +102,13 @@ impl MonitorConfig {
     /// at least 1.
     pub fn path_limit(mut self, segments: usize) -> Self {
         self.path_limit = segments.max(1);
+        self
+    }
+
+    /// Step consecutive small formulas together through one product table of at most `n`
+    /// entries (2 bytes each); 0 steps every formula on its own. See [`Monitor::num_groups`].
+    pub fn group_max_entries(mut self, n: usize) -> Self {
+        self.group_max_entries = n;
         self
     }
 
@@ -265,6 +283,7 @@ pub struct Monitor {
     permanent_at: Vec<Option<u64>>,
     steps: u64,
     recorder: Option<Recorder>,
+    plan: Plan,
 }
 
 impl Monitor {
@@ -308,7 +327,13 @@ impl Monitor {
                 .map(|c| Vec::with_capacity(c.support().len()))
                 .collect(),
         });
+        let limits = Limits {
+            max_fluents: config.compile.table_fluent_limit(),
+            max_entries: config.group_max_entries,
+        };
+        let plan = Plan::new(&compiled, alphabet.len(), &limits);
         let mut m = Monitor {
+            plan,
             alphabet,
             states: vec![StateId(0); k],
             verdicts: vec![Verdict::CurrentlyViolated; k],
@@ -330,6 +355,7 @@ impl Monitor {
             self.verdicts[i] = dfa.verdict_of(s);
             self.permanent_at[i] = self.verdicts[i].is_permanent().then_some(0);
         }
+        self.plan.reset(&self.dfas);
         if let Some(rec) = &mut self.recorder {
             for (i, dfa) in self.dfas.iter().enumerate() {
                 rec.paths[i].clear();
@@ -355,20 +381,14 @@ impl Monitor {
             rec.last_letter[..n].copy_from_slice(&letter[..n]);
             rec.last_letter[n..].fill(false);
         }
-        for (((dfa, state), verdict), permanent) in self
-            .dfas
-            .iter()
-            .zip(&mut self.states)
-            .zip(&mut self.verdicts)
-            .zip(&mut self.permanent_at)
-        {
-            let (next, v) = dfa.step_with_verdict(*state, letter);
-            *state = next;
-            if v.is_permanent() && permanent.is_none() {
-                *permanent = Some(now);
-            }
-            *verdict = v;
-        }
+        self.plan.step(
+            letter,
+            &self.dfas,
+            &mut self.states,
+            &mut self.verdicts,
+            &mut self.permanent_at,
+            now,
+        );
         if let Some(rec) = &mut self.recorder {
             rec.record(&self.dfas, &self.states, &self.permanent_at, now);
         }
@@ -412,6 +432,12 @@ impl Monitor {
     /// Always false: a monitor has at least one formula.
     pub fn is_empty(&self) -> bool {
         self.dfas.is_empty()
+    }
+
+    /// How many product tables step groups of formulas together (each formula not in a group is
+    /// stepped by its own compiled DFA); 0 when [`MonitorConfig::group_max_entries`] is 0.
+    pub fn num_groups(&self) -> usize {
+        self.plan.shape().0
     }
 
     /// The compiled DFA of formula `i`.
