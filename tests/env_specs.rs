@@ -97,11 +97,16 @@ fn breakout_order_is_enforced_on_letters() {
     let none = [false; 4];
     let col1 = [true, false, true, false];
     let all = [true; 4];
-    let col2_first = [false, true, false, false];
+    let col2_touched = [false, true, false, false];
+    let col2_done = [false, true, false, true];
     assert!(main.accepts(&[none, col1, all]));
     assert!(
-        !main.accepts(&[none, col2_first, all]),
-        "column 2 touched before column 1 is done"
+        main.accepts(&[none, col2_touched, all]),
+        "column 2 may be hit before column 1 is done (the original's rule)"
+    );
+    assert!(
+        !main.accepts(&[none, col2_done, all]),
+        "column 2 emptied before column 1"
     );
     assert!(main.accepts(&[all]), "both columns at once is in order");
     let column_1 = &d[1].1;

@@ -47,8 +47,11 @@ fn breakout_two_by_three_expands_as_written_by_hand() {
     same(
         &mut spec,
         0,
-        "(!(brick_1_2 | brick_2_2) U (brick_1_1 & brick_2_1))
-         & (!(brick_1_3 | brick_2_3) U (brick_1_2 & brick_2_2))
+        // The order rule is the original automaton's: a column is not emptied before the
+        // columns left of it (it was "no brick of column c+1 touched", which ended almost every
+        // Breakout episode at the first brick hit; see docs/environments.md).
+        "(!(brick_1_2 & brick_2_2) U (brick_1_1 & brick_2_1))
+         & (!(brick_1_3 & brick_2_3) U (brick_1_2 & brick_2_2))
          & F (brick_1_1 & brick_2_1 & brick_1_2 & brick_2_2 & brick_1_3 & brick_2_3)",
     );
 }
