@@ -11,10 +11,15 @@
 //! Letters are random (each fluent true with probability 1/2, seeded), 2^16 distinct letters
 //! cycled to 10^6 steps per iteration so that memory stays small at 200 fluents while the branch
 //! predictor cannot learn the sequence. Run with `cargo bench --bench monitor`.
+//!
+//! `MONITOR_TIMING=1 cargo bench --bench monitor` instead prints a plain release-mode timing of
+//! 10^7 steps of the `responses` monitors, grouped (the default, and with other table budgets)
+//! and ungrouped (every formula stepped alone), in steps per second: the numbers of
+//! docs/monitor.md.
 
 use std::hint::black_box;
 use std::sync::Arc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
@@ -106,5 +111,63 @@ fn bench_monitor(c: &mut Criterion) {
     }
 }
 
+/// Seconds for `steps` steps of a monitor built with `config`, cycling the letters.
+fn time_steps(
+    n: usize,
+    dfas: &[Dfa],
+    config: &MonitorConfig,
+    letters: &[bool],
+    steps: usize,
+) -> f64 {
+    let mut monitor = Monitor::new(dfas, config).expect("one alphabet");
+    let start = Instant::now();
+    for chunk in letters.chunks_exact(n).cycle().take(steps) {
+        monitor.step(black_box(chunk));
+    }
+    black_box(monitor.verdicts()[0]);
+    start.elapsed().as_secs_f64()
+}
+
+fn timing() {
+    const TIMED_STEPS: usize = 10_000_000;
+    println!("fluents formulas config                 groups  steps/s");
+    for n in SIZES {
+        let d = dfas(&response_fluents(n), &responses(n));
+        let letters = random_letters(n, 42 + n as u64);
+        let configs = [
+            ("grouped (2^14 entries)", MonitorConfig::default()),
+            (
+                "grouped (2^12 entries)",
+                MonitorConfig::default().group_max_entries(1 << 12),
+            ),
+            (
+                "grouped (2^16 entries)",
+                MonitorConfig::default().group_max_entries(1 << 16),
+            ),
+            ("ungrouped", MonitorConfig::default().group_max_entries(0)),
+            ("grouped + explain", MonitorConfig::default().explain(true)),
+        ];
+        for (name, config) in configs {
+            let groups = Monitor::new(&d, &config)
+                .expect("one alphabet")
+                .num_groups();
+            let secs = time_steps(n, &d, &config, &letters, TIMED_STEPS);
+            println!(
+                "{n:>7} {:>8} {name:<22} {groups:>6} {:>8.2e}",
+                d.len(),
+                TIMED_STEPS as f64 / secs
+            );
+        }
+    }
+}
+
 criterion_group!(benches, bench_monitor);
-criterion_main!(benches);
+
+fn main() {
+    if std::env::var_os("MONITOR_TIMING").is_some() {
+        timing();
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

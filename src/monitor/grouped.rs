@@ -3,8 +3,8 @@
 //!
 //! Formulas are grouped greedily in their order: consecutive formulas join one group while the
 //! union of their supports has at most [`GROUP_MAX_FLUENTS`] fluents (and at most the compile
-//! config's table limit), the product of their state counts is at most [`GROUP_MAX_STATES`], and
-//! the product table (product states × 2^support entries) stays within the configured entry
+//! config's table limit), their reachable product has at most [`GROUP_MAX_STATES`] states, and
+//! its table (reachable product states × 2^support entries) stays within the configured entry
 //! budget. A group of two or more becomes a [`Dense`] unit: one lookup steps every member, and the
 //! product state decodes to the members' states and verdicts through precomputed rows. A group of
 //! one stays a single [`CompiledDfa`] (its own table or decision diagram).
@@ -18,7 +18,10 @@
 //! and `verdicts` of its members (they are written back whenever it changes); a table entry's
 //! low 15 bits are the target product state, its top bit says that some member's verdict turns
 //! permanent on that transition (so `permanent_at` needs looking at only then). Stepping
-//! allocates nothing; the tables are built once, in O(entries × members) compiled steps.
+//! allocates nothing; building a group's table takes O(entries × members) compiled steps and is
+//! repeated for each formula that tries to join it (so O(entries × members²) per group).
+
+use rustc_hash::FxHashMap;
 
 use crate::alphabet::FluentId;
 use crate::automaton::StateId;
@@ -61,7 +64,6 @@ struct Dense {
     verdicts: Vec<Verdict>,
     /// Product states in which every member is in a sink.
     sink: Vec<bool>,
-    initial: u16,
     current: u16,
     settled: bool,
 }
@@ -101,7 +103,7 @@ impl Plan {
         let mut start = 0;
         while start < dfas.len() {
             let mut support: Vec<FluentId> = dfas[start].support().to_vec();
-            let mut product = dfas[start].num_states();
+            let mut group: Option<Dense> = None;
             let mut end = start + 1;
             if support.len() <= max_fluents {
                 while end < dfas.len() {
@@ -109,27 +111,24 @@ impl Plan {
                     joined.extend_from_slice(dfas[end].support());
                     joined.sort_unstable();
                     joined.dedup();
-                    let states = product.saturating_mul(dfas[end].num_states());
-                    let entries = states.saturating_mul(1 << joined.len().min(30));
-                    if joined.len() > max_fluents
-                        || states > GROUP_MAX_STATES
-                        || entries > limits.max_entries
-                    {
+                    if joined.len() > max_fluents {
                         break;
                     }
+                    match Dense::new(&dfas[start..=end], start, &joined, limits.max_entries) {
+                        Some(d) => group = Some(d),
+                        None => break,
+                    }
                     support = joined;
-                    product = states;
                     end += 1;
                 }
             }
-            if end - start >= 2 {
-                units.push(Unit::Dense(Dense::new(&dfas[start..end], start, &support)));
-            } else {
-                units.push(Unit::Single {
+            units.push(match group {
+                Some(d) => Unit::Dense(d),
+                None => Unit::Single {
                     formula: start,
                     settled: false,
-                });
-            }
+                },
+            });
             start = end;
         }
         let packs = units.iter().any(|u| matches!(u, Unit::Dense(_)));
@@ -141,14 +140,12 @@ impl Plan {
         }
     }
 
-    /// Number of dense groups and of single formulas.
-    pub(crate) fn shape(&self) -> (usize, usize) {
-        let dense = self
-            .units
+    /// Number of dense groups.
+    pub(crate) fn num_groups(&self) -> usize {
+        self.units
             .iter()
             .filter(|u| matches!(u, Unit::Dense(_)))
-            .count();
-        (dense, self.units.len() - dense)
+            .count()
     }
 
     /// Back to the initial states (the monitor resets its own arrays from the DFAs).
@@ -156,8 +153,8 @@ impl Plan {
         for unit in &mut self.units {
             match unit {
                 Unit::Dense(d) => {
-                    d.current = d.initial;
-                    d.settled = d.sink[d.initial as usize];
+                    d.current = 0;
+                    d.settled = d.sink[0];
                 }
                 Unit::Single { formula, settled } => {
                     let dfa = &dfas[*formula];
@@ -194,15 +191,22 @@ impl Plan {
                     }
                     let entry = d.entries[(d.current as usize) << d.bits | index];
                     let target = entry & !NEWLY_PERMANENT;
-                    if target == d.current {
-                        continue;
-                    }
+                    // Written back unconditionally: on random letters whether the product state
+                    // changed is a coin flip, and a mispredicted branch costs more than the
+                    // copy of a few members.
                     d.current = target;
                     d.settled = d.sink[target as usize];
                     let (m, row) = (d.members, target as usize * d.members);
                     let span = d.first..d.first + m;
-                    states[span.clone()].copy_from_slice(&d.states[row..row + m]);
-                    verdicts[span.clone()].copy_from_slice(&d.verdicts[row..row + m]);
+                    for (s, &t) in states[span.clone()].iter_mut().zip(&d.states[row..row + m]) {
+                        *s = t;
+                    }
+                    for (v, &t) in verdicts[span.clone()]
+                        .iter_mut()
+                        .zip(&d.verdicts[row..row + m])
+                    {
+                        *v = t;
+                    }
                     if entry & NEWLY_PERMANENT != 0 {
                         for (v, p) in verdicts[span.clone()].iter().zip(&mut permanent_at[span]) {
                             if v.is_permanent() && p.is_none() {
@@ -258,26 +262,56 @@ fn pack(letter: &[bool], words: &mut [u64]) {
 }
 
 impl Dense {
-    /// The product table of `members` (formulas `first ..`) over the sorted `support`.
-    fn new(members: &[CompiledDfa], first: usize, support: &[FluentId]) -> Dense {
+    /// The product table of `members` (formulas `first ..`) over the sorted `support`, on the
+    /// product states reachable from the initial tuple (numbered in breadth-first order, so the
+    /// initial one is 0); `None` when it would have more than [`GROUP_MAX_STATES`] states or
+    /// `max_entries` entries.
+    fn new(
+        members: &[CompiledDfa],
+        first: usize,
+        support: &[FluentId],
+        max_entries: usize,
+    ) -> Option<Dense> {
         let m = members.len();
         let bits = support.len() as u32;
-        let radix: Vec<usize> = members.iter().map(CompiledDfa::num_states).collect();
-        let product: usize = radix.iter().product();
-        let encode = |tuple: &[StateId]| -> usize {
-            tuple
-                .iter()
-                .zip(&radix)
-                .rev()
-                .fold(0, |p, (s, &r)| p * r + s.index())
-        };
-        let mut states = Vec::with_capacity(product * m);
-        for p in 0..product {
-            let mut rest = p;
-            for &r in &radix {
-                states.push(StateId((rest % r) as u32));
-                rest /= r;
+        let max_states = GROUP_MAX_STATES.min(max_entries >> bits);
+        let mut states: Vec<StateId> = members.iter().map(CompiledDfa::initial).collect();
+        let mut number: FxHashMap<Vec<StateId>, u16> = FxHashMap::default();
+        number.insert(states.clone(), 0);
+        if max_states == 0 {
+            return None;
+        }
+        let mut letter = vec![false; members[0].alphabet().len()];
+        let mut target = vec![StateId(0); m];
+        let mut entries = Vec::new();
+        let mut p = 0;
+        while p * m < states.len() {
+            for index in 0..1usize << bits {
+                for (k, f) in support.iter().enumerate() {
+                    letter[f.index()] = index >> k & 1 == 1;
+                }
+                let mut newly = false;
+                for (j, d) in members.iter().enumerate() {
+                    let s = states[p * m + j];
+                    let (t, v) = d.step_with_verdict(s, &letter);
+                    target[j] = t;
+                    newly |= v.is_permanent() && !d.verdict_of(s).is_permanent();
+                }
+                let e = match number.get(&target) {
+                    Some(&e) => e,
+                    None => {
+                        let e = number.len();
+                        if e >= max_states {
+                            return None;
+                        }
+                        number.insert(target.clone(), e as u16);
+                        states.extend_from_slice(&target);
+                        e as u16
+                    }
+                };
+                entries.push(if newly { e | NEWLY_PERMANENT } else { e });
             }
+            p += 1;
         }
         let verdicts: Vec<Verdict> = states
             .chunks_exact(m)
@@ -287,25 +321,6 @@ impl Dense {
             .chunks_exact(m)
             .map(|tuple| tuple.iter().zip(members).all(|(&s, d)| d.is_sink(s)))
             .collect();
-        let fluents = members[0].alphabet().len();
-        let mut letter = vec![false; fluents];
-        let mut target = vec![StateId(0); m];
-        let mut entries = Vec::with_capacity(product << bits);
-        for tuple in states.chunks_exact(m) {
-            for index in 0..1usize << bits {
-                for (k, f) in support.iter().enumerate() {
-                    letter[f.index()] = index >> k & 1 == 1;
-                }
-                let mut newly = false;
-                for (j, d) in members.iter().enumerate() {
-                    let (t, v) = d.step_with_verdict(tuple[j], &letter);
-                    target[j] = t;
-                    newly |= v.is_permanent() && !d.verdict_of(tuple[j]).is_permanent();
-                }
-                let e = encode(&target) as u16;
-                entries.push(if newly { e | NEWLY_PERMANENT } else { e });
-            }
-        }
         let mut runs: Vec<Run> = Vec::new();
         for (k, f) in support.iter().enumerate() {
             let (word, shift) = (f.index() / 64, (f.index() % 64) as u32);
@@ -321,9 +336,7 @@ impl Dense {
                 }),
             }
         }
-        let initial_tuple: Vec<StateId> = members.iter().map(CompiledDfa::initial).collect();
-        let initial = encode(&initial_tuple) as u16;
-        Dense {
+        Some(Dense {
             first,
             members: m,
             runs,
@@ -332,10 +345,9 @@ impl Dense {
             states,
             verdicts,
             sink,
-            initial,
-            current: initial,
+            current: 0,
             settled: false,
-        }
+        })
     }
 }
 

@@ -437,7 +437,7 @@ impl Monitor {
     /// How many product tables step groups of formulas together (each formula not in a group is
     /// stepped by its own compiled DFA); 0 when [`MonitorConfig::group_max_entries`] is 0.
     pub fn num_groups(&self) -> usize {
-        self.plan.shape().0
+        self.plan.num_groups()
     }
 
     /// The compiled DFA of formula `i`.
