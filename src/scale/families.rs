@@ -33,6 +33,12 @@ pub enum Family {
     BreakoutEvR2,
     /// Bip on colours c1 … cn in order, no other bip in between: n + 2 states.
     Sapientino,
+    /// Token-aware Sapientino with n colours of 2 cells: in colour order, bip once on every cell
+    /// of the colour (any order, each exactly once, the cell named alone), no other bip:
+    /// n·(2² − 1) + 2 states (per colour, which proper subset of its cells is done).
+    SapientinoK2,
+    /// The same with 3 cells per colour (Sapientino S3 at n = 7): n·(2³ − 1) + 2 states.
+    SapientinoK3,
     /// Random conjunction of n response / mutual-exclusion / until clauses over up to 200 atoms
     /// (seeded; no closed form).
     RandomClauses,
@@ -40,7 +46,7 @@ pub enum Family {
 
 impl Family {
     /// Every family.
-    pub const ALL: [Family; 11] = [
+    pub const ALL: [Family; 13] = [
         Family::ConjF,
         Family::GConjF,
         Family::GfResp,
@@ -51,6 +57,8 @@ impl Family {
         Family::BreakoutR3,
         Family::BreakoutEvR2,
         Family::Sapientino,
+        Family::SapientinoK2,
+        Family::SapientinoK3,
         Family::RandomClauses,
     ];
 
@@ -67,6 +75,8 @@ impl Family {
             Family::BreakoutR3 => "breakout_r3",
             Family::BreakoutEvR2 => "breakout_ev_r2",
             Family::Sapientino => "sapientino",
+            Family::SapientinoK2 => "sapientino_k2",
+            Family::SapientinoK3 => "sapientino_k3",
             Family::RandomClauses => "random_clauses",
         }
     }
@@ -94,6 +104,8 @@ impl Family {
             Family::BreakoutR2 | Family::BreakoutR3 => Some(if n == 1 { 2 } else { 3 }),
             Family::BreakoutEvR2 => Some(if n == 1 { 4 } else { 3 * n as u64 + 2 }),
             Family::Sapientino => Some(n as u64 + 2),
+            Family::SapientinoK2 => Some(3 * n as u64 + 2),
+            Family::SapientinoK3 => Some(7 * n as u64 + 2),
             Family::RandomClauses => None,
         }
     }
@@ -163,6 +175,8 @@ impl Family {
             Family::BreakoutR3 => breakout(arena, 3, n),
             Family::BreakoutEvR2 => breakout_events(arena, 2, n),
             Family::Sapientino => sapientino(arena, n),
+            Family::SapientinoK2 => sapientino_cells(arena, n, 2),
+            Family::SapientinoK3 => sapientino_cells(arena, n, 3),
             Family::RandomClauses => random_clauses(arena, n, seed),
         }
     }
@@ -230,6 +244,81 @@ fn sapientino(arena: &mut Arena, n: usize) -> Formula {
         f = arena.until(no_bip, target);
     }
     f
+}
+
+/// `<ρ1 ; … ; ρn> tt` where ρi is the choice, over the orders of colour i's k cells, of the
+/// sequences `(!bip)* ; only(i, σ1) ; … ; (!bip)* ; only(i, σk)`; `only(i, j)` is a bip on cell
+/// `c{i}_{j}` with every other cell fluent false (the robot stands on one cell).
+fn sapientino_cells(arena: &mut Arena, colours: usize, k: usize) -> Formula {
+    use crate::syntax::RegexNode;
+    let bip = arena.atom_formula("bip");
+    let cells: Vec<Vec<Formula>> = (1..=colours)
+        .map(|i| {
+            (1..=k)
+                .map(|j| arena.atom_formula(&format!("c{i}_{j}")))
+                .collect()
+        })
+        .collect();
+    let no_bip = arena.not(bip);
+    let quiet_letter = arena.intern_regex(RegexNode::Letter(no_bip));
+    let quiet = arena.intern_regex(RegexNode::Star(quiet_letter));
+    let all: Vec<Formula> = cells.iter().flatten().copied().collect();
+    let mut only = |arena: &mut Arena, i: usize, j: usize| {
+        let mut parts = vec![bip, cells[i][j]];
+        for &other in all.iter().filter(|&&c| c != cells[i][j]) {
+            parts.push(arena.not(other));
+        }
+        let letter = arena.and(parts);
+        let step = arena.intern_regex(RegexNode::Letter(letter));
+        arena.intern_regex(RegexNode::Seq(quiet, step))
+    };
+    let mut whole: Option<crate::syntax::Regex> = None;
+    for i in 0..colours {
+        let mut colour: Option<crate::syntax::Regex> = None;
+        for order in permutations(k) {
+            let mut seq: Option<crate::syntax::Regex> = None;
+            for j in order {
+                let step = only(arena, i, j);
+                seq = Some(match seq {
+                    None => step,
+                    Some(s) => arena.intern_regex(RegexNode::Seq(s, step)),
+                });
+            }
+            if let Some(seq) = seq {
+                colour = Some(match colour {
+                    None => seq,
+                    Some(c) => arena.intern_regex(RegexNode::Choice(c, seq)),
+                });
+            }
+        }
+        if let Some(colour) = colour {
+            whole = Some(match whole {
+                None => colour,
+                Some(w) => arena.intern_regex(RegexNode::Seq(w, colour)),
+            });
+        }
+    }
+    let tt = arena.tt();
+    match whole {
+        Some(r) => arena.diamond(r, tt),
+        None => tt,
+    }
+}
+
+/// Every order of `0..k`.
+fn permutations(k: usize) -> Vec<Vec<usize>> {
+    if k == 0 {
+        return vec![Vec::new()];
+    }
+    let mut out = Vec::new();
+    for rest in permutations(k - 1) {
+        for pos in 0..=rest.len() {
+            let mut p = rest.clone();
+            p.insert(pos, k - 1);
+            out.push(p);
+        }
+    }
+    out
 }
 
 /// n clauses over min(200, 4n) atoms `a0 …`, each a response `G(x -> F y)`, a mutual exclusion
