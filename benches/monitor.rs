@@ -26,7 +26,7 @@ use bolt::automaton::Dfa;
 use bolt::monitor::{Monitor, MonitorConfig};
 use bolt::syntax::{Arena, Dialect, parse_formula};
 use bolt::translate::{TranslateConfig, translate_with_alphabet};
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
