@@ -263,7 +263,7 @@ fn sapientino_cells(arena: &mut Arena, colours: usize, k: usize) -> Formula {
     let quiet_letter = arena.intern_regex(RegexNode::Letter(no_bip));
     let quiet = arena.intern_regex(RegexNode::Star(quiet_letter));
     let all: Vec<Formula> = cells.iter().flatten().copied().collect();
-    let mut only = |arena: &mut Arena, i: usize, j: usize| {
+    let only = |arena: &mut Arena, i: usize, j: usize| {
         let mut parts = vec![bip, cells[i][j]];
         for &other in all.iter().filter(|&&c| c != cells[i][j]) {
             parts.push(arena.not(other));

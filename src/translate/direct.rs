@@ -195,29 +195,16 @@ impl Progress {
         if !touched {
             return s.clone();
         }
-        let n = s.size();
-        let mut result: Vec<Bdd> = Vec::with_capacity(n);
-        for i in 0..n {
-            let p = BddPointer::from_index(i);
-            let b = if p.is_zero() {
-                self.vars.mk_false()
-            } else if p.is_one() {
-                self.vars.mk_true()
-            } else {
-                let var = s.var_of(p).to_index();
-                let mut cond = self.lit(var, true);
-                if var >= ob {
-                    for &a in &self.implied_by[var - ob] {
-                        cond = cond.or(&self.lit(ob + a, true));
-                    }
+        let composed = compose(s, &self.vars.mk_true(), &self.vars.mk_false(), |var| {
+            let mut cond = self.lit(var, true);
+            if var >= ob {
+                for &a in &self.implied_by[var - ob] {
+                    cond = cond.or(&self.lit(ob + a, true));
                 }
-                let hi = &result[s.high_link_of(p).to_index()];
-                let lo = &result[s.low_link_of(p).to_index()];
-                Bdd::if_then_else(&cond, hi, lo)
-            };
-            result.push(b);
-        }
-        result.pop().map_or_else(|| s.clone(), |r| canonical(&r))
+            }
+            Ok::<Bdd, Overflow>(cond)
+        });
+        composed.map_or_else(|_| s.clone(), |r| canonical(&r))
     }
 
     fn remembered(&self, f: Formula) -> bool {
@@ -546,25 +533,11 @@ impl Progress {
 
     fn transition_once(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
         let ob = self.obligation_base();
-        let n = obligations.size();
-        let mut result: Vec<Bdd> = Vec::with_capacity(n);
-        for i in 0..n {
-            let p = BddPointer::from_index(i);
-            let b = if p.is_zero() {
-                self.vars.mk_false()
-            } else if p.is_one() {
-                self.vars.mk_true()
-            } else {
-                let var = obligations.var_of(p).to_index();
-                let (f, _) = self.obligations[var - ob];
-                let d = self.delta(f)?;
-                let hi = &result[obligations.high_link_of(p).to_index()];
-                let lo = &result[obligations.low_link_of(p).to_index()];
-                Bdd::if_then_else(&d, hi, lo)
-            };
-            result.push(b);
-        }
-        let mut t = result.pop().unwrap_or_else(|| self.vars.mk_false());
+        let (tt, ff) = (self.vars.mk_true(), self.vars.mk_false());
+        let mut t = compose(obligations, &tt, &ff, |var| {
+            let (f, _) = self.obligations[var - ob];
+            self.delta(f)
+        })?;
         if self.has_past && !t.is_false() {
             t = t.and(&self.lit(self.k, false));
             for i in 0..self.memory.len() {
@@ -574,6 +547,33 @@ impl Progress {
         }
         Ok(t)
     }
+}
+
+/// Replace every variable `v` of `s` by `replacement(v)`, all at once (composition), in one pass
+/// over `s`'s nodes, children first: O(|s|) if-then-else operations plus the replacements.
+fn compose<E>(
+    s: &Bdd,
+    tt: &Bdd,
+    ff: &Bdd,
+    mut replacement: impl FnMut(usize) -> Result<Bdd, E>,
+) -> Result<Bdd, E> {
+    let n = s.size();
+    let mut result: Vec<Bdd> = Vec::with_capacity(n);
+    for i in 0..n {
+        let p = BddPointer::from_index(i);
+        let b = if p.is_zero() {
+            ff.clone()
+        } else if p.is_one() {
+            tt.clone()
+        } else {
+            let cond = replacement(s.var_of(p).to_index())?;
+            let hi = &result[s.high_link_of(p).to_index()];
+            let lo = &result[s.low_link_of(p).to_index()];
+            Bdd::if_then_else(&cond, hi, lo)
+        };
+        result.push(b);
+    }
+    Ok(result.pop().unwrap_or_else(|| ff.clone()))
 }
 
 const IMPLICATION_DEPTH: u32 = 8;
