@@ -9,6 +9,7 @@ use std::sync::Arc;
 use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::minimize::{Algorithm, minimize};
+use bolt::monitor::{Monitor, MonitorConfig, Verdict};
 use bolt::semantics::{EmptyTrace, holds};
 use bolt::syntax::random::{RandomConfig, atom_pool, random_formula, random_trace};
 use bolt::syntax::{Arena, Atom, Formula};
@@ -246,4 +247,60 @@ fn direct_and_compositional_strategies_agree() {
         }
     }
     assert!(checked > 400);
+}
+
+/// The monitor's verdict after every prefix agrees with evaluating the formula on that prefix,
+/// and a permanent verdict is never contradicted later in the trace.
+#[test]
+fn monitor_agrees_with_the_evaluator_on_every_prefix() {
+    let config = RandomConfig {
+        atoms: 3,
+        max_depth: 5,
+        future: true,
+        past: true,
+        ldlf: true,
+    };
+    let mut rng = Pcg64::seed_from_u64(8);
+    let mut checked = 0;
+    for _ in 0..300 {
+        let c = case(&mut rng, &config);
+        for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
+            let tc = TranslateConfig {
+                empty_trace: mode,
+                ..TranslateConfig::default()
+            };
+            let dfa = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &tc) {
+                Ok(d) => d,
+                Err(TranslateError::FutureUnderPast) => continue,
+                Err(e) => panic!("{e}"),
+            };
+            let mut monitor = Monitor::new([&dfa], &MonitorConfig::default()).unwrap();
+            for _ in 0..5 {
+                monitor.reset();
+                let trace = random_trace(&mut rng, &c.pool, 12);
+                let word = letters(&trace, &c.pool);
+                let mut permanent: Option<Verdict> = None;
+                for k in 0..=trace.len() {
+                    if k > 0 {
+                        monitor.step(&word[k - 1]);
+                    }
+                    let v = monitor.verdicts()[0];
+                    let expected = holds(&c.arena, c.f, &trace[..k], mode);
+                    assert_eq!(
+                        v.is_satisfied(),
+                        expected,
+                        "formula #{} prefix {k}",
+                        c.f.index()
+                    );
+                    if let Some(p) = permanent {
+                        assert_eq!(v, p, "a permanent verdict changed");
+                    } else if v.is_permanent() {
+                        permanent = Some(v);
+                    }
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 300);
 }
