@@ -36,38 +36,19 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
-        None => cli::demo::run().unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Parse(args)) => cli::parse::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Eval(args)) => cli::eval::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Translate(args)) => cli::translate::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Check(args)) => cli::check::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Train(args)) => cli::train::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Run(args)) => cli::run::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-        Some(Command::Scale(args)) => cli::scale::run(&args).unwrap_or_else(|e| {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }),
-    }
+    let outcome = match cli.command {
+        None => cli::demo::run(),
+        Some(Command::Parse(args)) => cli::parse::run(&args),
+        Some(Command::Eval(args)) => cli::eval::run(&args),
+        Some(Command::Translate(args)) => cli::translate::run(&args),
+        Some(Command::Check(args)) => cli::check::run(&args),
+        Some(Command::Train(args)) => cli::train::run(&args),
+        Some(Command::Run(args)) => cli::run::run(&args),
+        Some(Command::Scale(args)) => cli::scale::run(&args),
+    };
+    // Every command renders its own located errors; what reaches here is a usage or I/O error.
+    outcome.unwrap_or_else(|e| {
+        eprintln!("error: {e:#}");
+        ExitCode::from(2)
+    })
 }

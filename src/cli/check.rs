@@ -28,12 +28,10 @@ use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::monitor::{Explanation, Monitor, MonitorConfig, Verdict};
 use bolt::semantics::EmptyTrace;
-use bolt::spec::{Spec, parse_define};
-use bolt::syntax::{Arena, Dialect, Span, parse_formula};
+use bolt::spec::parse_define;
+use bolt::syntax::Dialect;
 use bolt::trace::{TraceEvent, TraceFormat, TraceReader, UnknownFluents};
-use bolt::translate::{TranslateConfig, translate, translate_with_alphabet};
-
-use super::diagnostic::render;
+use bolt::translate::{TranslateConfig, translate_with_alphabet};
 
 /// Output format of `bolt check`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -184,63 +182,29 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
         empty_trace: args.empty_trace,
         ..TranslateConfig::default()
     };
-    let path = Path::new(&args.spec);
-    let (source, text) = if path.is_file() {
-        let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
-        (path.display().to_string(), text)
-    } else {
-        ("<formula>".to_owned(), args.spec.clone())
-    };
-    if path.is_file() && path.extension().is_some_and(|e| e == "bolt") {
-        let spec = match Spec::parse(&text, &args.define) {
-            Ok(spec) => spec,
-            Err(e) => {
-                eprint!(
-                    "{}",
-                    diagnostic(&source, &text, e.span, &e.message, &e.expected)
-                );
-                return Ok(None);
-            }
-        };
-        if spec.formulas.is_empty() {
-            bail!("{source}: the document has no `formula` statement to check");
-        }
-        let alphabet = Arc::new(Alphabet::new(&spec.fluents).with_context(|| source.clone())?);
-        let mut names = Vec::with_capacity(spec.formulas.len());
-        let mut dfas = Vec::with_capacity(spec.formulas.len());
-        for nf in &spec.formulas {
-            let dfa = translate_with_alphabet(&spec.arena, nf.formula, &alphabet, &config)
-                .with_context(|| format!("{source}: formula `{}`", nf.name))?;
-            names.push(nf.name.clone());
-            dfas.push(dfa);
-        }
-        return Ok(Some((names, dfas)));
-    }
-    if !args.define.is_empty() {
-        eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
-    }
-    let mut arena = Arena::new();
-    let f = match parse_formula(&mut arena, &text, args.dialect) {
-        Ok(f) => f,
+    let input = match super::input::load(&args.spec, args.dialect, &args.define) {
+        Ok(input) => input,
         Err(e) => {
-            eprint!(
-                "{}",
-                diagnostic(&source, &text, e.span, &e.message, &e.expected)
-            );
+            eprint!("{}", e.0);
             return Ok(None);
         }
     };
-    let dfa = translate(&arena, f, &config).with_context(|| source.clone())?;
-    Ok(Some((vec!["formula".to_owned()], vec![dfa])))
-}
-
-fn diagnostic(source: &str, text: &str, span: Span, message: &str, expected: &[String]) -> String {
-    let notes: Vec<String> = match expected {
-        [] => Vec::new(),
-        [one] => vec![format!("expected {one}")],
-        many => vec![format!("expected one of {}", many.join(", "))],
-    };
-    render(source, text, span, message, &notes)
+    if input.formulas.is_empty() {
+        bail!(
+            "{}: the document has no `formula` statement to check",
+            args.spec
+        );
+    }
+    let alphabet = Arc::new(Alphabet::new(&input.fluents).with_context(|| args.spec.clone())?);
+    let mut names = Vec::with_capacity(input.formulas.len());
+    let mut dfas = Vec::with_capacity(input.formulas.len());
+    for nf in &input.formulas {
+        let dfa = translate_with_alphabet(&input.arena, nf.formula, &alphabet, &config)
+            .with_context(|| format!("{}: formula `{}`", args.spec, nf.name))?;
+        names.push(nf.name.clone());
+        dfas.push(dfa);
+    }
+    Ok(Some((names, dfas)))
 }
 
 struct Checker<'a, W> {

@@ -99,7 +99,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             } else {
                 String::new()
             };
-            if input.formulas.len() == 1 && nf.name == "formula" {
+            if !input.is_spec {
                 println!("{prefix}{value}");
             } else {
                 println!("{prefix}{}: {value}", nf.name);

@@ -21,6 +21,8 @@ pub struct Input {
     pub arena: Arena,
     pub formulas: Vec<Named>,
     pub fluents: Vec<String>,
+    /// Whether the input was a spec document (a formula is shown without name and reward).
+    pub is_spec: bool,
 }
 
 /// Why loading failed; the text is already rendered for the terminal.
@@ -67,6 +69,7 @@ pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Result<
             arena: spec.arena,
             formulas,
             fluents: spec.fluents,
+            is_spec: true,
         });
     }
     let mut arena = Arena::new();
@@ -92,5 +95,6 @@ pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Result<
             reward: 0.0,
         }],
         fluents,
+        is_spec: false,
     })
 }

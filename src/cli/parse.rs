@@ -6,13 +6,12 @@
 //! `atoms:` and `size:` lines indented by two spaces. Errors are rendered with the offending line
 //! and the expected tokens, and the exit code is 2.
 
-use std::path::Path;
 use std::process::ExitCode;
 
-use bolt::spec::{Spec, parse_define};
-use bolt::syntax::{Arena, Dialect, Formula, Span, parse_formula, print};
+use bolt::spec::parse_define;
+use bolt::syntax::{Arena, Dialect, Formula, print};
 
-use super::diagnostic::render;
+use super::input::load;
 
 /// Arguments of `bolt parse`.
 #[derive(clap::Args)]
@@ -34,43 +33,32 @@ pub struct Args {
 
 /// Run `bolt parse`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
-    let path = Path::new(&args.input);
-    let (name, text) = if path.is_file() {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-        (path.display().to_string(), text)
-    } else {
-        ("<formula>".to_owned(), args.input.clone())
+    let input = match load(&args.input, args.dialect, &args.define) {
+        Ok(input) => input,
+        Err(e) => {
+            eprint!("{}", e.0);
+            return Ok(ExitCode::from(2));
+        }
     };
-    if path.is_file() && path.extension().is_some_and(|e| e == "bolt") {
-        return Ok(spec(&name, &text, &args.define));
-    }
-    if !args.define.is_empty() {
-        eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
-    }
-    let mut arena = Arena::new();
-    match parse_formula(&mut arena, &text, args.dialect) {
-        Ok(f) => {
-            println!("{}", print::to_string(&arena, f, Dialect::Default));
-            summary(&arena, f, "");
-            Ok(ExitCode::SUCCESS)
+    if input.is_spec {
+        for nf in &input.formulas {
+            let shown = print::to_string(&input.arena, nf.formula, Dialect::Default);
+            println!("{} (reward {}): {shown}", nf.name, nf.reward);
+            summary(&input.arena, nf.formula, "  ");
         }
-        Err(e) => Ok(failure(&name, &text, e.span, &e.message, &e.expected)),
-    }
-}
-
-fn spec(name: &str, text: &str, defines: &[(String, i64)]) -> ExitCode {
-    match Spec::parse(text, defines) {
-        Ok(spec) => {
-            for nf in &spec.formulas {
-                let shown = print::to_string(&spec.arena, nf.formula, Dialect::Default);
-                println!("{} (reward {}): {shown}", nf.name, nf.reward);
-                summary(&spec.arena, nf.formula, "  ");
-            }
-            ExitCode::SUCCESS
+    } else {
+        if !args.define.is_empty() {
+            eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
         }
-        Err(e) => failure(name, text, e.span, &e.message, &e.expected),
+        for nf in &input.formulas {
+            println!(
+                "{}",
+                print::to_string(&input.arena, nf.formula, Dialect::Default)
+            );
+            summary(&input.arena, nf.formula, "");
+        }
     }
+    Ok(ExitCode::SUCCESS)
 }
 
 fn summary(arena: &Arena, f: Formula, indent: &str) {
@@ -81,14 +69,4 @@ fn summary(arena: &Arena, f: Formula, indent: &str) {
         .collect();
     println!("{indent}atoms: {}", atoms.join(", "));
     println!("{indent}size: {}", arena.size(f));
-}
-
-fn failure(name: &str, text: &str, span: Span, message: &str, expected: &[String]) -> ExitCode {
-    let notes: Vec<String> = match expected {
-        [] => Vec::new(),
-        [one] => vec![format!("expected {one}")],
-        many => vec![format!("expected one of {}", many.join(", "))],
-    };
-    eprint!("{}", render(name, text, span, message, &notes));
-    ExitCode::from(2)
 }

@@ -155,7 +155,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(2));
             }
         };
-        let is_spec = loaded.formulas.len() != 1 || loaded.formulas[0].name != "formula";
+        let is_spec = loaded.is_spec;
         for nf in &loaded.formulas {
             let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
                 loaded.fluents.clone()
