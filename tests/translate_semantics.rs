@@ -47,6 +47,20 @@ fn case(rng: &mut Pcg64, config: &RandomConfig) -> Case {
     }
 }
 
+/// The translation of a case, or `None` when the formula has a past operator over a future one
+/// (which the translator rejects by design); any other error fails the test.
+fn translated(
+    c: &Case,
+    config: &TranslateConfig,
+    translate: fn(&Arena, Formula, &Arc<Alphabet>, &TranslateConfig) -> Result<Dfa, TranslateError>,
+) -> Option<Dfa> {
+    match translate(&c.arena, c.f, &c.alphabet, config) {
+        Ok(d) => Some(d),
+        Err(TranslateError::FutureUnderPast) => None,
+        Err(e) => panic!("translation of formula #{} failed: {e}", c.f.index()),
+    }
+}
+
 fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) -> usize {
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut checked = 0;
@@ -57,10 +71,8 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
                 empty_trace: mode,
                 ..TranslateConfig::default()
             };
-            let dfa = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &tc) {
-                Ok(d) => d,
-                Err(TranslateError::FutureUnderPast) => continue,
-                Err(e) => panic!("translation failed: {e}"),
+            let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
+                continue;
             };
             dfa.validate().unwrap();
             for _ in 0..40 {
@@ -167,10 +179,8 @@ fn minimization_laws() {
     for _ in 0..400 {
         let c = case(&mut rng, &config);
         let tc = TranslateConfig::default();
-        let raw = match translate_unminimized(&c.arena, c.f, &c.alphabet, &tc) {
-            Ok(d) => d,
-            Err(TranslateError::FutureUnderPast) => continue,
-            Err(e) => panic!("{e}"),
+        let Some(raw) = translated(&c, &tc, translate_unminimized) else {
+            continue;
         };
         raw.validate().unwrap();
         let moore = minimize(&raw, Algorithm::Moore);
@@ -220,10 +230,8 @@ fn direct_and_compositional_strategies_agree() {
                 strategy: Strategy::Compositional,
                 ..direct.clone()
             };
-            let a = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &direct) {
-                Ok(d) => d,
-                Err(TranslateError::FutureUnderPast) => continue,
-                Err(e) => panic!("{e}"),
+            let Some(a) = translated(&c, &direct, translate_with_alphabet) else {
+                continue;
             };
             let b = translate_with_alphabet(&c.arena, c.f, &c.alphabet, &comp).unwrap();
             b.validate().unwrap();
@@ -269,10 +277,8 @@ fn monitor_agrees_with_the_evaluator_on_every_prefix() {
                 empty_trace: mode,
                 ..TranslateConfig::default()
             };
-            let dfa = match translate_with_alphabet(&c.arena, c.f, &c.alphabet, &tc) {
-                Ok(d) => d,
-                Err(TranslateError::FutureUnderPast) => continue,
-                Err(e) => panic!("{e}"),
+            let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
+                continue;
             };
             let mut monitor = Monitor::new([&dfa], &MonitorConfig::default()).unwrap();
             for _ in 0..5 {

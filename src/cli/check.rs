@@ -183,11 +183,8 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
         ..TranslateConfig::default()
     };
     let input = match super::input::load(&args.spec, args.dialect, &args.define) {
-        Ok(input) => input,
-        Err(e) => {
-            eprint!("{}", e.0);
-            return Ok(None);
-        }
+        Some(input) => input,
+        None => return Ok(None),
     };
     if input.formulas.is_empty() {
         bail!(

@@ -43,11 +43,8 @@ pub struct Args {
 /// Run `bolt eval`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let input = match load(&args.input, args.dialect, &args.define) {
-        Ok(i) => i,
-        Err(e) => {
-            eprint!("{}", e.0);
-            return Ok(ExitCode::from(2));
-        }
+        Some(input) => input,
+        None => return Ok(ExitCode::from(2)),
     };
     let format = match args
         .trace_format

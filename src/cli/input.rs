@@ -25,8 +25,8 @@ pub struct Input {
     pub is_spec: bool,
 }
 
-/// Why loading failed; the text is already rendered for the terminal.
-pub struct LoadError(pub String);
+/// Why loading failed, rendered for the terminal.
+struct LoadError(String);
 
 fn notes(expected: &[String]) -> Vec<String> {
     match expected {
@@ -36,8 +36,19 @@ fn notes(expected: &[String]) -> Vec<String> {
     }
 }
 
-/// Load `input` (formula text, formula file or `.bolt` spec document).
-pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Result<Input, LoadError> {
+/// Load `input` (formula text, formula file or `.bolt` spec document); on failure the error is
+/// rendered on stderr, with its location, and `None` is returned (the caller exits with 2).
+pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Option<Input> {
+    load_or_render(input, dialect, defines)
+        .map_err(|e| eprint!("{}", e.0))
+        .ok()
+}
+
+fn load_or_render(
+    input: &str,
+    dialect: Dialect,
+    defines: &[(String, i64)],
+) -> Result<Input, LoadError> {
     let path = Path::new(input);
     let (name, text) = if path.is_file() {
         let text = std::fs::read_to_string(path)

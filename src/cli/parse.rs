@@ -34,11 +34,8 @@ pub struct Args {
 /// Run `bolt parse`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let input = match load(&args.input, args.dialect, &args.define) {
-        Ok(input) => input,
-        Err(e) => {
-            eprint!("{}", e.0);
-            return Ok(ExitCode::from(2));
-        }
+        Some(input) => input,
+        None => return Ok(ExitCode::from(2)),
     };
     if input.is_spec {
         for nf in &input.formulas {

@@ -149,11 +149,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         let input = args.input.as_deref().unwrap_or_default();
         let loaded = match load(input, args.dialect, &args.define) {
-            Ok(l) => l,
-            Err(e) => {
-                eprint!("{}", e.0);
-                return Ok(ExitCode::from(2));
-            }
+            Some(input) => input,
+            None => return Ok(ExitCode::from(2)),
         };
         let is_spec = loaded.is_spec;
         for nf in &loaded.formulas {
