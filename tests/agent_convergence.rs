@@ -293,6 +293,11 @@ fn n_step_sarsa_converges() {
 }
 
 #[test]
+fn n_step_q_learning_converges() {
+    check_optimal(Algorithm::NStepQ, false);
+}
+
+#[test]
 fn crm_converges() {
     check_optimal(Algorithm::Crm, false);
 }
@@ -303,6 +308,7 @@ fn learners_with_shaping_reach_the_same_optimum() {
         Algorithm::QLearning,
         Algorithm::Sarsa,
         Algorithm::NStepSarsa,
+        Algorithm::NStepQ,
         Algorithm::Crm,
     ] {
         check_optimal(a, true);
@@ -366,4 +372,43 @@ fn one_seed_one_curve() {
     assert_eq!(a, b);
     assert_ne!(a, c, "another seed explores differently");
     assert_eq!(a.iter().filter(|r| r.greedy).count(), 6);
+}
+
+#[test]
+fn stop_on_goal_ends_right_after_the_first_greedy_success() {
+    // Two evaluation episodes per evaluation, so the run must also stop in the middle of one.
+    let run = |stop_on_goal| {
+        let mut env = Grid::new();
+        let mut b = make_bolt(false);
+        let run = RunConfig {
+            episodes: 3000,
+            seed: 4,
+            eval_every: 20,
+            eval_episodes: 2,
+            stop_on_goal,
+            ..RunConfig::default()
+        };
+        let mut result = train(&mut env, &mut b, &config(Algorithm::QLearning), &run).unwrap();
+        for r in &mut result.curve {
+            r.seconds = 0.0;
+        }
+        result
+    };
+    let full = run(false);
+    let stopped = run(true);
+    assert_eq!(full.episodes, 3000);
+    let first = full
+        .curve
+        .iter()
+        .position(|r| r.greedy && r.goal)
+        .expect("the full run reaches the goal");
+    assert!(
+        full.curve[first].episode < 3000,
+        "the goal must come before the budget ends for the test to mean anything"
+    );
+    // The stopped run is the full run's curve cut right after that row: same seed, same
+    // choices up to it, and nothing after it.
+    assert_eq!(stopped.curve, full.curve[..=first]);
+    assert_eq!(stopped.episodes, full.curve[first].episode);
+    assert_eq!(stopped.env_steps, full.curve[first].env_steps);
 }

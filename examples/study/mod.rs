@@ -55,6 +55,8 @@ fn learner(name: &str, gamma: f64) -> Result<(LearnerConfig, bool), String> {
     let (algo, shaping) = match name {
         "nsarsa" => (Algorithm::NStepSarsa, false),
         "nsarsa+shaping" => (Algorithm::NStepSarsa, true),
+        "nq" => (Algorithm::NStepQ, false),
+        "nq+shaping" => (Algorithm::NStepQ, true),
         "crm" => (Algorithm::Crm, false),
         "crm+shaping" => (Algorithm::Crm, true),
         _ => return Err(format!("unknown learner `{name}`")),
@@ -120,6 +122,7 @@ pub fn run(
                 seed,
                 eval_every: budget.eval_every,
                 eval_episodes: 1,
+                stop_on_goal: true,
                 ..RunConfig::default()
             };
             let result = train(&mut *env, &mut bolt, &config, &run).map_err(|e| e.to_string())?;

@@ -88,7 +88,7 @@ impl Learner {
             alpha.is_none(),
             config.dense_limit,
         );
-        let n = if config.algorithm == Algorithm::NStepSarsa {
+        let n = if matches!(config.algorithm, Algorithm::NStepSarsa | Algorithm::NStepQ) {
             config.n
         } else {
             1
@@ -243,6 +243,27 @@ impl Learner {
                     while !self.pending.is_empty() {
                         self.update_oldest(boot);
                     }
+                }
+                next
+            }
+            Algorithm::NStepQ => {
+                let next = self.act(t.next_state, rng);
+                self.pending.push_back((t.state, t.action, t.reward));
+                let ended = t.terminated || t.truncated;
+                let boot = if t.terminated {
+                    0.0
+                } else {
+                    self.table.max(t.next_state)
+                };
+                // Rewards after an exploratory action belong to another policy than the
+                // greedy one: every pending return ends here, bootstrapped from the max.
+                let explores = !ended && self.table.get(t.next_state, next) < boot;
+                if ended || explores {
+                    while !self.pending.is_empty() {
+                        self.update_oldest(boot);
+                    }
+                } else if self.pending.len() >= self.config.n {
+                    self.update_oldest(boot);
                 }
                 next
             }

@@ -31,6 +31,10 @@ pub enum Algorithm {
     Sarsa,
     /// n-step SARSA (the paper's learner).
     NStepSarsa,
+    /// Watkins-style n-step Q-learning: n-step returns bootstrapped from max_a Q, cut short
+    /// at the first exploratory (non-greedy) action, so that it learns the greedy policy's
+    /// values whatever ε is.
+    NStepQ,
     /// Q-learning with counterfactual experiences over DFA states (Icarte et al., JAIR 2022).
     Crm,
 }
@@ -42,9 +46,10 @@ impl std::str::FromStr for Algorithm {
             "q" | "qlearning" | "q-learning" => Ok(Algorithm::QLearning),
             "sarsa" => Ok(Algorithm::Sarsa),
             "nsarsa" | "n-step-sarsa" => Ok(Algorithm::NStepSarsa),
+            "nq" | "n-step-q" => Ok(Algorithm::NStepQ),
             "crm" => Ok(Algorithm::Crm),
             _ => Err(AgentError::BadConfig(format!(
-                "unknown algorithm `{s}` (q, sarsa, nsarsa, crm)"
+                "unknown algorithm `{s}` (q, sarsa, nsarsa, nq, crm)"
             ))),
         }
     }
@@ -89,7 +94,7 @@ pub struct LearnerConfig {
     pub epsilon: Epsilon,
     /// Step size.
     pub step_size: StepSize,
-    /// n of n-step SARSA (at least 1).
+    /// n of n-step SARSA and n-step Q-learning (at least 1).
     pub n: usize,
     /// Initial value of every entry (optimistic when above the best return).
     pub q_init: f64,

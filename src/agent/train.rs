@@ -8,6 +8,9 @@
 //! Determinism: one `Pcg64` seeded by [`RunConfig::seed`] draws every episode's reset seed and
 //! every exploration choice, so two runs with one seed give the same curve (the wall-clock
 //! column aside; a wall-clock budget can also stop two runs at different episodes).
+//!
+//! A run ends when its episode, step or time budget is spent, or, with
+//! [`RunConfig::stop_on_goal`], right after its first greedy evaluation episode at the goal.
 
 use std::time::Instant;
 
@@ -33,6 +36,11 @@ pub struct RunConfig {
     pub eval_every: u64,
     /// How many greedy episodes per evaluation.
     pub eval_episodes: u64,
+    /// End the run right after the first greedy evaluation episode that reaches the goal
+    /// (every DFA accepting); `false` spends the whole budget. Absent from older policy files,
+    /// which read as `false`.
+    #[serde(default)]
+    pub stop_on_goal: bool,
 }
 
 impl Default for RunConfig {
@@ -44,6 +52,7 @@ impl Default for RunConfig {
             seed: 0,
             eval_every: 100,
             eval_episodes: 1,
+            stop_on_goal: false,
         }
     }
 }
@@ -147,7 +156,8 @@ pub fn train_with<E: Environment + ?Sized>(
     let mut curve = Vec::new();
     let mut env_steps = 0u64;
     let mut episodes = 0u64;
-    while episodes < run.episodes {
+    let mut reached = false;
+    while episodes < run.episodes && !reached {
         if run
             .max_seconds
             .is_some_and(|s| start.elapsed().as_secs_f64() >= s)
@@ -208,7 +218,11 @@ pub fn train_with<E: Environment + ?Sized>(
                 row.env_steps = env_steps;
                 row.seconds = start.elapsed().as_secs_f64();
                 on_row(&row);
+                reached = run.stop_on_goal && row.goal;
                 curve.push(row);
+                if reached {
+                    break;
+                }
             }
         }
     }

@@ -48,7 +48,7 @@ pub struct Args {
     /// A spec document (`*.bolt`); default: the environment's own.
     #[arg(long)]
     pub spec: Option<PathBuf>,
-    /// The learner: q, sarsa, nsarsa, crm.
+    /// The learner: q, sarsa, nsarsa, nq (n-step Q-learning), crm.
     #[arg(long, default_value = "nsarsa")]
     pub algo: String,
     /// Training episodes.
@@ -63,6 +63,9 @@ pub struct Args {
     /// A greedy evaluation episode after every E training episodes (0: none).
     #[arg(long, default_value_t = 100)]
     pub eval_every: u64,
+    /// End training at the first greedy evaluation that reaches the goal.
+    #[arg(long)]
+    pub stop_on_goal: bool,
     /// Output directory.
     #[arg(long, default_value = "bolt-run")]
     pub out: PathBuf,
@@ -226,6 +229,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         max_seconds: args.seconds,
         seed: args.seed,
         eval_every: args.eval_every,
+        stop_on_goal: args.stop_on_goal,
         ..RunConfig::default()
     };
     std::fs::create_dir_all(&args.out).with_context(|| args.out.display().to_string())?;
