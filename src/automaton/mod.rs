@@ -11,6 +11,8 @@
 //! reachability, sinks) run on the target graph and never look at individual letters, so their
 //! cost follows the number of states and edges, not 2^fluents.
 
+pub(crate) mod bdd_util;
+pub(crate) mod diagram;
 mod queries;
 
 use std::sync::Arc;

@@ -1,22 +1,26 @@
-//! Minimization of DFAs by partition refinement on BDD signatures.
+//! Minimization of DFAs by partition refinement on decision-diagram signatures.
+//!
+//! Minimization works on the shared transition diagram of
+//! [`crate::automaton::diagram::SharedDfa`] (one multi-terminal diagram per state, leaves are
+//! targets, nodes hash-consed across states). The signature of a state under a partition is
+//! its diagram with every leaf renamed to the leaf's class, rebuilt in a hash-consed table: two
+//! states have the same signature iff they send every letter to the same class, and that test
+//! is one integer comparison. Letters are never enumerated and no guard BDD is built.
 //!
 //! Two algorithms, selectable by [`Algorithm`], both giving the unique minimal complete DFA of the
 //! reachable part (states renumbered breadth-first from the initial state):
 //!
-//! - **Moore**: every round, the signature of a state is its class plus, for every class it can
-//!   reach, the union of the guards leading there (one canonical BDD per target class, interned
-//!   to a small id). States with equal signatures stay together; rounds stop when no class
-//!   splits. Cost per round O(edges × guard size); at most `states` rounds, usually few.
+//! - **Moore**: every round relabels the whole shared table in one pass, children first
+//!   (O(diagram nodes) per round); states with equal (class, signature) stay together; rounds
+//!   stop when no class splits. Few rounds on most translations, up to `states` on chains.
 //! - **Hopcroft**: a splitter worklist — only the classes that have a predecessor in a class that
-//!   just split are re-examined, and only their states are re-signed. Same result, less work on
-//!   DFAs with many states and long chains.
-//!
-//! Guards are compared by identity of interned BDDs, never by enumerating letters.
+//!   just split are re-examined, and only their states are re-signed (O(own diagram) each). Same
+//!   result, less work on DFAs with long chains.
 
-use biodivine_lib_bdd::Bdd;
 use rustc_hash::FxHashMap;
 
-use crate::automaton::{Dfa, Edge, StateId};
+use crate::automaton::Dfa;
+use crate::automaton::diagram::{Diagram, Ref, SharedDfa, Walk};
 
 /// Which refinement algorithm to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -41,43 +45,6 @@ impl std::str::FromStr for Algorithm {
     }
 }
 
-/// Interns guards so signatures compare by small ids.
-#[derive(Default)]
-struct GuardTable {
-    ids: FxHashMap<Bdd, u32>,
-}
-
-impl GuardTable {
-    fn id(&mut self, g: Bdd) -> u32 {
-        let next = self.ids.len() as u32;
-        *self.ids.entry(g).or_insert(next)
-    }
-}
-
-/// The signature of `s` under `class`: its own class and the interned union of guards per
-/// target class, sorted by class.
-fn signature(
-    dfa: &Dfa,
-    s: StateId,
-    class: &[u32],
-    guards: &mut GuardTable,
-) -> (u32, Vec<(u32, u32)>) {
-    let mut by_class: Vec<(u32, Bdd)> = Vec::new();
-    for e in dfa.edges(s) {
-        let c = class[e.target.index()];
-        match by_class.iter_mut().find(|(k, _)| *k == c) {
-            Some((_, g)) => *g = g.or(&e.guard),
-            None => by_class.push((c, e.guard.clone())),
-        }
-    }
-    by_class.sort_by_key(|(c, _)| *c);
-    let sig = by_class
-        .into_iter()
-        .map(|(c, g)| (c, guards.id(g)))
-        .collect();
-    (class[s.index()], sig)
-}
-
 /// The minimal DFA equivalent to `dfa` (which must be valid).
 ///
 /// ```
@@ -97,32 +64,55 @@ fn signature(
 /// assert_eq!(minimize(&d, Algorithm::Hopcroft).num_states(), 2);
 /// ```
 pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
-    let dfa = dfa.reachable_part();
-    let class = match algorithm {
-        Algorithm::Moore => moore(&dfa),
-        Algorithm::Hopcroft => hopcroft(&dfa),
-    };
-    quotient(&dfa, &class)
+    minimize_shared(&SharedDfa::from_dfa(dfa), algorithm).to_dfa(dfa.alphabet())
 }
 
-fn initial_partition(dfa: &Dfa) -> (Vec<u32>, usize) {
-    let any_acc = dfa.states().any(|s| dfa.is_accepting(s));
-    let any_rej = dfa.states().any(|s| !dfa.is_accepting(s));
+/// The minimal DFA of a shared-diagram DFA whose states are all reachable (as the translator
+/// builds them).
+pub(crate) fn minimize_shared(dfa: &SharedDfa, algorithm: Algorithm) -> SharedDfa {
+    let class = match algorithm {
+        Algorithm::Moore => moore(dfa),
+        Algorithm::Hopcroft => hopcroft(dfa),
+    };
+    quotient(dfa, &class)
+}
+
+fn initial_partition(dfa: &SharedDfa) -> (Vec<u32>, usize) {
+    let any_acc = dfa.accepting.iter().any(|&a| a);
+    let any_rej = dfa.accepting.iter().any(|&a| !a);
     let class: Vec<u32> = dfa
-        .states()
-        .map(|s| if dfa.is_accepting(s) && any_rej { 1 } else { 0 })
+        .accepting
+        .iter()
+        .map(|&a| if a && any_rej { 1 } else { 0 })
         .collect();
     (class, usize::from(any_acc) + usize::from(any_rej))
 }
 
-fn moore(dfa: &Dfa) -> Vec<u32> {
+/// A child under the current classes: a leaf renamed to its class, or a node's relabelling.
+fn relabel(mapped: &[Ref], class: &[u32], r: Ref) -> Ref {
+    match r.target() {
+        Some(t) => Ref::leaf(class[t as usize]),
+        None => mapped[r.index()],
+    }
+}
+
+fn moore(dfa: &SharedDfa) -> Vec<u32> {
     let (mut class, mut count) = initial_partition(dfa);
-    let mut guards = GuardTable::default();
+    let nodes = dfa.diagram.nodes();
+    let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
     loop {
-        let mut ids: FxHashMap<(u32, Vec<(u32, u32)>), u32> = FxHashMap::default();
+        // One pass over the shared table, children first, relabels every state's diagram at
+        // once: equal relabelled roots mean equal transitions up to the current classes.
+        let mut table = Diagram::default();
+        for (i, n) in nodes.iter().enumerate() {
+            let lo = relabel(&mapped, &class, n.lo);
+            let hi = relabel(&mapped, &class, n.hi);
+            mapped[i] = table.mk(n.var, lo, hi);
+        }
+        let mut ids: FxHashMap<(u32, Ref), u32> = FxHashMap::default();
         let mut next = Vec::with_capacity(class.len());
-        for s in dfa.states() {
-            let sig = signature(dfa, s, &class, &mut guards);
+        for (s, &root) in dfa.roots.iter().enumerate() {
+            let sig = (class[s], relabel(&mapped, &class, root));
             let n = ids.len() as u32;
             next.push(*ids.entry(sig).or_insert(n));
         }
@@ -135,24 +125,66 @@ fn moore(dfa: &Dfa) -> Vec<u32> {
     }
 }
 
-fn hopcroft(dfa: &Dfa) -> Vec<u32> {
+/// The signature of one state under `class`: its diagram with leaves renamed to classes, as a
+/// reference into `table` (kept across calls: class ids never change meaning for the states
+/// that keep them, and equal references mean equal signatures).
+fn signature(
+    dfa: &SharedDfa,
+    s: usize,
+    class: &[u32],
+    table: &mut Diagram,
+    memo: &mut FxHashMap<u32, Ref>,
+) -> Ref {
+    memo.clear();
+    let mut stack: Vec<(Ref, bool)> = vec![(dfa.roots[s], false)];
+    let mut result = Ref::leaf(0);
+    while let Some((r, expanded)) = stack.pop() {
+        let value = match r.target() {
+            Some(t) => Ref::leaf(class[t as usize]),
+            None if expanded => {
+                let n = dfa.diagram.node(r);
+                let get = |c: Ref, memo: &FxHashMap<u32, Ref>| match c.target() {
+                    Some(t) => Ref::leaf(class[t as usize]),
+                    None => memo[&c.raw()],
+                };
+                let (lo, hi) = (get(n.lo, memo), get(n.hi, memo));
+                let v = table.mk(n.var, lo, hi);
+                memo.insert(r.raw(), v);
+                v
+            }
+            None => {
+                if let Some(&v) = memo.get(&r.raw()) {
+                    v
+                } else {
+                    let n = dfa.diagram.node(r);
+                    stack.push((r, true));
+                    stack.push((n.hi, false));
+                    stack.push((n.lo, false));
+                    continue;
+                }
+            }
+        };
+        result = value;
+    }
+    result
+}
+
+fn hopcroft(dfa: &SharedDfa) -> Vec<u32> {
     let n = dfa.num_states();
     let (mut class, count) = initial_partition(dfa);
     let mut preds: Vec<Vec<u32>> = vec![Vec::new(); n];
-    for s in dfa.states() {
-        for e in dfa.edges(s) {
-            preds[e.target.index()].push(s.0);
+    let mut walk = Walk::new(dfa.diagram.len());
+    for s in 0..n {
+        for t in dfa.targets(s, &mut walk) {
+            preds[t as usize].push(s as u32);
         }
-    }
-    for p in &mut preds {
-        p.sort_unstable();
-        p.dedup();
     }
     let mut members: Vec<Vec<u32>> = vec![Vec::new(); count];
     for s in 0..n {
         members[class[s] as usize].push(s as u32);
     }
-    let mut guards = GuardTable::default();
+    let mut table = Diagram::default();
+    let mut memo = FxHashMap::default();
     // Every class is examined once; afterwards a class is examined again only when a class it
     // points into has split, because only then can the signatures of its states change.
     let mut queued = vec![true; count];
@@ -162,11 +194,11 @@ fn hopcroft(dfa: &Dfa) -> Vec<u32> {
         if members[c as usize].len() < 2 {
             continue;
         }
-        let mut groups: FxHashMap<Vec<(u32, u32)>, Vec<u32>> = FxHashMap::default();
-        let mut order: Vec<Vec<(u32, u32)>> = Vec::new();
+        let mut groups: FxHashMap<Ref, Vec<u32>> = FxHashMap::default();
+        let mut order: Vec<Ref> = Vec::new();
         for &s in &members[c as usize] {
-            let (_, sig) = signature(dfa, StateId(s), &class, &mut guards);
-            let entry = groups.entry(sig.clone()).or_default();
+            let sig = signature(dfa, s as usize, &class, &mut table, &mut memo);
+            let entry = groups.entry(sig).or_default();
             if entry.is_empty() {
                 order.push(sig);
             }
@@ -204,35 +236,30 @@ fn hopcroft(dfa: &Dfa) -> Vec<u32> {
     class
 }
 
-/// Build the quotient DFA of a partition and renumber it breadth-first.
-fn quotient(dfa: &Dfa, class: &[u32]) -> Dfa {
+/// The quotient of a partition: one state per class, its diagram that of any member with
+/// leaves renamed to classes (all members agree, the partition being stable).
+fn quotient(dfa: &SharedDfa, class: &[u32]) -> SharedDfa {
     let count = class.iter().copied().max().map_or(0, |m| m as usize + 1);
-    let mut representative: Vec<Option<StateId>> = vec![None; count];
-    for s in dfa.states() {
-        representative[class[s.index()] as usize].get_or_insert(s);
+    let mut representative: Vec<Option<usize>> = vec![None; count];
+    for s in 0..dfa.num_states() {
+        representative[class[s] as usize].get_or_insert(s);
     }
-    let initial = StateId(class[dfa.initial().index()]);
-    let mut q = Dfa::new(dfa.alphabet().clone(), count, initial);
+    let mut out = SharedDfa {
+        initial: class[dfa.initial as usize],
+        ..SharedDfa::default()
+    };
+    let mut memo = FxHashMap::default();
     let mut names = Vec::with_capacity(count);
-    for (c, rep) in representative.iter().enumerate() {
-        let Some(rep) = *rep else { continue };
-        q.set_accepting(StateId(c as u32), dfa.is_accepting(rep));
-        let mut out: Vec<Edge> = Vec::new();
-        for e in dfa.edges(rep) {
-            let t = StateId(class[e.target.index()]);
-            match out.iter_mut().find(|x| x.target == t) {
-                Some(x) => x.guard = x.guard.or(&e.guard),
-                None => out.push(Edge {
-                    guard: e.guard.clone(),
-                    target: t,
-                }),
-            }
+    for rep in representative.into_iter().flatten() {
+        out.roots
+            .push(signature(dfa, rep, class, &mut out.diagram, &mut memo));
+        out.accepting.push(dfa.accepting[rep]);
+        if let Some(n) = &dfa.names {
+            names.push(n[rep].clone());
         }
-        q.set_edges(StateId(c as u32), out);
-        names.push(dfa.state_name(rep).map(str::to_owned));
     }
-    if names.iter().all(Option::is_some) && names.len() == count {
-        q.set_state_names(names.into_iter().flatten().collect());
+    if dfa.names.is_some() {
+        out.names = Some(names);
     }
-    q.reachable_part()
+    out
 }

@@ -17,7 +17,7 @@ use super::direct::{Construction, translate_direct};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
 use crate::automaton::{Dfa, StateId};
-use crate::minimize::minimize;
+use crate::minimize::{minimize, minimize_shared};
 use crate::product::{BoolOp, ProductConfig, intersect_all_with, product_with_config};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula, Node};
@@ -79,7 +79,7 @@ impl Parts<'_> {
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
-                Ok(self.reduce(d))
+                Ok(minimize_shared(&d, self.config.minimization).to_dfa(self.alphabet))
             }
         }
     }

@@ -22,13 +22,13 @@
 //! Past operators are evaluated where they stand; a past operator may not contain a future one
 //! (`Y F a` is rejected with [`TranslateError::FutureUnderPast`]).
 
-use biodivine_lib_bdd::{Bdd, BddPointer, BddVariable, BddVariableSet};
+use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable, BddVariableSet};
 use rustc_hash::FxHashMap;
 
-use super::bdd_util::{canonical, canonical_at, split_at_level};
 use super::{TranslateConfig, TranslateError};
-use crate::alphabet::{Alphabet, FluentId};
-use crate::automaton::{Dfa, Edge, StateId};
+use crate::alphabet::Alphabet;
+use crate::automaton::bdd_util::{canonical, canonical_at, canonical_nodes};
+use crate::automaton::diagram::{Ref, SharedDfa};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
 use std::sync::Arc;
@@ -639,7 +639,90 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
     Ok(out)
 }
 
-/// Translate `f` over `alphabet` by progression (unminimized; states are reachable).
+/// The states found so far, by their node in [`Below`]; state 0 (the initial state) has none.
+struct States {
+    node: Vec<u32>,
+    index: FxHashMap<u32, u32>,
+    max: usize,
+}
+
+impl States {
+    /// The leaf of the state whose obligations are `node`, added if new.
+    fn leaf(&mut self, node: u32) -> Result<Ref, Fail> {
+        if let Some(&id) = self.index.get(&node) {
+            return Ok(Ref::leaf(id));
+        }
+        if self.node.len() >= self.max {
+            return Err(Fail::Error(TranslateError::TooManyStates(self.max)));
+        }
+        let id = self.node.len() as u32;
+        self.node.push(node);
+        self.index.insert(node, id);
+        Ok(Ref::leaf(id))
+    }
+}
+
+/// A hash-consed table of BDD nodes over the variables below the fluents (first flag, memory,
+/// obligations): 0 is false, 1 is true. Equal ids are equal functions, because the nodes come
+/// from reduced BDDs and are shared.
+struct Below {
+    num_vars: u16,
+    nodes: Vec<(u16, u32, u32)>,
+    unique: FxHashMap<(u16, u32, u32), u32>,
+}
+
+impl Below {
+    fn new(num_vars: u16) -> Below {
+        Below {
+            num_vars,
+            nodes: vec![(num_vars, 0, 0), (num_vars, 1, 1)],
+            unique: FxHashMap::default(),
+        }
+    }
+
+    fn mk(&mut self, var: u16, lo: u32, hi: u32) -> u32 {
+        let next = self.nodes.len() as u32;
+        let id = *self.unique.entry((var, lo, hi)).or_insert(next);
+        if id == next {
+            self.nodes.push((var, lo, hi));
+        }
+        id
+    }
+
+    /// The function of node `id` as a BDD in canonical layout.
+    fn bdd(&self, id: u32) -> Bdd {
+        let mut out = vec![BddNode::mk_zero(self.num_vars)];
+        if id == 0 {
+            return canonical_nodes(&out, BddPointer::zero());
+        }
+        out.push(BddNode::mk_one(self.num_vars));
+        let mut new_index: FxHashMap<u32, u32> = FxHashMap::default();
+        new_index.insert(0, 0);
+        new_index.insert(1, 1);
+        let mut stack = vec![(id, false)];
+        while let Some((n, expanded)) = stack.pop() {
+            if new_index.contains_key(&n) {
+                continue;
+            }
+            let (var, lo, hi) = self.nodes[n as usize];
+            if expanded {
+                let node = BddNode::mk_node(
+                    BddVariable::from_index(var as usize),
+                    BddPointer::from_index(new_index[&lo] as usize),
+                    BddPointer::from_index(new_index[&hi] as usize),
+                );
+                new_index.insert(n, out.len() as u32);
+                out.push(node);
+            } else {
+                stack.push((n, true));
+                stack.push((hi, false));
+                stack.push((lo, false));
+            }
+        }
+        canonical_nodes(&out, BddPointer::from_index(out.len() - 1))
+    }
+}
+
 /// Figures of one construction, for scaling studies.
 pub(crate) struct Construction {
     pub peak_bdd_nodes: usize,
@@ -652,7 +735,7 @@ pub(crate) fn translate_direct(
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
     at_last: bool,
-) -> Result<(Dfa, Construction), TranslateError> {
+) -> Result<(SharedDfa, Construction), TranslateError> {
     let mut arena = arena.clone();
     // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ). The
     // compositional strategy reads pure-past parts of a future formula at position 0 instead.
@@ -702,7 +785,7 @@ fn run(
     has_past: bool,
     capacity: usize,
     config: &TranslateConfig,
-) -> Result<(Dfa, Construction), Fail> {
+) -> Result<(SharedDfa, Construction), Fail> {
     let k = alphabet.len();
     let total = k + 1 + memory.len() + capacity;
     if total >= u16::MAX as usize {
@@ -749,59 +832,90 @@ fn run(
         root_obligation
     };
 
-    let mut states: Vec<Bdd> = vec![initial_state];
-    let mut index: FxHashMap<Bdd, StateId> = FxHashMap::default();
-    let mut accepting = vec![initial_accepting];
-    let mut edges: Vec<Vec<Edge>> = Vec::new();
-    let tt = alphabet.tt();
-    let mut next = 0;
+    // Successor states are interned by their node in one hash-consed table of the BDD parts
+    // below the fluents (`Below`): a state's identity is then one integer, found in one pass
+    // over the transition BDD, and its BDD is rebuilt from the table only when it is expanded.
+    let mut below = Below::new(total as u16);
+    let mut states = States {
+        node: vec![u32::MAX],
+        index: FxHashMap::default(),
+        max: config.max_states,
+    };
+    let mut out = SharedDfa::default();
     let mut peak = 0;
-    while next < states.len() {
-        let s = states[next].clone();
+    let mut top: Vec<Ref> = Vec::new();
+    let mut node_of: Vec<u32> = Vec::new();
+    let mut next = 0;
+    while next < states.node.len() {
+        let s = if next == 0 {
+            initial_state.clone()
+        } else {
+            below.bdd(states.node[next])
+        };
         let obligations = p.load_state(&s);
-        if next > 0 {
-            accepting.push(p.accepting(&obligations));
-        }
+        out.accepting.push(if next == 0 {
+            initial_accepting
+        } else {
+            p.accepting(&obligations)
+        });
         // Closing the whole transition before cutting it keeps its fluent part small: successors
         // equal up to the implications are one sub-diagram instead of many.
         let t = p.transition(&obligations)?;
         let t = p.close_up(&t);
         peak = peak.max(t.size());
-        let parts = split_at_level(&t, k, &tt, |var, value| {
-            alphabet.literal(FluentId(var as u16), value)
-        });
-        let mut out = Vec::with_capacity(parts.len());
-        for (ptr, guard) in parts {
-            let succ = canonical_at(&t, ptr);
-            let id = match index.get(&succ) {
-                Some(&id) => id,
-                None => {
-                    let id = StateId(states.len() as u32);
-                    if states.len() >= config.max_states {
-                        return Err(Fail::Error(TranslateError::TooManyStates(
-                            config.max_states,
-                        )));
-                    }
-                    states.push(succ.clone());
-                    index.insert(succ, id);
-                    id
-                }
-            };
-            match out.iter_mut().find(|e: &&mut Edge| e.target == id) {
-                Some(e) => e.guard = e.guard.or(&guard),
-                None => out.push(Edge { guard, target: id }),
+        // One pass over T, children first: nodes below the fluents are interned (each boundary
+        // node is a successor state), nodes on fluents become this state's diagram.
+        let size = t.size();
+        top.clear();
+        top.resize(size, Ref::leaf(0));
+        node_of.clear();
+        node_of.resize(size, 0);
+        let is_top = |i: usize| {
+            let p = BddPointer::from_index(i);
+            !p.is_terminal() && t.var_of(p).to_index() < k
+        };
+        for i in 0..size {
+            let ptr = BddPointer::from_index(i);
+            if ptr.is_terminal() {
+                node_of[i] = u32::from(ptr.is_one());
+                continue;
+            }
+            let var = t.var_of(ptr).to_index();
+            let (lo, hi) = (
+                t.low_link_of(ptr).to_index(),
+                t.high_link_of(ptr).to_index(),
+            );
+            debug_assert!(
+                lo < i && hi < i,
+                "biodivine node vectors are children-first"
+            );
+            if var >= k {
+                node_of[i] = below.mk(var as u16, node_of[lo], node_of[hi]);
+            } else {
+                let l = if is_top(lo) {
+                    top[lo]
+                } else {
+                    states.leaf(node_of[lo])?
+                };
+                let h = if is_top(hi) {
+                    top[hi]
+                } else {
+                    states.leaf(node_of[hi])?
+                };
+                top[i] = out.diagram.mk(var as u16, l, h);
             }
         }
-        edges.push(out);
+        let root = t.root_pointer().to_index();
+        let root = if is_top(root) {
+            top[root]
+        } else {
+            states.leaf(node_of[root])?
+        };
+        out.roots.push(root);
         next += 1;
     }
-    let mut dfa = Dfa::new(alphabet.clone(), states.len(), StateId(0));
-    for (i, out) in edges.into_iter().enumerate() {
-        dfa.set_accepting(StateId(i as u32), accepting[i]);
-        dfa.set_edges(StateId(i as u32), out);
-    }
     Ok((
-        dfa,
+        out,
         Construction {
             peak_bdd_nodes: peak,
             obligations: p.obligations.len(),

@@ -11,7 +11,6 @@
 //! initial state, so two runs give identical automata. Potentially exponential steps have a limit
 //! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory.
 
-mod bdd_util;
 mod compositional;
 mod direct;
 mod order;
@@ -20,6 +19,7 @@ use std::sync::Arc;
 
 use crate::alphabet::{Alphabet, AlphabetError};
 use crate::automaton::Dfa;
+use crate::automaton::diagram::SharedDfa;
 use crate::minimize::{self, Algorithm};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula};
@@ -171,20 +171,21 @@ pub fn translate_with_stats(
     config: &TranslateConfig,
 ) -> Result<(Dfa, TranslateStats), TranslateError> {
     let start = std::time::Instant::now();
-    let (dfa, construction) = match config.strategy {
+    let (raw, construction) = match config.strategy {
         Strategy::Direct => {
             direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))?
         }
         Strategy::Compositional => {
-            compositional::translate_compositional(arena, f, alphabet, config)?
+            let (dfa, c) = compositional::translate_compositional(arena, f, alphabet, config)?;
+            (SharedDfa::from_dfa(&dfa), c)
         }
     };
-    debug_assert_eq!(dfa.validate(), Ok(()));
     let construct_seconds = start.elapsed().as_secs_f64();
     let start = std::time::Instant::now();
-    let minimal = minimize::minimize(&dfa, config.minimization);
+    let minimal = minimize::minimize_shared(&raw, config.minimization).to_dfa(alphabet);
+    debug_assert_eq!(minimal.validate(), Ok(()));
     let stats = TranslateStats {
-        raw_states: dfa.num_states(),
+        raw_states: raw.num_states(),
         peak_bdd_nodes: construction.peak_bdd_nodes,
         obligations: construction.obligations,
         construct_seconds,
@@ -203,12 +204,12 @@ pub fn translate_unminimized(
     match config.strategy {
         Strategy::Direct => {
             direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))
+                .map(|(d, _)| d.to_dfa(alphabet))
         }
         Strategy::Compositional => {
-            compositional::translate_compositional(arena, f, alphabet, config)
+            compositional::translate_compositional(arena, f, alphabet, config).map(|(d, _)| d)
         }
     }
-    .map(|(dfa, _)| dfa)
 }
 
 #[cfg(test)]

@@ -1,0 +1,542 @@
+//! Shared transition diagrams: the working representation of the translator and the minimizer.
+//!
+//! A [`SharedDfa`] keeps, for every state, its whole transition function as one multi-terminal
+//! decision diagram over the fluents whose leaves are target states, and all states share one
+//! hash-consed node table ([`Diagram`]), as MONA and Spot's MTDFAs do. Compared with a [`Dfa`]'s
+//! one guard BDD per edge this matters when states have many edges: a state whose 2^k successors
+//! are told apart by k fluents costs 2^k − 1 nodes here, built without a single BDD operation,
+//! where separate guards cost k·2^k nodes and the Boolean operations that built them.
+//!
+//! Invariants: nodes are reduced (`lo != hi`) and unique (hash-consed), and every node's children
+//! were created before it, so the node vector is in topological order (children first) and a
+//! pass over it in index order meets children before parents. Variables increase downwards.
+//! Leaves are state ids of the owning [`SharedDfa`].
+//!
+//! Conversions: [`SharedDfa::from_dfa`] folds a DFA's guards into the table (one if-then-else
+//! per edge, memoized); [`SharedDfa::to_dfa`] extracts one guard per target — for each target,
+//! only the nodes from which it is reachable are visited — and numbers states breadth-first.
+
+use std::sync::Arc;
+
+use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable};
+use rustc_hash::FxHashMap;
+
+use super::bdd_util::canonical_nodes;
+use super::{Dfa, Edge, StateId};
+use crate::alphabet::Alphabet;
+
+const LEAF: u32 = 1 << 31;
+
+/// A reference into a [`Diagram`]: an inner node, or a leaf naming a target state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Ref(u32);
+
+impl Ref {
+    /// The leaf of state `target`.
+    pub(crate) fn leaf(target: u32) -> Ref {
+        debug_assert!(target < LEAF);
+        Ref(target | LEAF)
+    }
+
+    /// The target state of a leaf.
+    pub(crate) fn target(self) -> Option<u32> {
+        (self.0 & LEAF != 0).then_some(self.0 & !LEAF)
+    }
+
+    /// The raw id (a node index, or a leaf with the top bit set), for hashing.
+    pub(crate) fn raw(self) -> u32 {
+        self.0
+    }
+
+    pub(crate) fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// An inner node: `var` decides between `lo` (false) and `hi` (true).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Node {
+    pub(crate) var: u16,
+    pub(crate) lo: Ref,
+    pub(crate) hi: Ref,
+}
+
+/// A hash-consed table of reduced decision nodes with state leaves.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Diagram {
+    nodes: Vec<Node>,
+    unique: FxHashMap<Node, u32>,
+}
+
+impl Diagram {
+    /// The node `var ? hi : lo`, reduced and shared.
+    pub(crate) fn mk(&mut self, var: u16, lo: Ref, hi: Ref) -> Ref {
+        if lo == hi {
+            return lo;
+        }
+        let node = Node { var, lo, hi };
+        let next = self.nodes.len() as u32;
+        let id = *self.unique.entry(node).or_insert(next);
+        if id == next {
+            debug_assert!(next < LEAF, "more than 2^31 diagram nodes");
+            self.nodes.push(node);
+        }
+        Ref(id)
+    }
+
+    /// Number of inner nodes.
+    pub(crate) fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The inner node behind `r` (which must not be a leaf).
+    pub(crate) fn node(&self, r: Ref) -> Node {
+        self.nodes[r.index()]
+    }
+
+    /// All inner nodes, children before parents.
+    pub(crate) fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    fn var(&self, r: Ref) -> u16 {
+        match r.target() {
+            Some(_) => u16::MAX,
+            None => self.nodes[r.index()].var,
+        }
+    }
+
+    /// `guard ? then : rest`, where `guard` is a BDD over the fluents.
+    fn ite(
+        &mut self,
+        guard: &Bdd,
+        p: BddPointer,
+        then: Ref,
+        rest: Ref,
+        memo: &mut FxHashMap<(BddPointer, Ref), Ref>,
+    ) -> Ref {
+        if p.is_zero() {
+            return rest;
+        }
+        if p.is_one() {
+            return then;
+        }
+        if let Some(&r) = memo.get(&(p, rest)) {
+            return r;
+        }
+        let gv = guard.var_of(p).to_index() as u16;
+        let rv = self.var(rest);
+        let v = gv.min(rv);
+        let (g0, g1) = if gv == v {
+            (guard.low_link_of(p), guard.high_link_of(p))
+        } else {
+            (p, p)
+        };
+        let (r0, r1) = if rv == v {
+            let n = self.node(rest);
+            (n.lo, n.hi)
+        } else {
+            (rest, rest)
+        };
+        let lo = self.ite(guard, g0, then, r0, memo);
+        let hi = self.ite(guard, g1, then, r1, memo);
+        let r = self.mk(v, lo, hi);
+        memo.insert((p, rest), r);
+        r
+    }
+}
+
+/// A DFA whose transitions live in one shared [`Diagram`]: state `s` goes, on a letter, to the
+/// leaf reached from `roots[s]`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct SharedDfa {
+    pub(crate) diagram: Diagram,
+    pub(crate) roots: Vec<Ref>,
+    pub(crate) accepting: Vec<bool>,
+    pub(crate) initial: u32,
+    pub(crate) names: Option<Vec<String>>,
+}
+
+impl SharedDfa {
+    /// Number of states.
+    pub(crate) fn num_states(&self) -> usize {
+        self.roots.len()
+    }
+
+    /// The reachable part of a valid `dfa`, states in breadth-first order.
+    pub(crate) fn from_dfa(dfa: &Dfa) -> SharedDfa {
+        let order = dfa.bfs_order();
+        let mut new_id = vec![u32::MAX; dfa.num_states()];
+        for (i, s) in order.iter().enumerate() {
+            new_id[s.index()] = i as u32;
+        }
+        let mut out = SharedDfa {
+            initial: 0,
+            ..SharedDfa::default()
+        };
+        let mut memo = FxHashMap::default();
+        for &s in &order {
+            let edges = dfa.edges(s);
+            // Guards are disjoint and complete: start from the last target and overwrite the
+            // letters of each other edge.
+            let mut root = match edges.last() {
+                Some(e) => Ref::leaf(new_id[e.target.index()]),
+                None => Ref::leaf(new_id[s.index()]),
+            };
+            for e in edges.iter().rev().skip(1) {
+                memo.clear();
+                let leaf = Ref::leaf(new_id[e.target.index()]);
+                root = out
+                    .diagram
+                    .ite(&e.guard, e.guard.root_pointer(), leaf, root, &mut memo);
+            }
+            out.roots.push(root);
+            out.accepting.push(dfa.is_accepting(s));
+        }
+        out.names = (0..dfa.num_states())
+            .all(|i| dfa.state_name(StateId(i as u32)).is_some())
+            .then(|| {
+                order
+                    .iter()
+                    .filter_map(|&s| dfa.state_name(s).map(str::to_owned))
+                    .collect()
+            });
+        out
+    }
+
+    /// The reachable part as a [`Dfa`] over `alphabet`, states numbered breadth-first from the
+    /// initial state (targets of a state in the order a low-first walk of its diagram meets
+    /// them).
+    pub(crate) fn to_dfa(&self, alphabet: &Arc<Alphabet>) -> Dfa {
+        let mut extract = Extractor::new(self.diagram.len(), alphabet.len() as u16);
+        let mut new_id = vec![u32::MAX; self.num_states()];
+        let mut order = vec![self.initial];
+        new_id[self.initial as usize] = 0;
+        let mut all_edges: Vec<Vec<Edge>> = Vec::new();
+        let mut head = 0;
+        while head < order.len() {
+            let s = order[head];
+            head += 1;
+            let edges = extract.guards(&self.diagram, self.roots[s as usize], alphabet);
+            let renamed = edges
+                .into_iter()
+                .map(|(guard, t)| {
+                    if new_id[t as usize] == u32::MAX {
+                        new_id[t as usize] = order.len() as u32;
+                        order.push(t);
+                    }
+                    Edge {
+                        guard,
+                        target: StateId(new_id[t as usize]),
+                    }
+                })
+                .collect();
+            all_edges.push(renamed);
+        }
+        let mut dfa = Dfa::new(alphabet.clone(), order.len(), StateId(0));
+        for (i, edges) in all_edges.into_iter().enumerate() {
+            dfa.set_accepting(StateId(i as u32), self.accepting[order[i] as usize]);
+            dfa.set_edges(StateId(i as u32), edges);
+        }
+        if let Some(names) = &self.names {
+            dfa.set_state_names(order.iter().map(|&s| names[s as usize].clone()).collect());
+        }
+        dfa
+    }
+
+    /// The distinct targets of state `s`, in the order a low-first walk meets them.
+    pub(crate) fn targets(&self, s: usize, scratch: &mut Walk) -> Vec<u32> {
+        scratch.walk(&self.diagram, self.roots[s]);
+        scratch.leaves.clone()
+    }
+}
+
+/// Reusable buffers for walking one state's part of a diagram.
+pub(crate) struct Walk {
+    stamp: Vec<u32>,
+    generation: u32,
+    local: Vec<u32>,
+    /// Inner nodes of the last walk, children before parents.
+    order: Vec<u32>,
+    /// Distinct leaf targets of the last walk, in first-met order.
+    leaves: Vec<u32>,
+    leaf_seen: FxHashMap<u32, u32>,
+    stack: Vec<(Ref, bool)>,
+}
+
+impl Walk {
+    pub(crate) fn new(nodes: usize) -> Walk {
+        Walk {
+            stamp: vec![0; nodes],
+            generation: 0,
+            local: vec![0; nodes],
+            order: Vec::new(),
+            leaves: Vec::new(),
+            leaf_seen: FxHashMap::default(),
+            stack: Vec::new(),
+        }
+    }
+
+    fn seen(&self, r: Ref) -> bool {
+        self.stamp[r.index()] == self.generation
+    }
+
+    /// Visit the nodes below `root`: post-order (low before high) into `order`, leaves into
+    /// `leaves`; `local[node]` is the node's position in `order`.
+    fn walk(&mut self, diagram: &Diagram, root: Ref) {
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.generation = 1;
+        }
+        self.order.clear();
+        self.leaves.clear();
+        self.leaf_seen.clear();
+        self.stack.clear();
+        self.stack.push((root, false));
+        while let Some((r, expanded)) = self.stack.pop() {
+            if let Some(t) = r.target() {
+                if !self.leaf_seen.contains_key(&t) {
+                    self.leaf_seen.insert(t, self.leaves.len() as u32);
+                    self.leaves.push(t);
+                }
+                continue;
+            }
+            if expanded {
+                self.local[r.index()] = self.order.len() as u32;
+                self.order.push(r.0);
+                continue;
+            }
+            if self.seen(r) {
+                continue;
+            }
+            self.stamp[r.index()] = self.generation;
+            let n = diagram.node(r);
+            self.stack.push((r, true));
+            self.stack.push((n.hi, false));
+            self.stack.push((n.lo, false));
+        }
+    }
+}
+
+/// Guard extraction: for each target of a state, the BDD of the letters leading to it.
+struct Extractor {
+    walk: Walk,
+    num_vars: u16,
+    /// Per local node: parents (local indices), as a compressed adjacency list.
+    parent_start: Vec<u32>,
+    parents: Vec<u32>,
+    /// Per leaf (index in `walk.leaves`): the local nodes with an edge to it.
+    leaf_parents: Vec<Vec<u32>>,
+    mark: Vec<u32>,
+    mark_generation: u32,
+    value: Vec<BddPointer>,
+    ancestors: Vec<u32>,
+    nodes: Vec<BddNode>,
+    unique: FxHashMap<(u16, BddPointer, BddPointer), BddPointer>,
+}
+
+impl Extractor {
+    fn new(diagram_nodes: usize, num_vars: u16) -> Extractor {
+        Extractor {
+            walk: Walk::new(diagram_nodes),
+            num_vars,
+            parent_start: Vec::new(),
+            parents: Vec::new(),
+            leaf_parents: Vec::new(),
+            mark: Vec::new(),
+            mark_generation: 0,
+            value: Vec::new(),
+            ancestors: Vec::new(),
+            nodes: Vec::new(),
+            unique: FxHashMap::default(),
+        }
+    }
+
+    /// The (guard, target) pairs of the state rooted at `root`: guards disjoint, complete,
+    /// canonical; cost per target O(nodes that can reach it).
+    fn guards(&mut self, diagram: &Diagram, root: Ref, alphabet: &Alphabet) -> Vec<(Bdd, u32)> {
+        if let Some(t) = root.target() {
+            return vec![(alphabet.tt(), t)];
+        }
+        self.walk.walk(diagram, root);
+        let n = self.walk.order.len();
+        let local = |w: &Walk, r: Ref| w.local[r.index()];
+        // Parents of each local node, and of each leaf.
+        let mut count = vec![0u32; n + 1];
+        self.leaf_parents.clear();
+        self.leaf_parents.resize(self.walk.leaves.len(), Vec::new());
+        for (i, &id) in self.walk.order.iter().enumerate() {
+            let node = diagram.node(Ref(id));
+            for child in [node.lo, node.hi] {
+                match child.target() {
+                    Some(t) => self.leaf_parents[self.walk.leaf_seen[&t] as usize].push(i as u32),
+                    None => count[local(&self.walk, child) as usize + 1] += 1,
+                }
+            }
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        self.parent_start.clear();
+        self.parent_start.extend_from_slice(&count);
+        self.parents.clear();
+        self.parents.resize(count[n] as usize, 0);
+        let mut fill = count;
+        for (i, &id) in self.walk.order.iter().enumerate() {
+            let node = diagram.node(Ref(id));
+            for child in [node.lo, node.hi] {
+                if child.target().is_none() {
+                    let c = local(&self.walk, child) as usize;
+                    self.parents[fill[c] as usize] = i as u32;
+                    fill[c] += 1;
+                }
+            }
+        }
+        self.mark.clear();
+        self.mark.resize(n, 0);
+        self.value.clear();
+        self.value.resize(n, BddPointer::zero());
+        let mut out = Vec::with_capacity(self.walk.leaves.len());
+        for leaf in 0..self.walk.leaves.len() {
+            let target = self.walk.leaves[leaf];
+            out.push((self.guard_of(diagram, leaf, target), target));
+        }
+        out
+    }
+
+    fn guard_of(&mut self, diagram: &Diagram, leaf: usize, target: u32) -> Bdd {
+        self.mark_generation += 1;
+        let g = self.mark_generation;
+        self.ancestors.clear();
+        for &p in &self.leaf_parents[leaf] {
+            if self.mark[p as usize] != g {
+                self.mark[p as usize] = g;
+                self.ancestors.push(p);
+            }
+        }
+        let mut head = 0;
+        while head < self.ancestors.len() {
+            let a = self.ancestors[head] as usize;
+            head += 1;
+            let (from, to) = (self.parent_start[a], self.parent_start[a + 1]);
+            for k in from..to {
+                let p = self.parents[k as usize];
+                if self.mark[p as usize] != g {
+                    self.mark[p as usize] = g;
+                    self.ancestors.push(p);
+                }
+            }
+        }
+        // Local indices are a post-order, so ascending order is children first.
+        self.ancestors.sort_unstable();
+        self.nodes.clear();
+        self.nodes.push(BddNode::mk_zero(self.num_vars));
+        self.nodes.push(BddNode::mk_one(self.num_vars));
+        self.unique.clear();
+        let mut last = BddPointer::zero();
+        for idx in 0..self.ancestors.len() {
+            let a = self.ancestors[idx] as usize;
+            let node = diagram.node(Ref(self.walk.order[a]));
+            let child = |r: Ref, this: &Extractor| match r.target() {
+                Some(t) if t == target => BddPointer::one(),
+                Some(_) => BddPointer::zero(),
+                None => {
+                    let c = this.walk.local[r.index()] as usize;
+                    if this.mark[c] == g {
+                        this.value[c]
+                    } else {
+                        BddPointer::zero()
+                    }
+                }
+            };
+            let (lo, hi) = (child(node.lo, self), child(node.hi, self));
+            let v = if lo == hi {
+                lo
+            } else {
+                let key = (node.var, lo, hi);
+                match self.unique.get(&key) {
+                    Some(&p) => p,
+                    None => {
+                        let p = BddPointer::from_index(self.nodes.len());
+                        let var = BddVariable::from_index(node.var as usize);
+                        self.nodes.push(BddNode::mk_node(var, lo, hi));
+                        self.unique.insert(key, p);
+                        p
+                    }
+                }
+            };
+            self.value[a] = v;
+            last = v;
+        }
+        // The root is the last ancestor in post-order; its value is the guard.
+        canonical_nodes(&self.nodes, last)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ab() -> Arc<Alphabet> {
+        Arc::new(Alphabet::new(["a", "b", "c"]).unwrap())
+    }
+
+    /// A DFA over three fluents whose state 0 has four targets picked by a and b.
+    fn sample() -> Dfa {
+        let ab = ab();
+        let lit = |i: u16, v: bool| ab.literal(crate::alphabet::FluentId(i), v);
+        let mut d = Dfa::new(ab.clone(), 4, StateId(0));
+        d.add_edge(StateId(0), lit(0, true).and(&lit(1, true)), StateId(1));
+        d.add_edge(StateId(0), lit(0, true).and(&lit(1, false)), StateId(2));
+        d.add_edge(StateId(0), lit(0, false).and(&lit(2, true)), StateId(3));
+        d.add_edge(StateId(0), lit(0, false).and(&lit(2, false)), StateId(0));
+        for s in 1..4 {
+            d.add_edge(StateId(s), ab.tt(), StateId(s));
+        }
+        d.set_accepting(StateId(2), true);
+        d
+    }
+
+    #[test]
+    fn round_trip_keeps_every_transition() {
+        let d = sample();
+        d.validate().unwrap();
+        let shared = SharedDfa::from_dfa(&d);
+        // 0's diagram: a, then b on one side and c on the other: three nodes, four targets.
+        let mut walk = Walk::new(shared.diagram.len());
+        walk.walk(&shared.diagram, shared.roots[0]);
+        assert_eq!(walk.order.len(), 3);
+        assert_eq!(shared.targets(0, &mut walk).len(), 4);
+        let back = shared.to_dfa(d.alphabet());
+        back.validate().unwrap();
+        assert_eq!(back.num_states(), 4);
+        assert_eq!(back.num_edges(), d.num_edges());
+        for bits in 0..8u32 {
+            let letter: Vec<bool> = (0..3).map(|i| bits >> i & 1 == 1).collect();
+            // Both numbered breadth-first from 0 in this sample's edge order? Compare by
+            // language instead: the accepting verdict after each one- and two-letter word.
+            for bits2 in 0..8u32 {
+                let l2: Vec<bool> = (0..3).map(|i| bits2 >> i & 1 == 1).collect();
+                let w = [letter.clone(), l2];
+                assert_eq!(d.accepts(&w), back.accepts(&w));
+            }
+        }
+    }
+
+    #[test]
+    fn extracted_guards_are_canonical_cubes() {
+        let d = sample();
+        let back = SharedDfa::from_dfa(&d).to_dfa(d.alphabet());
+        let sizes: Vec<usize> = back
+            .edges(StateId(0))
+            .iter()
+            .map(|e| e.guard.size())
+            .collect();
+        // Two-literal cubes: two decision nodes and two terminals each.
+        assert_eq!(sizes, vec![4, 4, 4, 4]);
+        for e in back.edges(StateId(0)) {
+            assert_eq!(e.guard, crate::automaton::bdd_util::canonical(&e.guard));
+        }
+    }
+}
