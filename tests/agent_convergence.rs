@@ -9,6 +9,7 @@ use bolt::alphabet::Alphabet;
 use bolt::automaton::{Dfa, StateId};
 use bolt::bolt::{AgentState, Bolt, BoltConfig, Rule, sequence_dfa};
 use bolt::env::{ActionId, EnvInfo, Environment, Observation, StepResult};
+use rand::SeedableRng;
 
 const N: u32 = 4;
 const GAMMA: f64 = 0.9;
@@ -411,4 +412,78 @@ fn stop_on_goal_ends_right_after_the_first_greedy_success() {
     assert_eq!(stopped.curve, full.curve[..=first]);
     assert_eq!(stopped.episodes, full.curve[first].episode);
     assert_eq!(stopped.env_steps, full.curve[first].env_steps);
+}
+
+#[test]
+fn per_state_epsilon_falls_with_the_updates_of_each_state() {
+    // ε(s) = end + (start − end) · h / (h + N(s)) with start 0.5, end 0.1, h 2: N = 0 → 0.5,
+    // N = 2 → 0.1 + 0.4 · 2/4 = 0.3, N = 6 → 0.1 + 0.4 · 2/8 = 0.2. Counts are kept even with a
+    // constant step size, and only the updated state's rate moves.
+    let config = LearnerConfig {
+        algorithm: Algorithm::QLearning,
+        epsilon: Epsilon::PerState {
+            start: 0.5,
+            end: 0.1,
+            half_visits: 2,
+        },
+        step_size: StepSize::Constant(0.5),
+        ..LearnerConfig::default()
+    };
+    let mut learner = Learner::new(&config, 4, 2).unwrap();
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+    let (s, other) = (AgentState(2), AgentState(3));
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(close(learner.epsilon_at(s), 0.5));
+    for (k, expected) in [(2, 0.3), (4, 0.2)] {
+        for i in 0..k {
+            let t = bolt::agent::Transition {
+                state: s,
+                action: ActionId(i % 2),
+                reward: 1.0,
+                next_state: other,
+                terminated: true,
+                truncated: false,
+            };
+            learner.update(&t, None, &mut rng);
+        }
+        assert!(
+            close(learner.epsilon_at(s), expected),
+            "{}",
+            learner.epsilon_at(s)
+        );
+    }
+    assert!(close(learner.epsilon_at(other), 0.5));
+    // Action 0 took three steps of 0.5 toward 1: 0.5, 0.75, 0.875 (1/N would give 1).
+    assert!(close(learner.table().get(s, ActionId(0)), 0.875));
+}
+
+#[test]
+fn n_step_sarsa_with_per_state_epsilon_converges() {
+    // ε(s) → 0 as the updates of s grow, a per-state GLIE schedule.
+    let mut config = config(Algorithm::NStepSarsa);
+    config.epsilon = Epsilon::PerState {
+        start: 0.6,
+        end: 0.0,
+        half_visits: 200,
+    };
+    let m = model();
+    let optimum = m.values()[Model::index(S {
+        pos: (0, 0),
+        q1: 0,
+        q2: 0,
+    })];
+    let mut env = Grid::new();
+    let mut b = make_bolt(false);
+    let run = RunConfig {
+        episodes: 6000,
+        seed: 11,
+        eval_every: 0,
+        ..RunConfig::default()
+    };
+    let learner = train(&mut env, &mut b, &config, &run).unwrap().learner;
+    let got = m.rollout(|s| learner.greedy(agent_state(s)).0);
+    assert!(
+        (got - optimum).abs() < 1e-9,
+        "greedy return {got}, optimum {optimum}"
+    );
 }

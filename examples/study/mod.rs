@@ -3,9 +3,13 @@
 //! the goal (every DFA accepting), with the training env steps and seconds to it; then, per
 //! learner, the median and range over the seeds. Budgets come from the command line:
 //! `--episodes N --seeds K --seconds S --eval-every E --learners nsarsa,crm`
-//! (`--learners` picks among `nsarsa`, `nsarsa+shaping`, `crm`, `crm+shaping`).
+//! (`--learners` picks among `nsarsa`, `nsarsa+shaping`, `nq`, `nq+shaping`, `crm`,
+//! `crm+shaping`, and the tuned n-step SARSA variants `nsarsa-a0.1` (constant step size 0.1
+//! instead of 1/N) and `nsarsa-a0.1-eps-state` (also per-state ε from 0.2 to 0.01, halfway at
+//! 1000 updates of the state)). Each run stops at its first greedy success
+//! ([`RunConfig::stop_on_goal`]).
 
-use bolt::agent::{Algorithm, LearnerConfig, RunConfig, train};
+use bolt::agent::{Algorithm, Epsilon, LearnerConfig, RunConfig, StepSize, train};
 use bolt::bolt::{Bolt, BoltConfig};
 use bolt::env::Environment;
 use bolt::spec::Spec;
@@ -23,14 +27,27 @@ pub struct Budget {
 impl Budget {
     /// The defaults overridden by the command line; `Err` on a malformed argument.
     pub fn from_args(episodes: u64, seeds: u64, eval_every: u64) -> Result<Budget, String> {
+        Budget::from_args_with(
+            episodes,
+            seeds,
+            eval_every,
+            &["nsarsa", "nsarsa+shaping", "crm", "crm+shaping"],
+        )
+    }
+
+    /// [`Budget::from_args`] with another default learner list.
+    pub fn from_args_with(
+        episodes: u64,
+        seeds: u64,
+        eval_every: u64,
+        learners: &[&str],
+    ) -> Result<Budget, String> {
         let mut b = Budget {
             episodes,
             seeds,
             seconds: None,
             eval_every,
-            learners: ["nsarsa", "nsarsa+shaping", "crm", "crm+shaping"]
-                .map(String::from)
-                .to_vec(),
+            learners: learners.iter().map(|s| s.to_string()).collect(),
         };
         let args: Vec<String> = std::env::args().skip(1).collect();
         let mut it = args.iter();
@@ -59,10 +76,21 @@ fn learner(name: &str, gamma: f64) -> Result<(LearnerConfig, bool), String> {
         "nq+shaping" => (Algorithm::NStepQ, true),
         "crm" => (Algorithm::Crm, false),
         "crm+shaping" => (Algorithm::Crm, true),
+        "nsarsa-a0.1" | "nsarsa-a0.1-eps-state" => (Algorithm::NStepSarsa, false),
         _ => return Err(format!("unknown learner `{name}`")),
     };
     let mut config = LearnerConfig::with_algorithm(algo);
     config.gamma = gamma;
+    if name.starts_with("nsarsa-a0.1") {
+        config.step_size = StepSize::Constant(0.1);
+    }
+    if name.ends_with("-eps-state") {
+        config.epsilon = Epsilon::PerState {
+            start: 0.2,
+            end: 0.01,
+            half_visits: 1000,
+        };
+    }
     Ok((config, shaping))
 }
 

@@ -1,4 +1,5 @@
-//! Tabular learners: Q-learning, SARSA, n-step SARSA and counterfactual Q-learning (CRM).
+//! Tabular learners: Q-learning, SARSA, n-step SARSA, n-step Q-learning and counterfactual
+//! Q-learning (CRM).
 //!
 //! A [`Learner`] sees learner states ([`AgentState`]), actions and rewards, and for CRM a
 //! [`Replay`] of the bolt's last step — never the environment or its fluents. The loop is:
@@ -9,12 +10,16 @@
 //! Update rules (Sutton & Barto 2018): Q-learning bootstraps max_a Q(s′, a); SARSA Q(s′, a′)
 //! with a′ the action actually taken next; n-step SARSA updates the pair n steps back with
 //! G = Σ_{i<n} γ^i r + γ^n Q(s_n, a_n) and, at the episode's end, every pending pair with its
-//! truncated return. Terminal steps never bootstrap; truncated ones (step caps) do. (The
+//! truncated return; n-step Q-learning (with the cut of Watkins's Q(λ), Sutton & Barto §12.10) is the
+//! same with max_a Q(s_n, a) in place of Q(s_n, a_n), and a non-greedy next action ends every
+//! pending return at that state, bootstrapped from its max (what follows belongs to another
+//! policy than the greedy one). Terminal steps never bootstrap; truncated ones (step caps) do. (The
 //! original code's SARSA bootstraps from a fresh ε-greedy sample instead of the next action,
 //! and bootstraps past terminal steps; both are deliberately not reproduced.) CRM applies the
 //! Q-learning update to the real transition and to every counterfactual one.
 //!
-//! Costs per step: O(actions) for ε-greedy and one-step updates, O(n) for n-step SARSA,
+//! Costs per step: O(actions) for ε-greedy and one-step updates, O(n) for the n-step learners
+//! (O(n²) at the step that ends an episode or, for n-step Q-learning, that explores),
 //! O(combinations × (DFAs + actions)) for CRM.
 
 use std::collections::VecDeque;
@@ -81,11 +86,12 @@ impl Learner {
             StepSize::Constant(a) => Some(a),
             StepSize::InverseVisits => None,
         };
+        let per_state = matches!(config.epsilon, Epsilon::PerState { .. });
         let table = QTable::new(
             states,
             actions,
             config.q_init,
-            alpha.is_none(),
+            alpha.is_none() || per_state,
             config.dense_limit,
         );
         let n = if matches!(config.algorithm, Algorithm::NStepSarsa | Algorithm::NStepQ) {
@@ -122,7 +128,7 @@ impl Learner {
         self.updates
     }
 
-    /// The exploration rate in force.
+    /// The exploration rate in force (for [`Epsilon::PerState`], that of an unseen state).
     pub fn epsilon(&self) -> f64 {
         self.epsilon
     }
@@ -144,14 +150,31 @@ impl Learner {
                 };
                 start + (end - start) * t
             }
+            Epsilon::PerState { start, .. } => start,
         };
         self.pending.clear();
+    }
+
+    /// The exploration rate at state `s`: [`Learner::epsilon`] except for
+    /// [`Epsilon::PerState`], whose rate falls with the updates of `s`.
+    pub fn epsilon_at(&self, s: AgentState) -> f64 {
+        match self.config.epsilon {
+            Epsilon::PerState {
+                start,
+                end,
+                half_visits,
+            } => {
+                let h = half_visits as f64;
+                end + (start - end) * h / (h + self.table.visits(s) as f64)
+            }
+            _ => self.epsilon,
+        }
     }
 
     /// An ε-greedy action at `s` (ties among the best actions broken uniformly at random).
     pub fn act(&self, s: AgentState, rng: &mut Pcg64) -> ActionId {
         let k = self.table.num_actions();
-        if rng.random::<f64>() < self.epsilon {
+        if rng.random::<f64>() < self.epsilon_at(s) {
             return ActionId(rng.random_range(0..k as u32));
         }
         let Some(row) = self.table.row(s) else {

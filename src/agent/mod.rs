@@ -80,6 +80,18 @@ pub enum Epsilon {
         /// Length of the schedule.
         episodes: u64,
     },
+    /// Per learner state s: ε(s) = end + (start − end) · h / (h + N(s)), N(s) the updates of
+    /// s's actions so far and h = `half_visits` (ε is halfway at N = h). Often-seen states
+    /// (the start of a deterministic game) are then acted on nearly greedily, so that
+    /// episodes reach the rarely seen states, where exploration stays high.
+    PerState {
+        /// ε of a state never updated.
+        start: f64,
+        /// ε of a state updated infinitely often.
+        end: f64,
+        /// h: updates at which ε(s) is halfway from `start` to `end` (at least 1).
+        half_visits: u64,
+    },
 }
 
 /// A learner's parameters. The defaults are the paper's: n-step SARSA, γ = 0.999, ε = 0.2,
@@ -139,9 +151,16 @@ impl LearnerConfig {
         let eps_ok = match self.epsilon {
             Epsilon::Constant(e) => unit(e),
             Epsilon::Linear { start, end, .. } => unit(start) && unit(end),
+            Epsilon::PerState {
+                start,
+                end,
+                half_visits,
+            } => unit(start) && unit(end) && half_visits >= 1,
         };
         if !eps_ok {
-            return Err(AgentError::BadConfig("epsilon must be in [0, 1]".into()));
+            return Err(AgentError::BadConfig(
+                "epsilon must be in [0, 1] (and half_visits at least 1)".into(),
+            ));
         }
         if let StepSize::Constant(a) = self.step_size
             && !(a > 0.0 && a <= 1.0)

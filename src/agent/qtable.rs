@@ -141,16 +141,24 @@ impl QTable {
         ActionId(best as u32)
     }
 
+    /// Updates of all of `s`'s actions so far (0 when counts are not kept).
+    pub fn visits(&self, s: AgentState) -> u64 {
+        match (self.row_start(s), &self.counts) {
+            (Some(i), Some(c)) => c[i..i + self.actions].iter().map(|&n| u64::from(n)).sum(),
+            _ => 0,
+        }
+    }
+
     /// Move Q(s, a) toward `target` by `alpha`, or by 1/N(s, a) when `alpha` is `None` (which
-    /// needs counts; without them it uses step 1).
+    /// needs counts; without them it uses step 1). Counts, when kept, count every update.
     pub fn update(&mut self, s: AgentState, a: ActionId, target: f64, alpha: Option<f64>) {
         let i = self.row_start_mut(s) + a.index();
-        let step = match (alpha, &mut self.counts) {
+        if let Some(c) = &mut self.counts {
+            c[i] = c[i].saturating_add(1);
+        }
+        let step = match (alpha, &self.counts) {
             (Some(al), _) => al,
-            (None, Some(c)) => {
-                c[i] = c[i].saturating_add(1);
-                1.0 / f64::from(c[i])
-            }
+            (None, Some(c)) => 1.0 / f64::from(c[i]),
             (None, None) => 1.0,
         };
         let q = f64::from(self.values[i]);

@@ -75,9 +75,16 @@ pub struct Args {
     /// Discount γ.
     #[arg(long, default_value_t = 0.999)]
     pub gamma: f64,
-    /// Exploration ε (constant).
+    /// Exploration ε (constant; with --epsilon-half-visits, that of an unseen state).
     #[arg(long, default_value_t = 0.2)]
     pub epsilon: f64,
+    /// Per-state ε: falls from --epsilon to --epsilon-end with the updates of each state,
+    /// halfway after this many.
+    #[arg(long)]
+    pub epsilon_half_visits: Option<u64>,
+    /// The limit of per-state ε.
+    #[arg(long, default_value_t = 0.01, requires = "epsilon_half_visits")]
+    pub epsilon_end: f64,
     /// Constant step size α (default: 1/N visits).
     #[arg(long)]
     pub alpha: Option<f64>,
@@ -189,7 +196,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let learner = LearnerConfig {
         algorithm,
         gamma: args.gamma,
-        epsilon: Epsilon::Constant(args.epsilon),
+        epsilon: match args.epsilon_half_visits {
+            Some(half_visits) => Epsilon::PerState {
+                start: args.epsilon,
+                end: args.epsilon_end,
+                half_visits,
+            },
+            None => Epsilon::Constant(args.epsilon),
+        },
         step_size: args
             .alpha
             .map_or(StepSize::InverseVisits, StepSize::Constant),
