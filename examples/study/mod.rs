@@ -26,6 +26,8 @@ pub struct Budget {
 
 impl Budget {
     /// The defaults overridden by the command line; `Err` on a malformed argument.
+    // Each example compiles its own copy of this module and calls one of the two constructors.
+    #[allow(dead_code)]
     pub fn from_args(episodes: u64, seeds: u64, eval_every: u64) -> Result<Budget, String> {
         Budget::from_args_with(
             episodes,
