@@ -67,7 +67,7 @@ fn csv_columns_units_and_plot() {
         assert_eq!(cell(row, "status"), "ok");
         assert_eq!(cell(row, "formula"), "");
         assert_eq!(cell(row, "repeats"), "2");
-        assert_eq!(cell(row, "strategy"), "direct");
+        assert_eq!(cell(row, "strategy"), "compositional");
         let n: u64 = cell(row, "n").parse().unwrap();
         let states: u64 = cell(row, "states").parse().unwrap();
         // Hand-worked sizes: F p1 & … & F pn remembers which pi were seen (2^n); X[!]^n p counts

@@ -331,6 +331,8 @@ struct Extractor {
     mark: Vec<u32>,
     mark_generation: u32,
     value: Vec<BddPointer>,
+    done: Vec<u32>,
+    stack: Vec<(u32, bool)>,
     ancestors: Vec<u32>,
     nodes: Vec<BddNode>,
     unique: FxHashMap<(u16, BddPointer, BddPointer), BddPointer>,
@@ -347,6 +349,8 @@ impl Extractor {
             mark: Vec::new(),
             mark_generation: 0,
             value: Vec::new(),
+            done: Vec::new(),
+            stack: Vec::new(),
             ancestors: Vec::new(),
             nodes: Vec::new(),
             unique: FxHashMap::default(),
@@ -397,6 +401,8 @@ impl Extractor {
         self.mark.resize(n, 0);
         self.value.clear();
         self.value.resize(n, BddPointer::zero());
+        self.done.clear();
+        self.done.resize(n, 0);
         let mut out = Vec::with_capacity(self.walk.leaves.len());
         for leaf in 0..self.walk.leaves.len() {
             let target = self.walk.leaves[leaf];
@@ -428,29 +434,52 @@ impl Extractor {
                 }
             }
         }
-        // Local indices are a post-order, so ascending order is children first.
-        self.ancestors.sort_unstable();
+        // A low-first post-order walk from the root through the marked nodes emits each guard
+        // node when it is first made, which is the canonical layout (`bdd_util`): reduced
+        // ordered BDDs of equal functions are equal node for node, so nothing is emitted twice
+        // and nothing emitted is left unused.
         self.nodes.clear();
         self.nodes.push(BddNode::mk_zero(self.num_vars));
         self.nodes.push(BddNode::mk_one(self.num_vars));
         self.unique.clear();
-        let mut last = BddPointer::zero();
-        for idx in 0..self.ancestors.len() {
-            let a = self.ancestors[idx] as usize;
+        self.stack.clear();
+        let root = self.walk.order.len() - 1;
+        self.stack.push((root as u32, false));
+        let mut result = BddPointer::zero();
+        while let Some((a, expanded)) = self.stack.pop() {
+            let a = a as usize;
+            if self.done[a] == g {
+                continue;
+            }
             let node = diagram.node(Ref(self.walk.order[a]));
             let child = |r: Ref, this: &Extractor| match r.target() {
-                Some(t) if t == target => BddPointer::one(),
-                Some(_) => BddPointer::zero(),
+                Some(t) if t == target => Err(BddPointer::one()),
+                Some(_) => Err(BddPointer::zero()),
                 None => {
                     let c = this.walk.local[r.index()] as usize;
                     if this.mark[c] == g {
-                        this.value[c]
+                        Ok(c)
                     } else {
-                        BddPointer::zero()
+                        Err(BddPointer::zero())
                     }
                 }
             };
             let (lo, hi) = (child(node.lo, self), child(node.hi, self));
+            if !expanded {
+                self.stack.push((a as u32, true));
+                if let Ok(h) = hi {
+                    self.stack.push((h as u32, false));
+                }
+                if let Ok(l) = lo {
+                    self.stack.push((l as u32, false));
+                }
+                continue;
+            }
+            let value = |x: Result<usize, BddPointer>, this: &Extractor| match x {
+                Ok(c) => this.value[c],
+                Err(p) => p,
+            };
+            let (lo, hi) = (value(lo, self), value(hi, self));
             let v = if lo == hi {
                 lo
             } else {
@@ -467,10 +496,13 @@ impl Extractor {
                 }
             };
             self.value[a] = v;
-            last = v;
+            self.done[a] = g;
+            result = v;
         }
-        // The root is the last ancestor in post-order; its value is the guard.
-        canonical_nodes(&self.nodes, last)
+        let guard = Bdd::from_nodes(&self.nodes[..=result.to_index()])
+            .expect("guard nodes are emitted children first over the alphabet's variables");
+        debug_assert_eq!(guard, canonical_nodes(&self.nodes, result));
+        guard
     }
 }
 

@@ -43,7 +43,7 @@ pub struct Args {
     #[arg(long)]
     pub param: Option<String>,
     /// Translation strategy: direct or compositional.
-    #[arg(long, default_value = "direct")]
+    #[arg(long, default_value = "compositional")]
     pub strategy: Strategy,
     /// Seconds to wait for one run of a member (0: no limit); a timeout ends the subject.
     #[arg(long, default_value_t = 60.0)]

@@ -54,7 +54,7 @@ pub struct Args {
     #[arg(required_unless_present = "batch")]
     pub input: Option<String>,
     /// Translation strategy.
-    #[arg(long, default_value = "direct")]
+    #[arg(long, default_value = "compositional")]
     pub strategy: Strategy,
     /// How the empty trace is decided: exclude (standard LTLf) or include.
     #[arg(long, default_value = "exclude")]

@@ -21,6 +21,8 @@
 //! enumerated. [`equivalent`] explores the xor product lazily and stops at the first pair on
 //! which the operands disagree.
 
+pub(crate) mod shared;
+
 use std::collections::VecDeque;
 use std::sync::Arc;
 

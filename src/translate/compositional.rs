@@ -16,9 +16,10 @@ use std::sync::Arc;
 use super::direct::{Construction, translate_direct};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
-use crate::automaton::{Dfa, StateId};
-use crate::minimize::{minimize, minimize_shared};
-use crate::product::{BoolOp, ProductConfig, intersect_all_with, product_with_config};
+use crate::automaton::diagram::SharedDfa;
+use crate::minimize::minimize_shared;
+use crate::product::BoolOp;
+use crate::product::shared::product_shared;
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula, Node};
 
@@ -26,47 +27,62 @@ struct Parts<'a> {
     arena: &'a Arena,
     alphabet: &'a Arc<Alphabet>,
     config: TranslateConfig,
-    products: ProductConfig,
     at_last: bool,
     construction: Construction,
 }
 
 impl Parts<'_> {
-    fn reduce(&self, d: Dfa) -> Dfa {
-        minimize(&d, self.config.minimization)
+    fn reduce(&self, d: &SharedDfa) -> SharedDfa {
+        minimize_shared(d, self.config.minimization)
     }
 
-    fn dfa(&mut self, f: Formula) -> Result<Dfa, TranslateError> {
-        match self.arena.node(f).clone() {
-            Node::And(cs) => {
-                let parts = cs
-                    .iter()
-                    .map(|&c| self.dfa(c))
-                    .collect::<Result<Vec<_>, _>>()?;
-                let minimization = self.config.minimization;
-                Ok(intersect_all_with(&parts, &self.products, |d| {
-                    minimize(&d, minimization)
-                })?)
-            }
-            Node::Or(cs) => {
-                let mut parts = cs
-                    .iter()
-                    .map(|&c| self.dfa(c))
-                    .collect::<Result<Vec<_>, _>>()?;
-                // Smallest first: keep the two smallest at the end of the list.
-                while parts.len() > 1 {
-                    parts.sort_by_key(|d| std::cmp::Reverse(d.num_states()));
-                    let (a, b) = (parts.pop(), parts.pop());
-                    if let (Some(a), Some(b)) = (a, b) {
-                        let p = product_with_config(&a, &b, BoolOp::Or, &self.products)?;
-                        parts.push(self.reduce(p));
+    fn combine(
+        &self,
+        a: &SharedDfa,
+        b: &SharedDfa,
+        op: BoolOp,
+    ) -> Result<SharedDfa, TranslateError> {
+        let p = product_shared(a, b, op, self.config.max_states)?;
+        Ok(self.reduce(&p))
+    }
+
+    /// The parts combined by `op`, the two smallest first, stopping early on an empty
+    /// conjunction.
+    fn fold(&mut self, cs: &[Formula], op: BoolOp) -> Result<SharedDfa, TranslateError> {
+        let mut pool = cs
+            .iter()
+            .map(|&c| self.dfa(c))
+            .collect::<Result<Vec<_>, _>>()?;
+        loop {
+            // Largest first, so that the two smallest are popped; ties keep the input order.
+            pool.sort_by_key(|d| std::cmp::Reverse(d.num_states()));
+            match (pool.pop(), pool.pop()) {
+                (Some(x), Some(y)) => {
+                    let p = self.combine(&x, &y, op)?;
+                    if op == BoolOp::And && !p.accepting.iter().any(|&acc| acc) {
+                        return Ok(p);
                     }
+                    pool.push(p);
                 }
-                parts.pop().ok_or(TranslateError::Product(
-                    crate::product::ProductError::NoOperands,
-                ))
+                (Some(x), None) => return Ok(x),
+                (None, _) => {
+                    return Err(TranslateError::Product(
+                        crate::product::ProductError::NoOperands,
+                    ));
+                }
             }
-            Node::Not(a) => Ok(self.dfa(a)?.complement()),
+        }
+    }
+
+    fn dfa(&mut self, f: Formula) -> Result<SharedDfa, TranslateError> {
+        match self.arena.node(f).clone() {
+            Node::And(cs) => self.fold(&cs, BoolOp::And),
+            Node::Or(cs) => self.fold(&cs, BoolOp::Or),
+            Node::Not(a) => {
+                let mut d = self.dfa(a)?;
+                d.accepting.iter_mut().for_each(|acc| *acc = !*acc);
+                Ok(d)
+            }
             Node::Implies(a, b) => self.binary(a, b, BoolOp::Implies),
             Node::Equiv(a, b) => self.binary(a, b, BoolOp::Equiv),
             Node::Xor(a, b) => self.binary(a, b, BoolOp::Xor),
@@ -79,29 +95,29 @@ impl Parts<'_> {
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
-                Ok(minimize_shared(&d, self.config.minimization).to_dfa(self.alphabet))
+                Ok(self.reduce(&d))
             }
         }
     }
 
-    fn binary(&mut self, a: Formula, b: Formula, op: BoolOp) -> Result<Dfa, TranslateError> {
+    fn binary(&mut self, a: Formula, b: Formula, op: BoolOp) -> Result<SharedDfa, TranslateError> {
         let (x, y) = (self.dfa(a)?, self.dfa(b)?);
-        let p = product_with_config(&x, &y, op, &self.products)?;
-        Ok(self.reduce(p))
+        self.combine(&x, &y, op)
     }
 }
 
-/// Make the initial state decide ε as `accept`, without changing any other state's acceptance:
-/// when they differ, a fresh copy of the initial state becomes the initial state.
-fn with_empty_word(dfa: Dfa, accept: bool) -> Dfa {
-    if dfa.is_accepting(dfa.initial()) == accept {
-        return dfa;
+/// `dfa` with the empty word accepted iff `accept`: a fresh initial state with the old initial
+/// state's transitions when the verdict on ε must change.
+fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
+    if d.accepting[d.initial as usize] == accept {
+        return d;
     }
-    let mut d = dfa;
-    let edges = d.edges(d.initial()).to_vec();
-    let fresh: StateId = d.add_state(accept);
-    d.set_edges(fresh, edges);
-    d.set_initial(fresh);
+    d.roots.push(d.roots[d.initial as usize]);
+    d.accepting.push(accept);
+    d.initial = d.num_states() as u32 - 1;
+    if let Some(names) = &mut d.names {
+        names.push(String::new());
+    }
     d
 }
 
@@ -110,13 +126,12 @@ pub(crate) fn translate_compositional(
     f: Formula,
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
-) -> Result<(Dfa, Construction), TranslateError> {
+) -> Result<(SharedDfa, Construction), TranslateError> {
     let at_last = arena.is_pure_past(f);
     let mut parts = Parts {
         arena,
         alphabet,
         config: config.clone(),
-        products: ProductConfig::new().max_states(config.max_states),
         at_last,
         construction: Construction {
             peak_bdd_nodes: 0,
@@ -126,7 +141,7 @@ pub(crate) fn translate_compositional(
     let combined = parts.dfa(f)?;
     let accept_empty = match config.empty_trace {
         EmptyTrace::Exclude => false,
-        EmptyTrace::Include => !at_last && combined.is_accepting(combined.initial()),
+        EmptyTrace::Include => !at_last && combined.accepting[combined.initial as usize],
     };
     Ok((with_empty_word(combined, accept_empty), parts.construction))
 }

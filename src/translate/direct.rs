@@ -73,6 +73,9 @@ struct Progress {
     /// Set when `implied_by` grew: progressions computed before hold literals closed under
     /// fewer implications, so the transition is computed again (see `transition`).
     implications_changed: bool,
+    /// Counts the growths of `implied_by`, so that closures cached under fewer implications
+    /// are dropped.
+    implication_version: u64,
     capacity: usize,
     cache: FxHashMap<Formula, Bdd>,
     visiting: Vec<(Regex, Formula)>,
@@ -127,6 +130,7 @@ impl Progress {
                 if changed {
                     self.close_implications();
                     self.implications_changed = true;
+                    self.implication_version += 1;
                 }
                 i
             }
@@ -689,6 +693,24 @@ impl Below {
         id
     }
 
+    /// The node of a BDD over the same variables.
+    fn intern(&mut self, bdd: &Bdd) -> u32 {
+        let mut id: Vec<u32> = Vec::with_capacity(bdd.size());
+        for i in 0..bdd.size() {
+            let p = BddPointer::from_index(i);
+            id.push(if p.is_terminal() {
+                u32::from(p.is_one())
+            } else {
+                let (lo, hi) = (
+                    bdd.low_link_of(p).to_index(),
+                    bdd.high_link_of(p).to_index(),
+                );
+                self.mk(bdd.var_of(p).to_index() as u16, id[lo], id[hi])
+            });
+        }
+        id.last().copied().unwrap_or(0)
+    }
+
     /// The function of node `id` as a BDD in canonical layout.
     fn bdd(&self, id: u32) -> Bdd {
         let mut out = vec![BddNode::mk_zero(self.num_vars)];
@@ -806,6 +828,7 @@ fn run(
         obligation_index: FxHashMap::default(),
         implied_by: Vec::new(),
         implications_changed: false,
+        implication_version: 0,
         capacity,
         cache: FxHashMap::default(),
         visiting: Vec::new(),
@@ -845,6 +868,8 @@ fn run(
     let mut peak = 0;
     let mut top: Vec<Ref> = Vec::new();
     let mut node_of: Vec<u32> = Vec::new();
+    let mut closed: FxHashMap<u32, u32> = FxHashMap::default();
+    let mut closed_version = p.implication_version;
     let mut next = 0;
     while next < states.node.len() {
         let s = if next == 0 {
@@ -858,11 +883,12 @@ fn run(
         } else {
             p.accepting(&obligations)
         });
-        // Closing the whole transition before cutting it keeps its fluent part small: successors
-        // equal up to the implications are one sub-diagram instead of many.
         let t = p.transition(&obligations)?;
-        let t = p.close_up(&t);
         peak = peak.max(t.size());
+        if p.implication_version != closed_version {
+            closed.clear();
+            closed_version = p.implication_version;
+        }
         // One pass over T, children first: nodes below the fluents are interned (each boundary
         // node is a successor state), nodes on fluents become this state's diagram.
         let size = t.size();
@@ -870,6 +896,19 @@ fn run(
         top.resize(size, Ref::leaf(0));
         node_of.clear();
         node_of.resize(size, 0);
+        // A successor is closed up under the implications (see `close_up`) before it is interned,
+        // so successors equal up to the implications are one state; closing is cached by node.
+        let mut successor = |n: u32, below: &mut Below| -> Result<Ref, Fail> {
+            let c = match closed.get(&n) {
+                Some(&c) => c,
+                None => {
+                    let c = below.intern(&p.close_up(&below.bdd(n)));
+                    closed.insert(n, c);
+                    c
+                }
+            };
+            states.leaf(c)
+        };
         let is_top = |i: usize| {
             let p = BddPointer::from_index(i);
             !p.is_terminal() && t.var_of(p).to_index() < k
@@ -895,12 +934,12 @@ fn run(
                 let l = if is_top(lo) {
                     top[lo]
                 } else {
-                    states.leaf(node_of[lo])?
+                    successor(node_of[lo], &mut below)?
                 };
                 let h = if is_top(hi) {
                     top[hi]
                 } else {
-                    states.leaf(node_of[hi])?
+                    successor(node_of[hi], &mut below)?
                 };
                 top[i] = out.diagram.mk(var as u16, l, h);
             }
@@ -909,7 +948,7 @@ fn run(
         let root = if is_top(root) {
             top[root]
         } else {
-            states.leaf(node_of[root])?
+            successor(node_of[root], &mut below)?
         };
         out.roots.push(root);
         next += 1;

@@ -19,7 +19,6 @@ use std::sync::Arc;
 
 use crate::alphabet::{Alphabet, AlphabetError};
 use crate::automaton::Dfa;
-use crate::automaton::diagram::SharedDfa;
 use crate::minimize::{self, Algorithm};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula};
@@ -30,9 +29,11 @@ pub use order::VariableOrder;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Strategy {
     /// Progression of the whole formula.
-    #[default]
     Direct,
-    /// Split the Boolean structure, translate parts, combine by products.
+    /// Split the Boolean structure, translate parts, combine by products (the default: it
+    /// measured faster on every conjunctive family and within a few milliseconds of direct on
+    /// the others; see docs/scaling.md).
+    #[default]
     Compositional,
 }
 
@@ -176,8 +177,7 @@ pub fn translate_with_stats(
             direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))?
         }
         Strategy::Compositional => {
-            let (dfa, c) = compositional::translate_compositional(arena, f, alphabet, config)?;
-            (SharedDfa::from_dfa(&dfa), c)
+            compositional::translate_compositional(arena, f, alphabet, config)?
         }
     };
     let construct_seconds = start.elapsed().as_secs_f64();
@@ -207,7 +207,8 @@ pub fn translate_unminimized(
                 .map(|(d, _)| d.to_dfa(alphabet))
         }
         Strategy::Compositional => {
-            compositional::translate_compositional(arena, f, alphabet, config).map(|(d, _)| d)
+            compositional::translate_compositional(arena, f, alphabet, config)
+                .map(|(d, _)| d.to_dfa(alphabet))
         }
     }
 }
