@@ -157,6 +157,22 @@ impl Learner {
 
     /// The exploration rate at state `s`: [`Learner::epsilon`] except for
     /// [`Epsilon::PerState`], whose rate falls with the updates of `s`.
+    ///
+    /// ```
+    /// use bolt::agent::{Epsilon, Learner, LearnerConfig, Transition};
+    /// use bolt::bolt::AgentState;
+    /// use bolt::env::ActionId;
+    /// use rand::SeedableRng;
+    /// let epsilon = Epsilon::PerState { start: 0.2, end: 0.0, half_visits: 1 };
+    /// let config = LearnerConfig { epsilon, ..LearnerConfig::default() };
+    /// let mut l = Learner::new(&config, 2, 3).unwrap();
+    /// assert_eq!(l.epsilon_at(AgentState(0)), 0.2);
+    /// let t = Transition { state: AgentState(0), action: ActionId(1), reward: 0.0,
+    ///                      next_state: AgentState(1), terminated: true, truncated: false };
+    /// l.update(&t, None, &mut rand_pcg::Pcg64::seed_from_u64(0));
+    /// assert_eq!(l.epsilon_at(AgentState(0)), 0.1); // one update: halfway to `end`
+    /// assert_eq!(l.epsilon_at(AgentState(1)), 0.2);
+    /// ```
     pub fn epsilon_at(&self, s: AgentState) -> f64 {
         match self.config.epsilon {
             Epsilon::PerState {
