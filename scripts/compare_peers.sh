@@ -10,7 +10,9 @@
 # default 0 = never), each with a PEER_TIMEOUT (default 60 s); a tool that times out or fails is
 # not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat 1` (one child
 # process per member, killed at the same timeout) and its `total_s` is the in-process time of
-# the translation. Output on stdout, one line per run: family,n,tool,states,seconds
+# the translation to the minimal DFA (shared transition diagram); a second line, tool
+# `bolt+guards`, adds `guards_s`, the time to build every per-edge guard BDD as well.
+# Output on stdout, one line per run: family,n,tool,states,seconds
 # (states: the normalised minimal DFA, or timeout/error). A state count that differs from
 # bolt's is reported on stderr as MISMATCH.
 #
@@ -73,6 +75,7 @@ import csv, sys
 for r in csv.DictReader(open(sys.argv[1])):
     if r["status"] == "ok":
         print(f'{sys.argv[2]},{r["n"]},bolt,{r["states"]},{r["total_s"]}')
+        print(f'{sys.argv[2]},{r["n"]},bolt+guards,{r["states"]},{float(r["total_s"]) + float(r["guards_s"]):.6f}')
     else:
         print(f'{sys.argv[2]},{r["n"]},bolt,{r["status"].split(":")[0]},NA')
 PY
@@ -84,7 +87,7 @@ stopped_ltlf2dfa=0
 stopped_flloat=0
 for n in $sizes; do
   formula="$("$BOLT" scale --emit "$fam" --n "$n" --dialect ltlf2dfa)"
-  bolt_states="$(awk -F, -v n="$n" '$2 == n { print $4 }' "$tmp/bolt.csv")"
+  bolt_states="$(awk -F, -v n="$n" '$2 == n && $3 == "bolt" { print $4 }' "$tmp/bolt.csv")"
   for tool in ltlf2dfa flloat; do
     if [ "$tool" = ltlf2dfa ] && [ $stopped_ltlf2dfa = 1 ]; then continue; fi
     if [ "$tool" = flloat ] && { [ $stopped_flloat = 1 ] || [ "$n" -gt "$flloat_max" ]; }; then

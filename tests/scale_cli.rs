@@ -61,7 +61,7 @@ fn csv_columns_units_and_plot() {
     let (header, rows) = read_csv(&dir.join("scale.csv"));
     assert_eq!(header, CSV_COLUMNS);
     // Units are in the names: seconds end in _s, memory in _kib.
-    assert!(header.iter().filter(|c| c.ends_with("_s")).count() == 3);
+    assert!(header.iter().filter(|c| c.ends_with("_s")).count() == 4);
     assert_eq!(rows.len(), 8);
     for row in &rows {
         assert_eq!(cell(row, "status"), "ok");
@@ -81,7 +81,7 @@ fn csv_columns_units_and_plot() {
         assert_eq!(cell(row, "expected_states"), by_hand.to_string());
         let secs = |c: &str| cell(row, c).parse::<f64>().unwrap();
         // Seconds, not milliseconds: these members take far less than a second each.
-        for c in ["construct_s", "minimize_s", "total_s"] {
+        for c in ["construct_s", "minimize_s", "total_s", "guards_s"] {
             assert!((0.0..1.0).contains(&secs(c)), "{c} = {}", secs(c));
         }
         // KiB: a running bolt needs more than 100 KiB and (here) less than 4 GiB.

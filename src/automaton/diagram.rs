@@ -16,7 +16,7 @@
 //! per edge, memoized); [`SharedDfa::to_dfa`] extracts one guard per target — for each target,
 //! only the nodes from which it is reachable are visited — and numbers states breadth-first.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable};
 use rustc_hash::FxHashMap;
@@ -41,11 +41,6 @@ impl Ref {
     /// The target state of a leaf.
     pub(crate) fn target(self) -> Option<u32> {
         (self.0 & LEAF != 0).then_some(self.0 & !LEAF)
-    }
-
-    /// The raw id (a node index, or a leaf with the top bit set), for hashing.
-    pub(crate) fn raw(self) -> u32 {
-        self.0
     }
 
     pub(crate) fn index(self) -> usize {
@@ -206,38 +201,41 @@ impl SharedDfa {
 
     /// The reachable part as a [`Dfa`] over `alphabet`, states numbered breadth-first from the
     /// initial state (targets of a state in the order a low-first walk of its diagram meets
-    /// them).
+    /// them). The DFA keeps the diagram and builds each state's guards when first asked for.
     pub(crate) fn to_dfa(&self, alphabet: &Arc<Alphabet>) -> Dfa {
-        let mut extract = Extractor::new(self.diagram.len(), alphabet.len() as u16);
+        let mut walk = Walk::new(self.diagram.len());
         let mut new_id = vec![u32::MAX; self.num_states()];
         let mut order = vec![self.initial];
         new_id[self.initial as usize] = 0;
-        let mut all_edges: Vec<Vec<Edge>> = Vec::new();
         let mut head = 0;
         while head < order.len() {
-            let s = order[head];
+            let s = order[head] as usize;
             head += 1;
-            let edges = extract.guards(&self.diagram, self.roots[s as usize], alphabet);
-            let renamed = edges
-                .into_iter()
-                .map(|(guard, t)| {
-                    if new_id[t as usize] == u32::MAX {
-                        new_id[t as usize] = order.len() as u32;
-                        order.push(t);
-                    }
-                    Edge {
-                        guard,
-                        target: StateId(new_id[t as usize]),
-                    }
-                })
-                .collect();
-            all_edges.push(renamed);
+            for t in self.targets(s, &mut walk) {
+                if new_id[t as usize] == u32::MAX {
+                    new_id[t as usize] = order.len() as u32;
+                    order.push(t);
+                }
+            }
         }
-        let mut dfa = Dfa::new(alphabet.clone(), order.len(), StateId(0));
-        for (i, edges) in all_edges.into_iter().enumerate() {
-            dfa.set_accepting(StateId(i as u32), self.accepting[order[i] as usize]);
-            dfa.set_edges(StateId(i as u32), edges);
+        // The same diagram with leaves renamed, children first so one pass suffices.
+        let mut diagram = Diagram::default();
+        let mut mapped: Vec<Ref> = Vec::with_capacity(self.diagram.len());
+        let rename = |r: Ref, mapped: &[Ref]| match r.target() {
+            Some(t) => Ref::leaf(new_id[t as usize]),
+            None => mapped[r.index()],
+        };
+        for n in self.diagram.nodes() {
+            let (lo, hi) = (rename(n.lo, &mapped), rename(n.hi, &mapped));
+            mapped.push(diagram.mk(n.var, lo, hi));
         }
+        let roots = order
+            .iter()
+            .map(|&s| rename(self.roots[s as usize], &mapped))
+            .collect();
+        let accepting = order.iter().map(|&s| self.accepting[s as usize]).collect();
+        let backing = Backing::new(diagram, roots, alphabet.len() as u16);
+        let mut dfa = Dfa::from_backing(alphabet.clone(), backing, accepting, StateId(0));
         if let Some(names) = &self.names {
             dfa.set_state_names(order.iter().map(|&s| names[s as usize].clone()).collect());
         }
@@ -248,6 +246,88 @@ impl SharedDfa {
     pub(crate) fn targets(&self, s: usize, scratch: &mut Walk) -> Vec<u32> {
         scratch.walk(&self.diagram, self.roots[s]);
         scratch.leaves.clone()
+    }
+}
+
+/// The transitions of a [`Dfa`] built from a diagram: the diagram, one root per state, and
+/// reusable buffers for extracting guards (behind a lock, so a shared `Dfa` stays `Sync`).
+pub(crate) struct Backing {
+    diagram: Diagram,
+    roots: Vec<Ref>,
+    num_vars: u16,
+    scratch: Mutex<Option<Extractor>>,
+}
+
+impl std::fmt::Debug for Backing {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Backing")
+            .field("nodes", &self.diagram.len())
+            .field("states", &self.roots.len())
+            .finish()
+    }
+}
+
+impl Backing {
+    /// `num_vars`: the alphabet's size (the terminals' variable in extracted guards).
+    pub(crate) fn new(diagram: Diagram, roots: Vec<Ref>, num_vars: u16) -> Backing {
+        Backing {
+            diagram,
+            roots,
+            num_vars,
+            scratch: Mutex::new(None),
+        }
+    }
+
+    pub(crate) fn nodes(&self) -> usize {
+        self.diagram.len()
+    }
+
+    fn with_scratch<R>(&self, f: impl FnOnce(&mut Extractor) -> R) -> R {
+        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let ex = guard.get_or_insert_with(|| Extractor::new(self.diagram.len(), self.num_vars));
+        f(ex)
+    }
+
+    /// The edges of state `s`: one canonical guard per target.
+    pub(crate) fn edges(&self, s: StateId, alphabet: &Alphabet) -> Vec<Edge> {
+        let root = self.roots[s.index()];
+        self.with_scratch(|ex| {
+            ex.guards(&self.diagram, root, alphabet)
+                .into_iter()
+                .map(|(guard, t)| Edge {
+                    guard,
+                    target: StateId(t),
+                })
+                .collect()
+        })
+    }
+
+    /// The distinct targets of `s`, in edge order.
+    pub(crate) fn targets(&self, s: StateId) -> Vec<StateId> {
+        let root = self.roots[s.index()];
+        if let Some(t) = root.target() {
+            return vec![StateId(t)];
+        }
+        self.with_scratch(|ex| {
+            ex.walk.walk(&self.diagram, root);
+            ex.walk.leaves.iter().map(|&t| StateId(t)).collect()
+        })
+    }
+
+    /// The successor of `s` on a letter: one root-to-leaf path.
+    pub(crate) fn step(&self, s: StateId, letter: &[bool]) -> StateId {
+        let mut r = self.roots[s.index()];
+        loop {
+            if let Some(t) = r.target() {
+                return StateId(t);
+            }
+            let n = self.diagram.node(r);
+            r = if letter.get(n.var as usize).copied().unwrap_or(false) {
+                n.hi
+            } else {
+                n.lo
+            };
+        }
     }
 }
 
@@ -570,5 +650,60 @@ mod tests {
         for e in back.edges(StateId(0)) {
             assert_eq!(e.guard, crate::automaton::bdd_util::canonical(&e.guard));
         }
+    }
+
+    /// A translated DFA answers `step`, `successors` and `num_edges` from its diagram before any
+    /// guard exists; the guards built later must agree with those answers on every letter.
+    #[test]
+    fn lazy_guards_agree_with_the_diagram() {
+        use crate::syntax::{Dialect, parse_formula};
+        use crate::translate::{TranslateConfig, translate};
+        let mut arena = crate::syntax::Arena::new();
+        let f = parse_formula(
+            &mut arena,
+            "G(a -> F b) & (c U (a & X[!] b)) & F(c & !a)",
+            Dialect::Default,
+        )
+        .unwrap();
+        let lazy = translate(&arena, f, &TranslateConfig::default()).unwrap();
+        let n = lazy.alphabet().len();
+        let letters: Vec<Vec<bool>> = (0..1u32 << n)
+            .map(|bits| (0..n).map(|i| bits >> i & 1 == 1).collect())
+            .collect();
+        let before_steps: Vec<Vec<StateId>> = lazy
+            .states()
+            .map(|s| letters.iter().map(|l| lazy.step(s, l)).collect())
+            .collect();
+        let before_succ: Vec<Vec<StateId>> = lazy.states().map(|s| lazy.successors(s)).collect();
+        let before_edges = lazy.num_edges();
+        let eager = lazy.clone();
+        eager.validate().unwrap();
+        assert_eq!(eager.num_edges(), before_edges);
+        for s in eager.states() {
+            let targets: Vec<StateId> = eager.edges(s).iter().map(|e| e.target).collect();
+            assert_eq!(targets, before_succ[s.index()]);
+            for (l, &t) in letters.iter().zip(&before_steps[s.index()]) {
+                let by_guard = eager
+                    .edges(s)
+                    .iter()
+                    .find(|e| crate::alphabet::eval_bdd(&e.guard, l))
+                    .map(|e| e.target);
+                assert_eq!(by_guard, Some(t));
+            }
+        }
+        // Editing detaches the diagram: the edit is seen by every query.
+        let mut edited = lazy.clone();
+        let s0 = edited.initial();
+        edited.set_edges(
+            s0,
+            vec![Edge {
+                guard: edited.alphabet().tt(),
+                target: s0,
+            }],
+        );
+        assert_eq!(edited.successors(s0), vec![s0]);
+        assert_eq!(edited.step(s0, &letters[0]), s0);
+        assert_eq!(edited.diagram_nodes(), None);
+        assert!(lazy.diagram_nodes().is_some());
     }
 }

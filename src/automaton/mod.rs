@@ -15,11 +15,12 @@ pub(crate) mod bdd_util;
 pub(crate) mod diagram;
 mod queries;
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use biodivine_lib_bdd::Bdd;
 
 use crate::alphabet::Alphabet;
+use diagram::Backing;
 
 pub use queries::Distances;
 
@@ -92,7 +93,11 @@ pub struct Dfa {
     alphabet: Arc<Alphabet>,
     initial: StateId,
     accepting: Vec<bool>,
-    edges: Vec<Vec<Edge>>,
+    /// Each state's edges; built on first use from `diagram` when the DFA has one.
+    edges: Vec<OnceLock<Vec<Edge>>>,
+    /// The shared transition diagram this DFA was built from (translations and minimizations),
+    /// dropped as soon as edges are edited.
+    diagram: Option<Arc<Backing>>,
     names: Option<Vec<String>>,
 }
 
@@ -104,15 +109,55 @@ impl Dfa {
             alphabet,
             initial,
             accepting: vec![false; states],
-            edges: vec![Vec::new(); states],
+            edges: (0..states).map(|_| OnceLock::from(Vec::new())).collect(),
+            diagram: None,
             names: None,
         }
     }
 
+    /// A DFA whose transitions are the diagram of `backing` (its leaves are state ids), with
+    /// guards extracted per state when first asked for.
+    pub(crate) fn from_backing(
+        alphabet: Arc<Alphabet>,
+        backing: Backing,
+        accepting: Vec<bool>,
+        initial: StateId,
+    ) -> Self {
+        Dfa {
+            alphabet,
+            initial,
+            edges: (0..accepting.len()).map(|_| OnceLock::new()).collect(),
+            accepting,
+            diagram: Some(Arc::new(backing)),
+            names: None,
+        }
+    }
+
+    /// Build every state's edges and drop the diagram, before an edit of the edges.
+    fn detach(&mut self) {
+        if self.diagram.is_some() {
+            for s in 0..self.num_states() {
+                self.edges(StateId(s as u32));
+            }
+            self.diagram = None;
+        }
+    }
+
+    /// Edges of `s`, mutable (the diagram is dropped).
+    fn edges_mut(&mut self, s: StateId) -> &mut Vec<Edge> {
+        self.detach();
+        let cell = &mut self.edges[s.index()];
+        if cell.get().is_none() {
+            *cell = OnceLock::from(Vec::new());
+        }
+        cell.get_mut().expect("initialized just above")
+    }
+
     /// Add a state and return its id.
     pub fn add_state(&mut self, accepting: bool) -> StateId {
+        self.detach();
         self.accepting.push(accepting);
-        self.edges.push(Vec::new());
+        self.edges.push(OnceLock::from(Vec::new()));
         StateId(self.accepting.len() as u32 - 1)
     }
 
@@ -121,7 +166,7 @@ impl Dfa {
         if guard.is_false() {
             return;
         }
-        let out = &mut self.edges[from.index()];
+        let out = self.edges_mut(from);
         if let Some(e) = out.iter_mut().find(|e| e.target == to) {
             e.guard = e.guard.or(&guard);
         } else {
@@ -131,7 +176,7 @@ impl Dfa {
 
     /// Replace all edges of a state.
     pub fn set_edges(&mut self, from: StateId, edges: Vec<Edge>) {
-        self.edges[from.index()] = edges;
+        *self.edges_mut(from) = edges;
     }
 
     /// Mark a state accepting or not.
@@ -187,24 +232,49 @@ impl Dfa {
         self.accepting.iter().filter(|&&a| a).count()
     }
 
-    /// The edges leaving `s`.
+    /// The edges leaving `s` (for a translated DFA, built from its diagram on first use).
     pub fn edges(&self, s: StateId) -> &[Edge] {
-        &self.edges[s.index()]
+        self.edges[s.index()].get_or_init(|| match &self.diagram {
+            Some(b) => b.edges(s, &self.alphabet),
+            None => Vec::new(),
+        })
+    }
+
+    /// The distinct targets of `s`, in edge order (without building guards when the DFA has a
+    /// diagram).
+    pub fn successors(&self, s: StateId) -> Vec<StateId> {
+        match (&self.diagram, self.edges[s.index()].get()) {
+            (Some(b), None) => b.targets(s),
+            _ => self.edges(s).iter().map(|e| e.target).collect(),
+        }
     }
 
     /// Total number of edges.
     pub fn num_edges(&self) -> usize {
-        self.edges.iter().map(Vec::len).sum()
+        self.states().map(|s| self.successors(s).len()).sum()
     }
 
     /// Total number of BDD nodes over all guards (terminals counted per guard, as biodivine does).
+    /// Builds every guard.
     pub fn bdd_nodes(&self) -> usize {
-        self.edges.iter().flatten().map(|e| e.guard.size()).sum()
+        self.states()
+            .flat_map(|s| self.edges(s))
+            .map(|e| e.guard.size())
+            .sum()
+    }
+
+    /// Nodes of the shared transition diagram the DFA was built from, when it has one (the
+    /// measure MONA and Spot report for their shared multi-terminal BDDs).
+    pub fn diagram_nodes(&self) -> Option<usize> {
+        self.diagram.as_ref().map(|b| b.nodes())
     }
 
     /// The successor of `s` on a letter (one bool per fluent, in alphabet order).
     pub fn step(&self, s: StateId, letter: &[bool]) -> StateId {
-        for e in &self.edges[s.index()] {
+        if let (Some(b), None) = (&self.diagram, self.edges[s.index()].get()) {
+            return b.step(s, letter);
+        }
+        for e in self.edges(s) {
             if crate::alphabet::eval_bdd(&e.guard, letter) {
                 return e.target;
             }
@@ -264,6 +334,10 @@ impl Dfa {
     /// the initial state (edges in their stored order), so printed artefacts are stable.
     pub fn reachable_part(&self) -> Dfa {
         let order = self.bfs_order();
+        if order.len() == self.num_states() && order.iter().enumerate().all(|(i, s)| s.index() == i)
+        {
+            return self.clone();
+        }
         let mut new_id = vec![u32::MAX; self.num_states()];
         for (i, s) in order.iter().enumerate() {
             new_id[s.index()] = i as u32;
@@ -271,14 +345,15 @@ impl Dfa {
         let mut out = Dfa::new(self.alphabet.clone(), order.len(), StateId(0));
         for (i, &s) in order.iter().enumerate() {
             out.accepting[i] = self.is_accepting(s);
-            out.edges[i] = self
-                .edges(s)
-                .iter()
-                .map(|e| Edge {
-                    guard: e.guard.clone(),
-                    target: StateId(new_id[e.target.index()]),
-                })
-                .collect();
+            out.edges[i] = OnceLock::from(
+                self.edges(s)
+                    .iter()
+                    .map(|e| Edge {
+                        guard: e.guard.clone(),
+                        target: StateId(new_id[e.target.index()]),
+                    })
+                    .collect::<Vec<_>>(),
+            );
         }
         if let Some(names) = &self.names {
             out.names = Some(order.iter().map(|s| names[s.index()].clone()).collect());
@@ -295,10 +370,10 @@ impl Dfa {
         while head < order.len() {
             let s = order[head];
             head += 1;
-            for e in self.edges(s) {
-                if !seen[e.target.index()] {
-                    seen[e.target.index()] = true;
-                    order.push(e.target);
+            for t in self.successors(s) {
+                if !seen[t.index()] {
+                    seen[t.index()] = true;
+                    order.push(t);
                 }
             }
         }

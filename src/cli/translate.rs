@@ -60,7 +60,7 @@ pub struct Args {
     #[arg(long, default_value = "exclude")]
     pub empty_trace: EmptyTrace,
     /// Minimization algorithm: hopcroft or moore.
-    #[arg(long, default_value = "hopcroft")]
+    #[arg(long, default_value = "moore")]
     pub minimize: Algorithm,
     /// Dialect of formulas given as text or in --batch files.
     #[arg(long, default_value = "default")]

@@ -25,10 +25,13 @@ use crate::automaton::diagram::{Diagram, Ref, SharedDfa, Walk};
 /// Which refinement algorithm to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Algorithm {
-    /// Round-based refinement of all states (MONA, Spot).
-    Moore,
-    /// Worklist refinement re-examining only the classes touched by a split.
+    /// Round-based refinement of all states (MONA, Spot); the default: on shared diagrams one
+    /// round is one pass over the node table, which measured faster than the worklist on every
+    /// family where minimization takes long (docs/scaling.md).
     #[default]
+    Moore,
+    /// Worklist refinement re-examining only the classes touched by a split (faster on long
+    /// chains of states, such as `X[!]^n p`).
     Hopcroft,
 }
 
@@ -125,48 +128,66 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
     }
 }
 
-/// The signature of one state under `class`: its diagram with leaves renamed to classes, as a
-/// reference into `table` (kept across calls: class ids never change meaning for the states
-/// that keep them, and equal references mean equal signatures).
-fn signature(
-    dfa: &SharedDfa,
-    s: usize,
-    class: &[u32],
-    table: &mut Diagram,
-    memo: &mut FxHashMap<u32, Ref>,
-) -> Ref {
-    memo.clear();
-    let mut stack: Vec<(Ref, bool)> = vec![(dfa.roots[s], false)];
-    let mut result = Ref::leaf(0);
-    while let Some((r, expanded)) = stack.pop() {
-        let value = match r.target() {
-            Some(t) => Ref::leaf(class[t as usize]),
-            None if expanded => {
-                let n = dfa.diagram.node(r);
-                let get = |c: Ref, memo: &FxHashMap<u32, Ref>| match c.target() {
-                    Some(t) => Ref::leaf(class[t as usize]),
-                    None => memo[&c.raw()],
-                };
-                let (lo, hi) = (get(n.lo, memo), get(n.hi, memo));
-                let v = table.mk(n.var, lo, hi);
-                memo.insert(r.raw(), v);
-                v
-            }
-            None => {
-                if let Some(&v) = memo.get(&r.raw()) {
-                    v
-                } else {
-                    let n = dfa.diagram.node(r);
-                    stack.push((r, true));
-                    stack.push((n.hi, false));
-                    stack.push((n.lo, false));
-                    continue;
-                }
-            }
-        };
-        result = value;
+/// Signs states: the signature of a state under `class` is its diagram with leaves renamed to
+/// classes, as a reference into a table kept across calls (class ids never change meaning for
+/// the states that keep them, and equal references mean equal signatures). The memo of one
+/// call is a stamped array over the diagram's nodes, so starting a call costs nothing.
+struct Signer {
+    memo: Vec<Ref>,
+    stamp: Vec<u32>,
+    generation: u32,
+    stack: Vec<(Ref, bool)>,
+}
+
+impl Signer {
+    fn new(nodes: usize) -> Signer {
+        Signer {
+            memo: vec![Ref::leaf(0); nodes],
+            stamp: vec![0; nodes],
+            generation: 0,
+            stack: Vec::new(),
+        }
     }
-    result
+
+    fn sign(&mut self, dfa: &SharedDfa, s: usize, class: &[u32], table: &mut Diagram) -> Ref {
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.iter_mut().for_each(|x| *x = 0);
+            self.generation = 1;
+        }
+        let g = self.generation;
+        let leaf = |r: Ref| r.target().map(|t| Ref::leaf(class[t as usize]));
+        if let Some(v) = leaf(dfa.roots[s]) {
+            return v;
+        }
+        self.stack.clear();
+        self.stack.push((dfa.roots[s], false));
+        let mut result = Ref::leaf(0);
+        while let Some((r, expanded)) = self.stack.pop() {
+            let i = r.index();
+            if self.stamp[i] == g {
+                result = self.memo[i];
+                continue;
+            }
+            let n = dfa.diagram.node(r);
+            if !expanded {
+                self.stack.push((r, true));
+                for c in [n.hi, n.lo] {
+                    if c.target().is_none() && self.stamp[c.index()] != g {
+                        self.stack.push((c, false));
+                    }
+                }
+                continue;
+            }
+            let get = |c: Ref, this: &Signer| leaf(c).unwrap_or_else(|| this.memo[c.index()]);
+            let (lo, hi) = (get(n.lo, self), get(n.hi, self));
+            let v = table.mk(n.var, lo, hi);
+            self.memo[i] = v;
+            self.stamp[i] = g;
+            result = v;
+        }
+        result
+    }
 }
 
 fn hopcroft(dfa: &SharedDfa) -> Vec<u32> {
@@ -184,7 +205,7 @@ fn hopcroft(dfa: &SharedDfa) -> Vec<u32> {
         members[class[s] as usize].push(s as u32);
     }
     let mut table = Diagram::default();
-    let mut memo = FxHashMap::default();
+    let mut signer = Signer::new(dfa.diagram.len());
     // Every class is examined once; afterwards a class is examined again only when a class it
     // points into has split, because only then can the signatures of its states change.
     let mut queued = vec![true; count];
@@ -197,7 +218,7 @@ fn hopcroft(dfa: &SharedDfa) -> Vec<u32> {
         let mut groups: FxHashMap<Ref, Vec<u32>> = FxHashMap::default();
         let mut order: Vec<Ref> = Vec::new();
         for &s in &members[c as usize] {
-            let sig = signature(dfa, s as usize, &class, &mut table, &mut memo);
+            let sig = signer.sign(dfa, s as usize, &class, &mut table);
             let entry = groups.entry(sig).or_default();
             if entry.is_empty() {
                 order.push(sig);
@@ -248,11 +269,11 @@ fn quotient(dfa: &SharedDfa, class: &[u32]) -> SharedDfa {
         initial: class[dfa.initial as usize],
         ..SharedDfa::default()
     };
-    let mut memo = FxHashMap::default();
+    let mut signer = Signer::new(dfa.diagram.len());
     let mut names = Vec::with_capacity(count);
     for rep in representative.into_iter().flatten() {
         out.roots
-            .push(signature(dfa, rep, class, &mut out.diagram, &mut memo));
+            .push(signer.sign(dfa, rep, class, &mut out.diagram));
         out.accepting.push(dfa.accepting[rep]);
         if let Some(n) = &dfa.names {
             names.push(n[rep].clone());

@@ -16,6 +16,7 @@
 //! | `peak_bdd_nodes` | largest transition BDD built during construction, nodes |
 //! | `obligations` | temporal subformulas tracked by the construction |
 //! | `construct_s`, `minimize_s`, `total_s` | median wall times, seconds |
+//! | `guards_s` | median time to build every per-edge guard afterwards, seconds |
 //! | `peak_rss_kib` | peak resident memory of the measuring process, KiB |
 //! | `repeats` | runs combined into the medians |
 //! | `strategy` | `direct` or `compositional` |
@@ -35,7 +36,7 @@ use plotters::prelude::*;
 use super::study::{Measurement, ScaleError, StudyRow};
 
 /// The CSV header.
-pub const CSV_COLUMNS: [&str; 18] = [
+pub const CSV_COLUMNS: [&str; 19] = [
     "subject",
     "formula",
     "n",
@@ -51,6 +52,7 @@ pub const CSV_COLUMNS: [&str; 18] = [
     "construct_s",
     "minimize_s",
     "total_s",
+    "guards_s",
     "peak_rss_kib",
     "repeats",
     "strategy",
@@ -100,6 +102,7 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
             secs(|m| m.construct_seconds),
             secs(|m| m.minimize_seconds),
             secs(|m| m.total_seconds),
+            secs(|m| m.guards_seconds),
             opt(r.peak_rss_kib.map(|k| k.to_string())),
             r.repeats.to_string(),
             match r.strategy {

@@ -205,8 +205,12 @@ pub struct Measurement {
     pub construct_seconds: f64,
     /// Median minimization time, seconds.
     pub minimize_seconds: f64,
-    /// Median time of the whole translation (alphabet, construction, minimization), seconds.
+    /// Median time of the whole translation (alphabet, construction, minimization), seconds:
+    /// up to the minimal DFA with its shared transition diagram.
     pub total_seconds: f64,
+    /// Median time to build every per-edge guard BDD of the result afterwards, seconds (a
+    /// translated [`crate::automaton::Dfa`] builds a state's guards when they are first used).
+    pub guards_seconds: f64,
 }
 
 /// One line of a study.
@@ -263,19 +267,23 @@ fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunRes
                 }
             })?;
         let total_seconds = start.elapsed().as_secs_f64();
+        let start = Instant::now();
+        let bdd_nodes = dfa.bdd_nodes();
+        let guards_seconds = start.elapsed().as_secs_f64();
         out.push((
             name,
             Measurement {
                 states: dfa.num_states(),
                 accepting: dfa.num_accepting(),
                 edges: dfa.num_edges(),
-                bdd_nodes: dfa.bdd_nodes(),
+                bdd_nodes,
                 raw_states: stats.raw_states,
                 peak_bdd_nodes: stats.peak_bdd_nodes,
                 obligations: stats.obligations,
                 construct_seconds: stats.construct_seconds,
                 minimize_seconds: stats.minimize_seconds,
                 total_seconds,
+                guards_seconds,
             },
         ));
     }
@@ -372,6 +380,7 @@ pub fn measure(subject: &Subject, n: usize, config: &StudyConfig) -> Vec<StudyRo
                 construct_seconds: times(|m| m.construct_seconds),
                 minimize_seconds: times(|m| m.minimize_seconds),
                 total_seconds: times(|m| m.total_seconds),
+                guards_seconds: times(|m| m.guards_seconds),
                 ..m.clone()
             };
             row(name.clone(), Status::Ok, Some(m), repeats)
