@@ -49,11 +49,24 @@ impl Ref {
 }
 
 /// An inner node: `var` decides between `lo` (false) and `hi` (true).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Node {
     pub(crate) var: u16,
     pub(crate) lo: Ref,
     pub(crate) hi: Ref,
+}
+
+/// One well-mixed word per node: the unique tables hold millions of nodes whose fields differ
+/// in few bits (leaves carry their flag in bit 31), which a field-by-field multiplicative hash
+/// clusters.
+impl std::hash::Hash for Node {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        let mut x = (u64::from(self.lo.0) << 32 | u64::from(self.hi.0))
+            ^ u64::from(self.var).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        state.write_u64(x ^ (x >> 31));
+    }
 }
 
 /// A hash-consed table of reduced decision nodes with state leaves.
@@ -77,6 +90,23 @@ impl Diagram {
             self.nodes.push(node);
         }
         Ref(id)
+    }
+
+    /// A table to read only: `nodes` must already be reduced and distinct, children first
+    /// (`mk` on it would not find the existing nodes).
+    fn frozen(nodes: Vec<Node>) -> Diagram {
+        Diagram {
+            nodes,
+            unique: FxHashMap::default(),
+        }
+    }
+
+    /// An empty table with room for `n` nodes.
+    pub(crate) fn with_capacity(n: usize) -> Diagram {
+        Diagram {
+            nodes: Vec::with_capacity(n),
+            unique: FxHashMap::with_capacity_and_hasher(n, Default::default()),
+        }
     }
 
     /// Number of inner nodes.
@@ -218,20 +248,27 @@ impl SharedDfa {
                 }
             }
         }
-        // The same diagram with leaves renamed, children first so one pass suffices.
-        let mut diagram = Diagram::default();
-        let mut mapped: Vec<Ref> = Vec::with_capacity(self.diagram.len());
-        let rename = |r: Ref, mapped: &[Ref]| match r.target() {
-            Some(t) => Ref::leaf(new_id[t as usize]),
-            None => mapped[r.index()],
+        // Renaming leaves injectively keeps every node distinct and reduced, so the node table
+        // is copied with its leaves renamed, in place, without hashing; nodes of unreachable
+        // states keep their old leaves and are never visited.
+        let rename = |r: Ref| match r.target() {
+            Some(t) if new_id[t as usize] != u32::MAX => Ref::leaf(new_id[t as usize]),
+            _ => r,
         };
-        for n in self.diagram.nodes() {
-            let (lo, hi) = (rename(n.lo, &mapped), rename(n.hi, &mapped));
-            mapped.push(diagram.mk(n.var, lo, hi));
-        }
+        let nodes = self
+            .diagram
+            .nodes()
+            .iter()
+            .map(|n| Node {
+                var: n.var,
+                lo: rename(n.lo),
+                hi: rename(n.hi),
+            })
+            .collect();
+        let diagram = Diagram::frozen(nodes);
         let roots = order
             .iter()
-            .map(|&s| rename(self.roots[s as usize], &mapped))
+            .map(|&s| rename(self.roots[s as usize]))
             .collect();
         let accepting = order.iter().map(|&s| self.accepting[s as usize]).collect();
         let backing = Backing::new(diagram, roots, alphabet.len() as u16);

@@ -99,6 +99,20 @@ fn relabel(mapped: &[Ref], class: &[u32], r: Ref) -> Ref {
     }
 }
 
+/// The whole shared table with leaves renamed to classes, in one pass, children first (so
+/// sub-diagrams shared by several states are relabelled once); `mapped[i]` receives node `i`'s
+/// relabelling.
+fn relabel_all(dfa: &SharedDfa, class: &[u32], mapped: &mut [Ref]) -> Diagram {
+    let nodes = dfa.diagram.nodes();
+    let mut table = Diagram::with_capacity(nodes.len());
+    for (i, n) in nodes.iter().enumerate() {
+        let lo = relabel(mapped, class, n.lo);
+        let hi = relabel(mapped, class, n.hi);
+        mapped[i] = table.mk(n.var, lo, hi);
+    }
+    table
+}
+
 fn moore(dfa: &SharedDfa) -> Vec<u32> {
     let (mut class, mut count) = initial_partition(dfa);
     let nodes = dfa.diagram.nodes();
@@ -106,12 +120,8 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
     loop {
         // One pass over the shared table, children first, relabels every state's diagram at
         // once: equal relabelled roots mean equal transitions up to the current classes.
-        let mut table = Diagram::default();
-        for (i, n) in nodes.iter().enumerate() {
-            let lo = relabel(&mapped, &class, n.lo);
-            let hi = relabel(&mapped, &class, n.hi);
-            mapped[i] = table.mk(n.var, lo, hi);
-        }
+        // Only equality of the relabelled roots matters, so the table itself is dropped.
+        relabel_all(dfa, &class, &mut mapped);
         let mut ids: FxHashMap<(u32, Ref), u32> = FxHashMap::default();
         let mut next = Vec::with_capacity(class.len());
         for (s, &root) in dfa.roots.iter().enumerate() {
@@ -258,22 +268,23 @@ fn hopcroft(dfa: &SharedDfa) -> Vec<u32> {
 }
 
 /// The quotient of a partition: one state per class, its diagram that of any member with
-/// leaves renamed to classes (all members agree, the partition being stable).
+/// leaves renamed to classes (all members agree, the partition being stable). The relabelled
+/// table may keep nodes that only states of merged classes used; they are never visited.
 fn quotient(dfa: &SharedDfa, class: &[u32]) -> SharedDfa {
     let count = class.iter().copied().max().map_or(0, |m| m as usize + 1);
     let mut representative: Vec<Option<usize>> = vec![None; count];
     for s in 0..dfa.num_states() {
         representative[class[s] as usize].get_or_insert(s);
     }
+    let mut mapped = vec![Ref::leaf(0); dfa.diagram.len()];
     let mut out = SharedDfa {
+        diagram: relabel_all(dfa, class, &mut mapped),
         initial: class[dfa.initial as usize],
         ..SharedDfa::default()
     };
-    let mut signer = Signer::new(dfa.diagram.len());
     let mut names = Vec::with_capacity(count);
     for rep in representative.into_iter().flatten() {
-        out.roots
-            .push(signer.sign(dfa, rep, class, &mut out.diagram));
+        out.roots.push(relabel(&mapped, class, dfa.roots[rep]));
         out.accepting.push(dfa.accepting[rep]);
         if let Some(n) = &dfa.names {
             names.push(n[rep].clone());

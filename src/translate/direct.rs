@@ -741,7 +741,14 @@ impl Below {
                 stack.push((lo, false));
             }
         }
-        canonical_nodes(&out, BddPointer::from_index(out.len() - 1))
+        // Emitted children first, low before high, from reduced shared nodes: this is already
+        // the canonical layout.
+        let bdd = Bdd::from_nodes(&out).expect("nodes copied from reduced BDDs form a valid BDD");
+        debug_assert_eq!(
+            bdd,
+            canonical_nodes(&out, BddPointer::from_index(out.len() - 1))
+        );
+        bdd
     }
 }
 
@@ -898,9 +905,11 @@ fn run(
         node_of.resize(size, 0);
         // A successor is closed up under the implications (see `close_up`) before it is interned,
         // so successors equal up to the implications are one state; closing is cached by node.
+        let no_implications = p.implied_by.iter().all(Vec::is_empty);
         let mut successor = |n: u32, below: &mut Below| -> Result<Ref, Fail> {
             let c = match closed.get(&n) {
                 Some(&c) => c,
+                None if no_implications => n,
                 None => {
                     let c = below.intern(&p.close_up(&below.bdd(n)));
                     closed.insert(n, c);
