@@ -74,12 +74,22 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
             let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
                 continue;
             };
+            // A translated DFA steps on its shared diagram until its guards are built (by
+            // `validate` here): both must agree with the evaluator.
+            let lazy = dfa.clone();
             dfa.validate().unwrap();
             for _ in 0..40 {
                 let len = rng.random_range(0..=12);
                 let trace = random_trace(&mut rng, &c.pool, len);
                 let expected = holds(&c.arena, c.f, &trace, mode);
-                let got = dfa.accepts(&letters(&trace, &c.pool));
+                let word = letters(&trace, &c.pool);
+                assert_eq!(
+                    lazy.accepts(&word),
+                    expected,
+                    "diagram steps, formula #{}",
+                    c.f.index()
+                );
+                let got = dfa.accepts(&word);
                 assert_eq!(
                     got,
                     expected,
