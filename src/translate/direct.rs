@@ -519,6 +519,67 @@ impl Progress {
         crate::alphabet::eval_bdd(obligations, &valuation)
     }
 
+    /// Acceptance of a state without past given by its node in `below`: its function with every
+    /// obligation at its end-of-trace value, one path of the table.
+    fn accepting_node(&mut self, below: &Below, mut id: u32) -> bool {
+        let ob = self.obligation_base();
+        while id > 1 {
+            let (var, lo, hi) = below.nodes[id as usize];
+            let (f, kind) = self.obligations[var as usize - ob];
+            let value = match kind {
+                Kind::Strong => false,
+                Kind::Weak => true,
+                Kind::Plain => self.at_end(f),
+            };
+            id = if value { hi } else { lo };
+        }
+        id == 1
+    }
+
+    /// The transition BDD of a state without past given by its node in `below`: `compose` done
+    /// over the shared table with one memo for the whole run, since without past a node's
+    /// composition is the same in every state. States share sub-functions (suffixes of their
+    /// obligation sets), so a new state usually costs the if-then-else of its new nodes only.
+    fn transition_node(
+        &mut self,
+        below: &Below,
+        id: u32,
+        memo: &mut FxHashMap<u32, Bdd>,
+    ) -> Result<Bdd, Overflow> {
+        loop {
+            if self.implications_changed {
+                self.cache.clear();
+                memo.clear();
+            }
+            self.implications_changed = false;
+            if memo.is_empty() {
+                memo.insert(0, self.vars.mk_false());
+                memo.insert(1, self.vars.mk_true());
+            }
+            let ob = self.obligation_base();
+            let mut stack = vec![(id, false)];
+            while let Some((n, expanded)) = stack.pop() {
+                if memo.contains_key(&n) {
+                    continue;
+                }
+                let (var, lo, hi) = below.nodes[n as usize];
+                if expanded {
+                    let (f, _) = self.obligations[var as usize - ob];
+                    let cond = self.delta(f)?;
+                    let r = Bdd::if_then_else(&cond, &memo[&hi], &memo[&lo]);
+                    memo.insert(n, r);
+                } else {
+                    stack.push((n, true));
+                    stack.push((hi, false));
+                    stack.push((lo, false));
+                }
+            }
+            if !self.implications_changed {
+                return Ok(memo[&id].clone());
+            }
+        }
+    }
+
     /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
     /// conjoined with the memory update.
     fn transition(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
@@ -691,6 +752,33 @@ impl Below {
             self.nodes.push((var, lo, hi));
         }
         id
+    }
+
+    /// Does the support of node `id` contain a variable for which `pick` holds? Memoized in
+    /// `memo` (valid while `pick` does not change).
+    fn touches(
+        &self,
+        id: u32,
+        pick: &impl Fn(u16) -> bool,
+        memo: &mut FxHashMap<u32, bool>,
+    ) -> bool {
+        let mut stack = vec![(id, false)];
+        while let Some((n, expanded)) = stack.pop() {
+            if n <= 1 || memo.contains_key(&n) {
+                continue;
+            }
+            let (var, lo, hi) = self.nodes[n as usize];
+            if expanded {
+                let get = |c: u32| c > 1 && memo[&c];
+                let v = pick(var) || get(lo) || get(hi);
+                memo.insert(n, v);
+            } else {
+                stack.push((n, true));
+                stack.push((hi, false));
+                stack.push((lo, false));
+            }
+        }
+        id > 1 && memo[&id]
     }
 
     /// The node of a BDD over the same variables.
@@ -876,24 +964,37 @@ fn run(
     let mut top: Vec<Ref> = Vec::new();
     let mut node_of: Vec<u32> = Vec::new();
     let mut closed: FxHashMap<u32, u32> = FxHashMap::default();
+    let mut composed: FxHashMap<u32, Bdd> = FxHashMap::default();
+    let mut touched: FxHashMap<u32, bool> = FxHashMap::default();
     let mut closed_version = p.implication_version;
     let mut next = 0;
     while next < states.node.len() {
-        let s = if next == 0 {
-            initial_state.clone()
+        let t = if has_past {
+            let s = if next == 0 {
+                initial_state.clone()
+            } else {
+                below.bdd(states.node[next])
+            };
+            let obligations = p.load_state(&s);
+            out.accepting
+                .push(next == 0 && initial_accepting || next > 0 && p.accepting(&obligations));
+            p.transition(&obligations)?
         } else {
-            below.bdd(states.node[next])
+            // Without past, a state is its function over obligations alone, read and composed
+            // straight from the shared table.
+            let id = if next == 0 {
+                below.intern(&initial_state)
+            } else {
+                states.node[next]
+            };
+            out.accepting
+                .push(next == 0 && initial_accepting || next > 0 && p.accepting_node(&below, id));
+            p.transition_node(&below, id, &mut composed)?
         };
-        let obligations = p.load_state(&s);
-        out.accepting.push(if next == 0 {
-            initial_accepting
-        } else {
-            p.accepting(&obligations)
-        });
-        let t = p.transition(&obligations)?;
         peak = peak.max(t.size());
         if p.implication_version != closed_version {
             closed.clear();
+            touched.clear();
             closed_version = p.implication_version;
         }
         // One pass over T, children first: nodes below the fluents are interned (each boundary
@@ -905,11 +1006,15 @@ fn run(
         node_of.resize(size, 0);
         // A successor is closed up under the implications (see `close_up`) before it is interned,
         // so successors equal up to the implications are one state; closing is cached by node.
-        let no_implications = p.implied_by.iter().all(Vec::is_empty);
+        let ob = p.obligation_base();
+        let implied =
+            |var: u16| (var as usize) >= ob && !p.implied_by[var as usize - ob].is_empty();
         let mut successor = |n: u32, below: &mut Below| -> Result<Ref, Fail> {
             let c = match closed.get(&n) {
                 Some(&c) => c,
-                None if no_implications => n,
+                // Closing changes nothing when no obligation of the successor is implied by
+                // another.
+                None if !below.touches(n, &implied, &mut touched) => n,
                 None => {
                     let c = below.intern(&p.close_up(&below.bdd(n)));
                     closed.insert(n, c);
