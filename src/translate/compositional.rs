@@ -24,7 +24,9 @@ use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula, Node};
 
 struct Parts<'a> {
-    arena: &'a Arena,
+    /// One copy of the caller's arena for the whole translation, in which the parts' direct
+    /// translations intern what they derive.
+    arena: Arena,
     alphabet: &'a Arc<Alphabet>,
     config: TranslateConfig,
     at_last: bool,
@@ -91,7 +93,8 @@ impl Parts<'_> {
                     empty_trace: EmptyTrace::Include,
                     ..self.config.clone()
                 };
-                let (d, c) = translate_direct(self.arena, f, self.alphabet, &leaf, self.at_last)?;
+                let (d, c) =
+                    translate_direct(&mut self.arena, f, self.alphabet, &leaf, self.at_last)?;
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
@@ -129,7 +132,7 @@ pub(crate) fn translate_compositional(
 ) -> Result<(SharedDfa, Construction), TranslateError> {
     let at_last = arena.is_pure_past(f);
     let mut parts = Parts {
-        arena,
+        arena: arena.clone(),
         alphabet,
         config: config.clone(),
         at_last,

@@ -22,12 +22,12 @@
 //! Past operators are evaluated where they stand; a past operator may not contain a future one
 //! (`Y F a` is rejected with [`TranslateError::FutureUnderPast`]).
 
-use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable, BddVariableSet};
+use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable};
 use rustc_hash::FxHashMap;
 
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
-use crate::automaton::bdd_util::{canonical, canonical_at, canonical_nodes};
+use crate::automaton::bdd_util::{Vars, canonical, canonical_at, canonical_nodes};
 use crate::automaton::diagram::{Ref, SharedDfa};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
@@ -55,11 +55,11 @@ impl From<Overflow> for Fail {
 }
 
 /// The progression machinery for one formula.
-struct Progress {
-    arena: Arena,
+struct Progress<'a> {
+    /// The caller's arena: progression interns the formulas it derives.
+    arena: &'a mut Arena,
     fluent_var: FxHashMap<Atom, usize>,
-    vars: BddVariableSet,
-    var_list: Vec<BddVariable>,
+    vars: Vars,
     k: usize,
     /// Past subformulas whose previous value is remembered; memory variable `k + 1 + i`.
     memory: Vec<Formula>,
@@ -85,7 +85,7 @@ struct Progress {
     mem: Vec<bool>,
 }
 
-impl Progress {
+impl Progress<'_> {
     fn memory_base(&self) -> usize {
         self.k + 1
     }
@@ -94,7 +94,7 @@ impl Progress {
     }
 
     fn lit(&self, var: usize, value: bool) -> Bdd {
-        self.vars.mk_literal(self.var_list[var], value)
+        self.vars.mk_literal(var, value)
     }
 
     fn constant(&self, b: bool) -> Bdd {
@@ -148,7 +148,7 @@ impl Progress {
     /// Does obligation `a` imply obligation `b` (checked syntactically, soundly)?
     fn obligation_implies(&mut self, a: usize, b: usize) -> bool {
         let ((fa, ka), (fb, kb)) = (self.obligations[a], self.obligations[b]);
-        let letters = || implies_at_letters(&self.arena, fa, fb, IMPLICATION_DEPTH);
+        let letters = || implies_at_letters(self.arena, fa, fb, IMPLICATION_DEPTH);
         match (ka, kb) {
             (Kind::Strong, _) | (Kind::Weak, Kind::Weak) | (Kind::Plain, Kind::Weak) => letters(),
             (Kind::Plain, Kind::Plain) => {
@@ -847,13 +847,12 @@ pub(crate) struct Construction {
 }
 
 pub(crate) fn translate_direct(
-    arena: &Arena,
+    arena: &mut Arena,
     f: Formula,
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
     at_last: bool,
 ) -> Result<(SharedDfa, Construction), TranslateError> {
-    let mut arena = arena.clone();
     // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ). The
     // compositional strategy reads pure-past parts of a future formula at position 0 instead.
     let root = if at_last {
@@ -871,12 +870,12 @@ pub(crate) fn translate_direct(
             .ok_or_else(|| TranslateError::UnknownFluent(name.to_owned()))?;
         fluent_var.insert(a, id.index());
     }
-    let memory = memory_of(&arena, root)?;
+    let memory = memory_of(arena, root)?;
     let has_past = arena.has_past(root);
     let mut capacity = 2 * arena.subformulas(root).len() + 8;
     loop {
         match run(
-            &arena,
+            arena,
             root,
             alphabet,
             &fluent_var,
@@ -894,7 +893,7 @@ pub(crate) fn translate_direct(
 
 #[allow(clippy::too_many_arguments)]
 fn run(
-    arena: &Arena,
+    arena: &mut Arena,
     root: Formula,
     alphabet: &Arc<Alphabet>,
     fluent_var: &FxHashMap<Atom, usize>,
@@ -908,13 +907,11 @@ fn run(
     if total >= u16::MAX as usize {
         return Err(Fail::Error(TranslateError::TooManyVariables(total)));
     }
-    let vars = BddVariableSet::new_anonymous(total as u16);
-    let var_list = vars.variables();
+    let vars = Vars(total as u16);
     let mut p = Progress {
-        arena: arena.clone(),
+        arena,
         fluent_var: fluent_var.clone(),
         vars,
-        var_list,
         k,
         memory: memory.to_vec(),
         memory_index: memory.iter().enumerate().map(|(i, &m)| (m, i)).collect(),

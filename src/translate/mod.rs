@@ -174,7 +174,8 @@ pub fn translate_with_stats(
     let start = std::time::Instant::now();
     let (raw, construction) = match config.strategy {
         Strategy::Direct => {
-            direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))?
+            let at_last = arena.is_pure_past(f);
+            direct::translate_direct(&mut arena.clone(), f, alphabet, config, at_last)?
         }
         Strategy::Compositional => {
             compositional::translate_compositional(arena, f, alphabet, config)?
@@ -203,7 +204,8 @@ pub fn translate_unminimized(
 ) -> Result<Dfa, TranslateError> {
     match config.strategy {
         Strategy::Direct => {
-            direct::translate_direct(arena, f, alphabet, config, arena.is_pure_past(f))
+            let at_last = arena.is_pure_past(f);
+            direct::translate_direct(&mut arena.clone(), f, alphabet, config, at_last)
                 .map(|(d, _)| d.to_dfa(alphabet))
         }
         Strategy::Compositional => {
