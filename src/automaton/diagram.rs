@@ -1,4 +1,5 @@
-//! Shared transition diagrams: the working representation of the translator and the minimizer.
+//! Shared transition diagrams: the working representation of the translator and the minimizer,
+//! kept by the [`Dfa`]s they produce (see [`Backing`]).
 //!
 //! A [`SharedDfa`] keeps, for every state, its whole transition function as one multi-terminal
 //! decision diagram over the fluents whose leaves are target states, and all states share one

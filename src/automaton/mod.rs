@@ -6,6 +6,12 @@
 //! - at most one edge per (state, target) pair (guards to the same target are merged);
 //! - every state id on an edge is a state of the DFA.
 //!
+//! A `Dfa` produced by translation or minimization also keeps the shared transition diagram it
+//! was built from (the crate-internal `diagram` module): `step`, [`Dfa::successors`] and
+//! [`Dfa::num_edges`] are answered from it, and a state's guards are extracted the first time
+//! [`Dfa::edges`] asks for them (so a DFA with millions of edges costs only its diagram until
+//! its guards are needed). Editing the edges builds every guard and drops the diagram.
+//!
 //! The state reached after reading a prefix is accepting iff the prefix is in the language; the
 //! initial state stands for the empty word. Queries that need graph algorithms (distances,
 //! reachability, sinks) run on the target graph and never look at individual letters, so their

@@ -1,7 +1,7 @@
 //! Minimization of DFAs by partition refinement on decision-diagram signatures.
 //!
 //! Minimization works on the shared transition diagram of
-//! [`crate::automaton::diagram::SharedDfa`] (one multi-terminal diagram per state, leaves are
+//! the crate-internal `SharedDfa` (one multi-terminal diagram per state, leaves are
 //! targets, nodes hash-consed across states). The signature of a state under a partition is
 //! its diagram with every leaf renamed to the leaf's class, rebuilt in a hash-consed table: two
 //! states have the same signature iff they send every letter to the same class, and that test
