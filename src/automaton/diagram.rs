@@ -189,8 +189,22 @@ impl SharedDfa {
         self.roots.len()
     }
 
-    /// The reachable part of a valid `dfa`, states in breadth-first order.
+    /// The reachable part of a valid `dfa`, states in breadth-first order (or, for a DFA that
+    /// still has its diagram, that diagram as it is).
     pub(crate) fn from_dfa(dfa: &Dfa) -> SharedDfa {
+        if let Some(b) = dfa.backing() {
+            // A DFA built from a diagram still has it: reuse it, unreachable states included
+            // (minimization and `to_dfa` only ever keep what the initial state reaches).
+            return SharedDfa {
+                diagram: Diagram::frozen(b.diagram.nodes().to_vec()),
+                roots: b.roots.clone(),
+                accepting: dfa.states().map(|s| dfa.is_accepting(s)).collect(),
+                initial: dfa.initial().0,
+                names: (0..dfa.num_states())
+                    .map(|i| dfa.state_name(StateId(i as u32)).map(str::to_owned))
+                    .collect(),
+            };
+        }
         let order = dfa.bfs_order();
         let mut new_id = vec![u32::MAX; dfa.num_states()];
         for (i, s) in order.iter().enumerate() {
@@ -743,5 +757,31 @@ mod tests {
         assert_eq!(edited.step(s0, &letters[0]), s0);
         assert_eq!(edited.diagram_nodes(), None);
         assert!(lazy.diagram_nodes().is_some());
+    }
+
+    /// Minimizing a translated DFA reuses its diagram, unreachable states included: moving the
+    /// initial state must give the same minimal DFA as minimizing the guard-built copy.
+    #[test]
+    fn minimizing_a_diagram_dfa_with_unreachable_states() {
+        use crate::minimize::{Algorithm, minimize};
+        use crate::syntax::{Dialect, parse_formula};
+        use crate::translate::{TranslateConfig, translate};
+        let mut arena = crate::syntax::Arena::new();
+        let f = parse_formula(&mut arena, "(a U b) & F(c & X[!] a)", Dialect::Default).unwrap();
+        let translated = translate(&arena, f, &TranslateConfig::default()).unwrap();
+        for s in translated.states() {
+            let mut moved = translated.clone();
+            moved.set_initial(s);
+            assert!(moved.backing().is_some());
+            let mut rebuilt = moved.clone();
+            rebuilt.set_edges(s, moved.edges(s).to_vec()); // drops the diagram
+            assert!(rebuilt.backing().is_none());
+            for algorithm in [Algorithm::Moore, Algorithm::Hopcroft] {
+                let (x, y) = (minimize(&moved, algorithm), minimize(&rebuilt, algorithm));
+                x.validate().unwrap();
+                assert_eq!(x.num_states(), y.num_states(), "initial {s:?}");
+                assert!(crate::product::equivalent(&x, &y).unwrap().is_none());
+            }
+        }
     }
 }

@@ -275,6 +275,11 @@ impl Dfa {
         self.diagram.as_ref().map(|b| b.nodes())
     }
 
+    /// The shared transition diagram, when the DFA still has one.
+    pub(crate) fn backing(&self) -> Option<&Backing> {
+        self.diagram.as_deref()
+    }
+
     /// The successor of `s` on a letter (one bool per fluent, in alphabet order).
     pub fn step(&self, s: StateId, letter: &[bool]) -> StateId {
         if let (Some(b), None) = (&self.diagram, self.edges[s.index()].get()) {

@@ -70,8 +70,9 @@ pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
     minimize_shared(&SharedDfa::from_dfa(dfa), algorithm).to_dfa(dfa.alphabet())
 }
 
-/// The minimal DFA of a shared-diagram DFA whose states are all reachable (as the translator
-/// builds them).
+/// The minimal DFA of a shared-diagram DFA. Unreachable states may be present: they are
+/// classified like the others, and [`SharedDfa::to_dfa`] keeps only what the initial state
+/// reaches.
 pub(crate) fn minimize_shared(dfa: &SharedDfa, algorithm: Algorithm) -> SharedDfa {
     let class = match algorithm {
         Algorithm::Moore => moore(dfa),
