@@ -392,7 +392,9 @@ pub(crate) struct Walk {
     order: Vec<u32>,
     /// Distinct leaf targets of the last walk, in first-met order.
     leaves: Vec<u32>,
-    leaf_seen: FxHashMap<u32, u32>,
+    /// Per target state: the walk that last met it, and its index in `leaves` then.
+    leaf_stamp: Vec<u32>,
+    leaf_pos: Vec<u32>,
     stack: Vec<(Ref, bool)>,
 }
 
@@ -404,7 +406,8 @@ impl Walk {
             local: vec![0; nodes],
             order: Vec::new(),
             leaves: Vec::new(),
-            leaf_seen: FxHashMap::default(),
+            leaf_stamp: Vec::new(),
+            leaf_pos: Vec::new(),
             stack: Vec::new(),
         }
     }
@@ -419,18 +422,24 @@ impl Walk {
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.leaf_stamp.iter_mut().for_each(|s| *s = 0);
             self.generation = 1;
         }
         self.order.clear();
         self.leaves.clear();
-        self.leaf_seen.clear();
         self.stack.clear();
         self.stack.push((root, false));
         while let Some((r, expanded)) = self.stack.pop() {
             if let Some(t) = r.target() {
-                if !self.leaf_seen.contains_key(&t) {
-                    self.leaf_seen.insert(t, self.leaves.len() as u32);
-                    self.leaves.push(t);
+                let t = t as usize;
+                if t >= self.leaf_stamp.len() {
+                    self.leaf_stamp.resize(t + 1, 0);
+                    self.leaf_pos.resize(t + 1, 0);
+                }
+                if self.leaf_stamp[t] != self.generation {
+                    self.leaf_stamp[t] = self.generation;
+                    self.leaf_pos[t] = self.leaves.len() as u32;
+                    self.leaves.push(t as u32);
                 }
                 continue;
             }
@@ -458,8 +467,10 @@ struct Extractor {
     /// Per local node: parents (local indices), as a compressed adjacency list.
     parent_start: Vec<u32>,
     parents: Vec<u32>,
-    /// Per leaf (index in `walk.leaves`): the local nodes with an edge to it.
-    leaf_parents: Vec<Vec<u32>>,
+    /// Per leaf (index in `walk.leaves`): the local nodes with an edge to it, as a compressed
+    /// adjacency list.
+    leaf_start: Vec<u32>,
+    leaf_parent: Vec<u32>,
     mark: Vec<u32>,
     mark_generation: u32,
     value: Vec<BddPointer>,
@@ -477,7 +488,8 @@ impl Extractor {
             num_vars,
             parent_start: Vec::new(),
             parents: Vec::new(),
-            leaf_parents: Vec::new(),
+            leaf_start: Vec::new(),
+            leaf_parent: Vec::new(),
             mark: Vec::new(),
             mark_generation: 0,
             value: Vec::new(),
@@ -500,14 +512,31 @@ impl Extractor {
         let local = |w: &Walk, r: Ref| w.local[r.index()];
         // Parents of each local node, and of each leaf.
         let mut count = vec![0u32; n + 1];
-        self.leaf_parents.clear();
-        self.leaf_parents.resize(self.walk.leaves.len(), Vec::new());
-        for (i, &id) in self.walk.order.iter().enumerate() {
+        let leaves = self.walk.leaves.len();
+        self.leaf_start.clear();
+        self.leaf_start.resize(leaves + 1, 0);
+        for &id in &self.walk.order {
             let node = diagram.node(Ref(id));
             for child in [node.lo, node.hi] {
                 match child.target() {
-                    Some(t) => self.leaf_parents[self.walk.leaf_seen[&t] as usize].push(i as u32),
+                    Some(t) => self.leaf_start[self.walk.leaf_pos[t as usize] as usize + 1] += 1,
                     None => count[local(&self.walk, child) as usize + 1] += 1,
+                }
+            }
+        }
+        for l in 0..leaves {
+            self.leaf_start[l + 1] += self.leaf_start[l];
+        }
+        self.leaf_parent.clear();
+        self.leaf_parent.resize(self.leaf_start[leaves] as usize, 0);
+        let mut leaf_fill = self.leaf_start.clone();
+        for (i, &id) in self.walk.order.iter().enumerate() {
+            let node = diagram.node(Ref(id));
+            for child in [node.lo, node.hi] {
+                if let Some(t) = child.target() {
+                    let l = self.walk.leaf_pos[t as usize] as usize;
+                    self.leaf_parent[leaf_fill[l] as usize] = i as u32;
+                    leaf_fill[l] += 1;
                 }
             }
         }
@@ -547,7 +576,9 @@ impl Extractor {
         self.mark_generation += 1;
         let g = self.mark_generation;
         self.ancestors.clear();
-        for &p in &self.leaf_parents[leaf] {
+        let (from, to) = (self.leaf_start[leaf], self.leaf_start[leaf + 1]);
+        for k in from..to {
+            let p = self.leaf_parent[k as usize];
             if self.mark[p as usize] != g {
                 self.mark[p as usize] = g;
                 self.ancestors.push(p);
