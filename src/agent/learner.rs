@@ -266,37 +266,21 @@ impl Learner {
                 self.updates += 1;
                 next
             }
-            Algorithm::NStepSarsa => {
+            Algorithm::NStepSarsa | Algorithm::NStepQ => {
                 let next = self.act(t.next_state, rng);
                 self.pending.push_back((t.state, t.action, t.reward));
                 let ended = t.terminated || t.truncated;
+                let watkins = self.config.algorithm == Algorithm::NStepQ;
                 let boot = if t.terminated {
                     0.0
+                } else if watkins {
+                    self.table.max(t.next_state)
                 } else {
                     self.table.get(t.next_state, next)
                 };
-                if self.pending.len() >= self.config.n {
-                    self.update_oldest(boot);
-                }
-                if ended {
-                    while !self.pending.is_empty() {
-                        self.update_oldest(boot);
-                    }
-                }
-                next
-            }
-            Algorithm::NStepQ => {
-                let next = self.act(t.next_state, rng);
-                self.pending.push_back((t.state, t.action, t.reward));
-                let ended = t.terminated || t.truncated;
-                let boot = if t.terminated {
-                    0.0
-                } else {
-                    self.table.max(t.next_state)
-                };
-                // Rewards after an exploratory action belong to another policy than the
-                // greedy one: every pending return ends here, bootstrapped from the max.
-                let explores = !ended && self.table.get(t.next_state, next) < boot;
+                // Watkins: rewards after an exploratory action belong to another policy than
+                // the greedy one, so every pending return ends here, bootstrapped from the max.
+                let explores = watkins && !ended && self.table.get(t.next_state, next) < boot;
                 if ended || explores {
                     while !self.pending.is_empty() {
                         self.update_oldest(boot);

@@ -576,25 +576,22 @@ impl Extractor {
         self.mark_generation += 1;
         let g = self.mark_generation;
         self.ancestors.clear();
-        let (from, to) = (self.leaf_start[leaf], self.leaf_start[leaf + 1]);
-        for k in from..to {
-            let p = self.leaf_parent[k as usize];
-            if self.mark[p as usize] != g {
-                self.mark[p as usize] = g;
-                self.ancestors.push(p);
+        // Breadth-first upwards from the leaf's parents, marking each ancestor once.
+        let visit = |p: u32, this: &mut Extractor| {
+            if this.mark[p as usize] != g {
+                this.mark[p as usize] = g;
+                this.ancestors.push(p);
             }
+        };
+        for k in self.leaf_start[leaf]..self.leaf_start[leaf + 1] {
+            visit(self.leaf_parent[k as usize], self);
         }
         let mut head = 0;
         while head < self.ancestors.len() {
             let a = self.ancestors[head] as usize;
             head += 1;
-            let (from, to) = (self.parent_start[a], self.parent_start[a + 1]);
-            for k in from..to {
-                let p = self.parents[k as usize];
-                if self.mark[p as usize] != g {
-                    self.mark[p as usize] = g;
-                    self.ancestors.push(p);
-                }
+            for k in self.parent_start[a]..self.parent_start[a + 1] {
+                visit(self.parents[k as usize], self);
             }
         }
         // A low-first post-order walk from the root through the marked nodes emits each guard

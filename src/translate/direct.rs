@@ -557,22 +557,12 @@ impl Progress<'_> {
                 memo.insert(1, self.vars.mk_true());
             }
             let ob = self.obligation_base();
-            let mut stack = vec![(id, false)];
-            while let Some((n, expanded)) = stack.pop() {
-                if memo.contains_key(&n) {
-                    continue;
-                }
+            for n in below.post_order(id, |n| memo.contains_key(&n)) {
                 let (var, lo, hi) = below.nodes[n as usize];
-                if expanded {
-                    let (f, _) = self.obligations[var as usize - ob];
-                    let cond = self.delta(f)?;
-                    let r = Bdd::if_then_else(&cond, &memo[&hi], &memo[&lo]);
-                    memo.insert(n, r);
-                } else {
-                    stack.push((n, true));
-                    stack.push((hi, false));
-                    stack.push((lo, false));
-                }
+                let (f, _) = self.obligations[var as usize - ob];
+                let cond = self.delta(f)?;
+                let r = Bdd::if_then_else(&cond, &memo[&hi], &memo[&lo]);
+                memo.insert(n, r);
             }
             if !self.implications_changed {
                 return Ok(memo[&id].clone());
@@ -754,6 +744,31 @@ impl Below {
         id
     }
 
+    /// The inner nodes below `id` (itself included) for which `done` is false, children before
+    /// parents and low before high, each once: the order in which a memo over the table is
+    /// filled. Terminals (0 and 1) are never listed.
+    fn post_order(&self, id: u32, done: impl Fn(u32) -> bool) -> Vec<u32> {
+        let mut out = Vec::new();
+        let mut listed = rustc_hash::FxHashSet::default();
+        let mut stack = vec![(id, false)];
+        while let Some((n, expanded)) = stack.pop() {
+            if n <= 1 || done(n) || (!expanded && listed.contains(&n)) {
+                continue;
+            }
+            if expanded {
+                if listed.insert(n) {
+                    out.push(n);
+                }
+            } else {
+                let (_, lo, hi) = self.nodes[n as usize];
+                stack.push((n, true));
+                stack.push((hi, false));
+                stack.push((lo, false));
+            }
+        }
+        out
+    }
+
     /// Does the support of node `id` contain a variable for which `pick` holds? Memoized in
     /// `memo` (valid while `pick` does not change).
     fn touches(
@@ -762,21 +777,11 @@ impl Below {
         pick: &impl Fn(u16) -> bool,
         memo: &mut FxHashMap<u32, bool>,
     ) -> bool {
-        let mut stack = vec![(id, false)];
-        while let Some((n, expanded)) = stack.pop() {
-            if n <= 1 || memo.contains_key(&n) {
-                continue;
-            }
+        for n in self.post_order(id, |n| memo.contains_key(&n)) {
             let (var, lo, hi) = self.nodes[n as usize];
-            if expanded {
-                let get = |c: u32| c > 1 && memo[&c];
-                let v = pick(var) || get(lo) || get(hi);
-                memo.insert(n, v);
-            } else {
-                stack.push((n, true));
-                stack.push((hi, false));
-                stack.push((lo, false));
-            }
+            let get = |c: u32| c > 1 && memo[&c];
+            let v = pick(var) || get(lo) || get(hi);
+            memo.insert(n, v);
         }
         id > 1 && memo[&id]
     }
@@ -809,25 +814,15 @@ impl Below {
         let mut new_index: FxHashMap<u32, u32> = FxHashMap::default();
         new_index.insert(0, 0);
         new_index.insert(1, 1);
-        let mut stack = vec![(id, false)];
-        while let Some((n, expanded)) = stack.pop() {
-            if new_index.contains_key(&n) {
-                continue;
-            }
+        for n in self.post_order(id, |_| false) {
             let (var, lo, hi) = self.nodes[n as usize];
-            if expanded {
-                let node = BddNode::mk_node(
-                    BddVariable::from_index(var as usize),
-                    BddPointer::from_index(new_index[&lo] as usize),
-                    BddPointer::from_index(new_index[&hi] as usize),
-                );
-                new_index.insert(n, out.len() as u32);
-                out.push(node);
-            } else {
-                stack.push((n, true));
-                stack.push((hi, false));
-                stack.push((lo, false));
-            }
+            let node = BddNode::mk_node(
+                BddVariable::from_index(var as usize),
+                BddPointer::from_index(new_index[&lo] as usize),
+                BddPointer::from_index(new_index[&hi] as usize),
+            );
+            new_index.insert(n, out.len() as u32);
+            out.push(node);
         }
         // Emitted children first, low before high, from reduced shared nodes: this is already
         // the canonical layout.
