@@ -38,10 +38,10 @@ fn every_row_of_the_reference_table_has_its_size() {
 }
 
 #[test]
-fn small_rows_agree_with_the_compositional_strategy() {
+fn small_rows_agree_with_the_direct_strategy() {
     let text = reference_file().expect("known-sizes.tsv");
     let config = TranslateConfig {
-        strategy: Strategy::Compositional,
+        strategy: Strategy::Direct,
         ..TranslateConfig::default()
     };
     for line in text

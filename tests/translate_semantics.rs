@@ -234,6 +234,7 @@ fn direct_and_compositional_strategies_agree() {
         for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
             let direct = TranslateConfig {
                 empty_trace: mode,
+                strategy: Strategy::Direct,
                 ..TranslateConfig::default()
             };
             let comp = TranslateConfig {
