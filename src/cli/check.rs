@@ -28,10 +28,10 @@ use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::monitor::{Explanation, Monitor, MonitorConfig, Verdict};
 use bolt::semantics::EmptyTrace;
-use bolt::spec::parse_define;
-use bolt::syntax::Dialect;
 use bolt::trace::{TraceEvent, TraceFormat, TraceReader, UnknownFluents};
 use bolt::translate::{TranslateConfig, translate_with_alphabet};
+
+use super::input::SourceOptions;
 
 /// Output format of `bolt check`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -70,12 +70,8 @@ pub struct Args {
     /// (default jsonl there).
     #[arg(long)]
     pub trace_format: Option<TraceFormat>,
-    /// Dialect of a formula text (a spec document declares its own).
-    #[arg(long, default_value = "default")]
-    pub dialect: Dialect,
-    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
-    #[arg(short = 'D', value_parser = parse_define)]
-    pub define: Vec<(String, i64)>,
+    #[command(flatten)]
+    pub source: SourceOptions,
 }
 
 /// The result of one formula on one trace.
@@ -182,7 +178,7 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
         empty_trace: args.empty_trace,
         ..TranslateConfig::default()
     };
-    let input = match super::input::load(&args.spec, args.dialect, &args.define) {
+    let input = match args.source.load(&args.spec) {
         Some(input) => input,
         None => return Ok(None),
     };

@@ -10,11 +10,10 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use bolt::semantics::{EmptyTrace, holds};
-use bolt::spec::parse_define;
-use bolt::syntax::{Atom, Dialect};
+use bolt::syntax::Atom;
 use bolt::trace::{TraceFormat, UnknownFluents, read_all};
 
-use super::input::load;
+use super::input::SourceOptions;
 
 /// Arguments of `bolt eval`.
 #[derive(clap::Args)]
@@ -32,17 +31,13 @@ pub struct Args {
     /// Trace format, when the extension does not say.
     #[arg(long)]
     pub trace_format: Option<TraceFormat>,
-    /// Dialect of a formula given as text.
-    #[arg(long, default_value = "default")]
-    pub dialect: Dialect,
-    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
-    #[arg(short = 'D', value_parser = parse_define)]
-    pub define: Vec<(String, i64)>,
+    #[command(flatten)]
+    pub source: SourceOptions,
 }
 
 /// Run `bolt eval`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
-    let input = match load(&args.input, args.dialect, &args.define) {
+    let input = match args.source.load(&args.input) {
         Some(input) => input,
         None => return Ok(ExitCode::from(2)),
     };

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use bolt::spec::Spec;
+use bolt::spec::{Spec, parse_define};
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
 
 use super::diagnostic::render;
@@ -36,12 +36,27 @@ fn notes(expected: &[String]) -> Vec<String> {
     }
 }
 
-/// Load `input` (formula text, formula file or `.bolt` spec document); on failure the error is
-/// rendered on stderr, with its location, and `None` is returned (the caller exits with 2).
-pub fn load(input: &str, dialect: Dialect, defines: &[(String, i64)]) -> Option<Input> {
-    load_or_render(input, dialect, defines)
-        .map_err(|e| eprint!("{}", e.0))
-        .ok()
+/// How formula inputs are read, shared by every command that takes one.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SourceOptions {
+    /// Dialect of formulas given as text or in files (default, ltlf2dfa, flloat, lydia); a spec
+    /// document declares its own.
+    #[arg(long, default_value = "default")]
+    pub dialect: Dialect,
+    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
+    #[arg(short = 'D', value_parser = parse_define)]
+    pub define: Vec<(String, i64)>,
+}
+
+impl SourceOptions {
+    /// Load `input` (formula text, formula file or `.bolt` spec document); on failure the error
+    /// is rendered on stderr, with its location, and `None` is returned (the caller exits
+    /// with 2).
+    pub fn load(&self, input: &str) -> Option<Input> {
+        load_or_render(input, self.dialect, &self.define)
+            .map_err(|e| eprint!("{}", e.0))
+            .ok()
+    }
 }
 
 fn load_or_render(

@@ -8,10 +8,9 @@
 
 use std::process::ExitCode;
 
-use bolt::spec::parse_define;
 use bolt::syntax::{Arena, Dialect, Formula, print};
 
-use super::input::load;
+use super::input::SourceOptions;
 
 /// Arguments of `bolt parse`.
 #[derive(clap::Args)]
@@ -23,17 +22,13 @@ followed by indented `atoms:` and `size:` lines. Errors exit with code 2.")]
 pub struct Args {
     /// A formula, or a file: `*.bolt` is a spec document, any other file holds one formula.
     pub input: String,
-    /// Dialect of a formula (default, ltlf2dfa, flloat, lydia); a spec document declares its own.
-    #[arg(long, default_value = "default")]
-    pub dialect: Dialect,
-    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
-    #[arg(short = 'D', value_parser = parse_define)]
-    pub define: Vec<(String, i64)>,
+    #[command(flatten)]
+    pub source: SourceOptions,
 }
 
 /// Run `bolt parse`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
-    let input = match load(&args.input, args.dialect, &args.define) {
+    let input = match args.source.load(&args.input) {
         Some(input) => input,
         None => return Ok(ExitCode::from(2)),
     };
@@ -44,7 +39,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             summary(&input.arena, nf.formula, "  ");
         }
     } else {
-        if !args.define.is_empty() {
+        if !args.source.define.is_empty() {
             eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
         }
         for nf in &input.formulas {

@@ -17,11 +17,10 @@ use bolt::alphabet::Alphabet;
 use bolt::export;
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
-use bolt::spec::parse_define;
-use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
+use bolt::syntax::{Arena, Formula, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
 
-use super::input::load;
+use super::input::SourceOptions;
 
 /// Output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -62,18 +61,14 @@ pub struct Args {
     /// Minimization algorithm: hopcroft or moore.
     #[arg(long, default_value = "moore")]
     pub minimize: Algorithm,
-    /// Dialect of formulas given as text or in --batch files.
-    #[arg(long, default_value = "default")]
-    pub dialect: Dialect,
     /// Variable order of the fluents.
     #[arg(long, value_enum, default_value = "first")]
     pub order: Order,
     /// Variable order given explicitly, comma-separated (must list every fluent).
     #[arg(long, value_delimiter = ',', conflicts_with = "order")]
     pub order_list: Option<Vec<String>>,
-    /// Override a spec parameter, e.g. `-D rows=4` (repeatable).
-    #[arg(short = 'D', value_parser = parse_define)]
-    pub define: Vec<(String, i64)>,
+    #[command(flatten)]
+    pub source: SourceOptions,
     /// Output format.
     #[arg(long, value_enum, default_value = "stats")]
     pub format: Format,
@@ -116,7 +111,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                 continue;
             }
             let mut arena = Arena::new();
-            match parse_formula(&mut arena, line, args.dialect) {
+            match parse_formula(&mut arena, line, args.source.dialect) {
                 Ok(f) => {
                     let fluents = atoms_of(&arena, f);
                     match one(
@@ -148,7 +143,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         }
     } else {
         let input = args.input.as_deref().unwrap_or_default();
-        let loaded = match load(input, args.dialect, &args.define) {
+        let loaded = match args.source.load(input) {
             Some(input) => input,
             None => return Ok(ExitCode::from(2)),
         };
