@@ -7,12 +7,6 @@
 
 use biodivine_lib_bdd::{Bdd, BddNode, BddPointer};
 
-/// The function rooted at `root` inside `bdd`, as a standalone BDD in canonical layout.
-/// Cost: O(size of the sub-diagram).
-pub(crate) fn canonical_at(bdd: &Bdd, root: BddPointer) -> Bdd {
-    canonical_nodes(&bdd.clone().to_nodes(), root)
-}
-
 /// The function rooted at `root` in a reduced node vector (the zero terminal at 0, the one
 /// terminal at 1 if present, children at smaller indices than their parents), as a standalone
 /// BDD in canonical layout. Cost: O(nodes below `root`).
@@ -65,43 +59,10 @@ fn valid(nodes: &[BddNode]) -> Bdd {
     Bdd::from_nodes(nodes).expect("a node vector copied from a valid BDD is valid")
 }
 
-/// Constants and literals over `n` anonymous variables, built straight from nodes: unlike a
-/// `BddVariableSet`, creating one allocates no variable names, so a translation can afford one
-/// per temporal part.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Vars(pub(crate) u16);
-
-impl Vars {
-    pub(crate) fn num_vars(self) -> u16 {
-        self.0
-    }
-
-    pub(crate) fn mk_false(self) -> Bdd {
-        valid(&[BddNode::mk_zero(self.0)])
-    }
-
-    pub(crate) fn mk_true(self) -> Bdd {
-        valid(&[BddNode::mk_zero(self.0), BddNode::mk_one(self.0)])
-    }
-
-    /// `var` (when `value`) or its negation.
-    pub(crate) fn mk_literal(self, var: usize, value: bool) -> Bdd {
-        let (lo, hi) = if value {
-            (BddPointer::zero(), BddPointer::one())
-        } else {
-            (BddPointer::one(), BddPointer::zero())
-        };
-        valid(&[
-            BddNode::mk_zero(self.0),
-            BddNode::mk_one(self.0),
-            BddNode::mk_node(biodivine_lib_bdd::BddVariable::from_index(var), lo, hi),
-        ])
-    }
-}
-
-/// The canonical layout of a whole BDD.
+/// The canonical layout of a whole BDD (used by tests to check that layouts are canonical).
+#[cfg(test)]
 pub(crate) fn canonical(bdd: &Bdd) -> Bdd {
-    canonical_at(bdd, bdd.root_pointer())
+    canonical_nodes(&bdd.clone().to_nodes(), bdd.root_pointer())
 }
 
 #[cfg(test)]
@@ -122,17 +83,5 @@ mod tests {
         assert_eq!(canonical(&f1), canonical(&f2));
         assert_eq!(canonical(&f1), canonical(&f3));
         assert_eq!(canonical(&f1).size(), f1.size());
-    }
-
-    #[test]
-    fn node_built_literals_equal_the_variable_sets() {
-        let vars = BddVariableSet::new_anonymous(5);
-        let mine = Vars(5);
-        for (i, v) in vars.variables().into_iter().enumerate() {
-            assert_eq!(mine.mk_literal(i, true), vars.mk_literal(v, true));
-            assert_eq!(mine.mk_literal(i, false), vars.mk_literal(v, false));
-        }
-        assert_eq!(mine.mk_true(), vars.mk_true());
-        assert_eq!(mine.mk_false(), vars.mk_false());
     }
 }

@@ -13,7 +13,7 @@
 
 use std::sync::Arc;
 
-use super::direct::{Construction, translate_direct};
+use super::direct::{Construction, Workspace, translate_direct};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
 use crate::automaton::diagram::SharedDfa;
@@ -27,6 +27,8 @@ struct Parts<'a> {
     /// One copy of the caller's arena for the whole translation, in which the parts' direct
     /// translations intern what they derive.
     arena: Arena,
+    /// One BDD manager for the progressions of all parts.
+    ws: Workspace,
     alphabet: &'a Arc<Alphabet>,
     config: TranslateConfig,
     at_last: bool,
@@ -93,8 +95,14 @@ impl Parts<'_> {
                     empty_trace: EmptyTrace::Include,
                     ..self.config.clone()
                 };
-                let (d, c) =
-                    translate_direct(&mut self.arena, f, self.alphabet, &leaf, self.at_last)?;
+                let (d, c) = translate_direct(
+                    &mut self.ws,
+                    &mut self.arena,
+                    f,
+                    self.alphabet,
+                    &leaf,
+                    self.at_last,
+                )?;
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
@@ -133,6 +141,7 @@ pub(crate) fn translate_compositional(
     let at_last = arena.is_pure_past(f);
     let mut parts = Parts {
         arena: arena.clone(),
+        ws: Workspace::new(alphabet),
         alphabet,
         config: config.clone(),
         at_last,

@@ -2,14 +2,24 @@
 //!
 //! A state is a Boolean function over *obligations* — "formula ψ holds at the next position" —
 //! plus the *memory* of past subformulas (their values at the previous position) and a `first`
-//! flag. It is a BDD over a variable set laid out as `[fluents | memory | obligations]`, so a
+//! flag. It is a BDD over variables laid out as `[fluents | first | memory | obligations]`, so a
 //! state is kept up to propositional equivalence of its obligations.
 //!
 //! One step from state `S`: every obligation variable of `S` is replaced by the progression
 //! `δ(ψ)` of its formula (a BDD over the fluents and the next obligations), the memory is updated
 //! to the values the past subformulas take now, and the resulting BDD `T` is cut at the fluent
-//! level: each distinct sub-diagram below the fluents is a successor state, and the fluent paths
-//! leading to it are the edge's guard. The alphabet's letters are never enumerated.
+//! level: each distinct sub-diagram below the fluents is a successor state, and the part above
+//! becomes the state's transition diagram. The alphabet's letters are never enumerated.
+//!
+//! The BDDs of progression live in an oxidd manager (shared nodes, O(1) equality and hashing),
+//! one per translation (a [`Workspace`], shared by the temporal parts of the compositional
+//! strategy, each with its own block of variables below the fluents): a state *is* its function, a new state usually costs the few nodes it does not share
+//! with states found before, and the composition is memoized per node for the whole run when
+//! there is no past (without past a node's composition is the same in every state). biodivine's
+//! owned BDDs, used everywhere else, cost O(size) per operation and per comparison, which made
+//! this loop quadratic on formulas with many states (measured in docs/scaling.md). Obligation
+//! variables are added to the manager as progression discovers them; when its node table is
+//! full the run starts again in a manager with a larger one.
 //!
 //! Obligations come in three kinds that differ only at the end of the trace: strong (`X[!]ψ`,
 //! false at the end), weak (`WX ψ`, true at the end) and plain (LDLf `<ϕ>ψ`: ψ at the next
@@ -22,13 +32,17 @@
 //! Past operators are evaluated where they stand; a past operator may not contain a future one
 //! (`Y F a` is rejected with [`TranslateError::FutureUnderPast`]).
 
-use biodivine_lib_bdd::{Bdd, BddNode, BddPointer, BddVariable};
+// A `Dd` hashes and compares by its manager and node; the interior mutability clippy sees is
+// the node's reference count, which neither reads.
+#![allow(clippy::mutable_key_type)]
+
+use oxidd::bdd::{BDDFunction as Dd, BDDManagerRef};
+use oxidd::{BooleanFunction, Function, HasLevel, Manager, ManagerRef, Node as DdNode};
 use rustc_hash::FxHashMap;
 
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
-use crate::automaton::bdd_util::{Vars, canonical, canonical_at, canonical_nodes};
-use crate::automaton::diagram::{Ref, SharedDfa};
+use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
 use std::sync::Arc;
@@ -40,44 +54,66 @@ enum Kind {
     Plain,
 }
 
-/// Raised when the obligation block of the variable set is full; the caller retries with more.
-struct Overflow;
-
+/// Why a run stopped early.
 enum Fail {
-    Overflow,
+    /// The manager's node table is full: the caller retries with a larger one.
+    Full,
     Error(TranslateError),
 }
 
-impl From<Overflow> for Fail {
-    fn from(_: Overflow) -> Self {
-        Fail::Overflow
+impl From<oxidd::error::OutOfMemory> for Fail {
+    fn from(_: oxidd::error::OutOfMemory) -> Self {
+        Fail::Full
     }
+}
+
+type Res<T> = Result<T, Fail>;
+
+/// Node table of the first run, and the factor by which a full table grows.
+const INITIAL_NODES: usize = 1 << 26;
+const GROWTH: usize = 4;
+const MAX_NODES: usize = 1 << 31;
+
+/// The top variable of `f` and its cofactors (then, else), or `None` for a constant.
+fn split(f: &Dd) -> Option<(usize, Dd, Dd)> {
+    f.with_manager_shared(|m, e| {
+        let level = match m.get_node(e) {
+            DdNode::Inner(node) => node.level(),
+            DdNode::Terminal(_) => return None,
+        };
+        let (hi, lo) = Dd::cofactors_edge(m, e)?;
+        Some((
+            level as usize,
+            Dd::from_edge_ref(m, hi),
+            Dd::from_edge_ref(m, lo),
+        ))
+    })
 }
 
 /// The progression machinery for one formula.
 struct Progress<'a> {
     /// The caller's arena: progression interns the formulas it derives.
     arena: &'a mut Arena,
+    ws: &'a mut Workspace,
+    tt: Dd,
+    ff: Dd,
     fluent_var: FxHashMap<Atom, usize>,
-    vars: Vars,
-    k: usize,
-    /// Past subformulas whose previous value is remembered; memory variable `k + 1 + i`.
+    /// This run's first variable, the `first` flag; memory and obligations follow it.
+    first_var: usize,
+    /// Past subformulas whose previous value is remembered; memory variable
+    /// `first_var + 1 + i`.
     memory: Vec<Formula>,
     memory_index: FxHashMap<Formula, usize>,
     /// Whether a `first` flag (variable `k`) and memory are used at all.
     has_past: bool,
     obligations: Vec<(Formula, Kind)>,
     obligation_index: FxHashMap<(Formula, Kind), usize>,
-    /// For each obligation, the others known to imply it (see [`Progress::close_up`]).
+    /// For each obligation, the others known to imply it (see [`Progress::closed_literal`]).
     implied_by: Vec<Vec<usize>>,
     /// Set when `implied_by` grew: progressions computed before hold literals closed under
     /// fewer implications, so the transition is computed again (see `transition`).
     implications_changed: bool,
-    /// Counts the growths of `implied_by`, so that closures cached under fewer implications
-    /// are dropped.
-    implication_version: u64,
-    capacity: usize,
-    cache: FxHashMap<Formula, Bdd>,
+    cache: FxHashMap<Formula, Dd>,
     visiting: Vec<(Regex, Formula)>,
     end_visiting: Vec<(Regex, Formula)>,
     /// Values of `first` and the memory for the state being expanded.
@@ -87,32 +123,23 @@ struct Progress<'a> {
 
 impl Progress<'_> {
     fn memory_base(&self) -> usize {
-        self.k + 1
+        self.first_var + 1
     }
     fn obligation_base(&self) -> usize {
-        self.k + 1 + self.memory.len()
+        self.first_var + 1 + self.memory.len()
     }
 
-    fn lit(&self, var: usize, value: bool) -> Bdd {
-        self.vars.mk_literal(var, value)
+    fn constant(&self, b: bool) -> Dd {
+        if b { self.tt.clone() } else { self.ff.clone() }
     }
 
-    fn constant(&self, b: bool) -> Bdd {
-        if b {
-            self.vars.mk_true()
-        } else {
-            self.vars.mk_false()
-        }
-    }
-
-    fn obligation(&mut self, f: Formula, kind: Kind) -> Result<Bdd, Overflow> {
+    fn obligation(&mut self, f: Formula, kind: Kind) -> Res<Dd> {
         let i = match self.obligation_index.get(&(f, kind)) {
             Some(&i) => i,
             None => {
                 let i = self.obligations.len();
-                if i >= self.capacity {
-                    return Err(Overflow);
-                }
+                debug_assert_eq!(self.ws.var.len(), self.obligation_base() + i);
+                self.ws.add_vars(1)?;
                 self.obligations.push((f, kind));
                 self.obligation_index.insert((f, kind), i);
                 self.implied_by.push(Vec::new());
@@ -130,17 +157,27 @@ impl Progress<'_> {
                 if changed {
                     self.close_implications();
                     self.implications_changed = true;
-                    self.implication_version += 1;
                 }
                 i
             }
         };
-        // Emitted already closed under the known implications (see `close_up`), so that the
-        // transition BDD stays small instead of being built large and closed afterwards.
+        self.closed_literal(self.obligation_base() + i)
+    }
+
+    /// Variable `var` or'ed with the obligations known to imply it: the only form in which an
+    /// obligation enters a BDD. Since `implied_by` is transitive, a function built from such
+    /// literals is unchanged when each of its variables is replaced by its closed literal, so two
+    /// states that agree on every assignment consistent with the implications (the only ones
+    /// that occur) are the same BDD and so one state — nested untils would otherwise give 2^n
+    /// propositionally distinct states. It also keeps transition BDDs small. When an implication
+    /// is found later, `implications_changed` makes the transition be built again.
+    fn closed_literal(&self, var: usize) -> Res<Dd> {
         let ob = self.obligation_base();
-        let mut v = self.lit(ob + i, true);
-        for &a in &self.implied_by[i] {
-            v = v.or(&self.lit(ob + a, true));
+        let mut v = self.ws.var[var].clone();
+        if var >= ob {
+            for &a in &self.implied_by[var - ob] {
+                v = v.or(&self.ws.var[ob + a])?;
+            }
         }
         Ok(v)
     }
@@ -185,121 +222,95 @@ impl Progress<'_> {
         }
     }
 
-    /// Close a state upwards under the known implications between obligations: every variable
-    /// `b` becomes `b ∨ (the obligations implying b)`. The result agrees with `s` on every
-    /// assignment consistent with the implications — the only ones that can occur — and is the
-    /// same for any two states that agree there, so states equal up to these implications are
-    /// interned once (nested untils would otherwise give 2^n propositionally distinct states).
-    fn close_up(&self, s: &Bdd) -> Bdd {
-        let ob = self.obligation_base();
-        let support = s.support_set();
-        let touched = support
-            .iter()
-            .any(|v| v.to_index() >= ob && !self.implied_by[v.to_index() - ob].is_empty());
-        if !touched {
-            return s.clone();
-        }
-        let composed = compose(s, &self.vars.mk_true(), &self.vars.mk_false(), |var| {
-            let mut cond = self.lit(var, true);
-            if var >= ob {
-                for &a in &self.implied_by[var - ob] {
-                    cond = cond.or(&self.lit(ob + a, true));
-                }
-            }
-            Ok::<Bdd, Overflow>(cond)
-        });
-        composed.map_or_else(|_| s.clone(), |r| canonical(&r))
-    }
-
     fn remembered(&self, f: Formula) -> bool {
         self.memory_index.get(&f).is_some_and(|&i| self.mem[i])
     }
 
     /// `δ(f)`: the value of `f` at the current position (which has a letter), as a BDD over the
     /// fluents and the obligations for the next position.
-    fn delta(&mut self, f: Formula) -> Result<Bdd, Overflow> {
+    fn delta(&mut self, f: Formula) -> Res<Dd> {
         let cacheable = self.visiting.is_empty();
         if cacheable && let Some(b) = self.cache.get(&f) {
             return Ok(b.clone());
         }
         let node = self.arena.node(f).clone();
         let b = match node {
-            Node::Atom(a) => self.lit(self.fluent_var[&a], true),
-            Node::True | Node::Tt => self.vars.mk_true(),
-            Node::False | Node::Ff | Node::End => self.vars.mk_false(),
+            Node::Atom(a) => self.ws.var[self.fluent_var[&a]].clone(),
+            Node::True | Node::Tt => self.tt.clone(),
+            Node::False | Node::Ff | Node::End => self.ff.clone(),
             Node::Last => {
                 let ff = self.arena.ff();
                 self.obligation(ff, Kind::Weak)?
             }
             Node::Start => self.constant(self.first),
-            Node::Not(a) => self.delta(a)?.not(),
+            Node::Not(a) => self.delta(a)?.not()?,
             Node::And(cs) => {
-                let mut acc = self.vars.mk_true();
+                let mut acc = self.tt.clone();
                 for &c in cs.iter() {
-                    acc = acc.and(&self.delta(c)?);
-                    if acc.is_false() {
+                    acc = acc.and(&self.delta(c)?)?;
+                    if acc == self.ff {
                         break;
                     }
                 }
                 acc
             }
             Node::Or(cs) => {
-                let mut acc = self.vars.mk_false();
+                let mut acc = self.ff.clone();
                 for &c in cs.iter() {
-                    acc = acc.or(&self.delta(c)?);
-                    if acc.is_true() {
+                    acc = acc.or(&self.delta(c)?)?;
+                    if acc == self.tt {
                         break;
                     }
                 }
                 acc
             }
-            Node::Implies(a, b) => self.delta(a)?.imp(&self.delta(b)?),
-            Node::Equiv(a, b) => self.delta(a)?.iff(&self.delta(b)?),
-            Node::Xor(a, b) => self.delta(a)?.xor(&self.delta(b)?),
+            Node::Implies(a, b) => self.delta(a)?.imp(&self.delta(b)?)?,
+            Node::Equiv(a, b) => self.delta(a)?.equiv(&self.delta(b)?)?,
+            Node::Xor(a, b) => self.delta(a)?.xor(&self.delta(b)?)?,
             Node::Next(a) => self.obligation(a, Kind::Strong)?,
             Node::WeakNext(a) => self.obligation(a, Kind::Weak)?,
             Node::Until(a, b) => {
                 let again = self.obligation(f, Kind::Strong)?;
-                self.delta(b)?.or(&self.delta(a)?.and(&again))
+                self.delta(b)?.or(&self.delta(a)?.and(&again)?)?
             }
             Node::WeakUntil(a, b) => {
                 let again = self.obligation(f, Kind::Weak)?;
-                self.delta(b)?.or(&self.delta(a)?.and(&again))
+                self.delta(b)?.or(&self.delta(a)?.and(&again)?)?
             }
             Node::Release(a, b) => {
                 let again = self.obligation(f, Kind::Weak)?;
-                self.delta(b)?.and(&self.delta(a)?.or(&again))
+                self.delta(b)?.and(&self.delta(a)?.or(&again)?)?
             }
             Node::StrongRelease(a, b) => {
                 let again = self.obligation(f, Kind::Strong)?;
-                self.delta(b)?.and(&self.delta(a)?.or(&again))
+                self.delta(b)?.and(&self.delta(a)?.or(&again)?)?
             }
             Node::Eventually(a) => {
                 let again = self.obligation(f, Kind::Strong)?;
-                self.delta(a)?.or(&again)
+                self.delta(a)?.or(&again)?
             }
             Node::Always(a) => {
                 let again = self.obligation(f, Kind::Weak)?;
-                self.delta(a)?.and(&again)
+                self.delta(a)?.and(&again)?
             }
             Node::Diamond(r, a) => self.diamond(r, a)?,
             Node::Box(r, a) => {
                 let na = self.arena.not(a);
-                self.diamond(r, na)?.not()
+                self.diamond(r, na)?.not()?
             }
             Node::Yesterday(a) => self.constant(!self.first && self.remembered(a)),
             Node::WeakYesterday(a) => self.constant(self.first || self.remembered(a)),
             Node::Since(a, b) => {
                 let before = self.constant(!self.first && self.remembered(f));
-                self.delta(b)?.or(&self.delta(a)?.and(&before))
+                self.delta(b)?.or(&self.delta(a)?.and(&before)?)?
             }
             Node::Once(a) => {
                 let before = self.constant(!self.first && self.remembered(f));
-                self.delta(a)?.or(&before)
+                self.delta(a)?.or(&before)?
             }
             Node::Historically(a) => {
                 let before = self.constant(self.first || self.remembered(f));
-                self.delta(a)?.and(&before)
+                self.delta(a)?.and(&before)?
             }
         };
         if cacheable && self.visiting.is_empty() {
@@ -312,7 +323,7 @@ impl Progress<'_> {
     /// Fischer–Ladner closure), so that the implications between obligations are all known
     /// before the first transition is built: built with missing implications, a transition BDD
     /// can be exponentially larger than the closed one.
-    fn discover(&mut self, f: Formula) -> Result<(), Overflow> {
+    fn discover(&mut self, f: Formula) -> Res<()> {
         let mut seen = rustc_hash::FxHashSet::default();
         let mut seen_diamonds = rustc_hash::FxHashSet::default();
         let mut stack = vec![f];
@@ -358,7 +369,7 @@ impl Progress<'_> {
         phi: Formula,
         seen: &mut rustc_hash::FxHashSet<(Regex, Formula)>,
         stack: &mut Vec<Formula>,
-    ) -> Result<(), Overflow> {
+    ) -> Res<()> {
         if !seen.insert((r, phi)) {
             return Ok(());
         }
@@ -387,30 +398,30 @@ impl Progress<'_> {
     }
 
     /// `δ(<r>φ)`.
-    fn diamond(&mut self, r: Regex, phi: Formula) -> Result<Bdd, Overflow> {
+    fn diamond(&mut self, r: Regex, phi: Formula) -> Res<Dd> {
         match self.arena.regex_node(r).clone() {
             RegexNode::Letter(p) => {
                 let here = self.delta(p)?;
-                if here.is_false() {
+                if here == self.ff {
                     return Ok(here);
                 }
-                Ok(here.and(&self.obligation(phi, Kind::Plain)?))
+                Ok(here.and(&self.obligation(phi, Kind::Plain)?)?)
             }
-            RegexNode::Test(psi) => Ok(self.delta(psi)?.and(&self.delta(phi)?)),
-            RegexNode::Choice(x, y) => Ok(self.diamond(x, phi)?.or(&self.diamond(y, phi)?)),
+            RegexNode::Test(psi) => Ok(self.delta(psi)?.and(&self.delta(phi)?)?),
+            RegexNode::Choice(x, y) => Ok(self.diamond(x, phi)?.or(&self.diamond(y, phi)?)?),
             RegexNode::Seq(x, y) => {
                 let rest = self.arena.diamond(y, phi);
                 self.diamond(x, rest)
             }
             RegexNode::Star(x) => {
                 if self.visiting.contains(&(r, phi)) {
-                    return Ok(self.vars.mk_false());
+                    return Ok(self.ff.clone());
                 }
                 self.visiting.push((r, phi));
                 let again = self.arena.diamond(r, phi);
                 let result = self
                     .delta(phi)
-                    .and_then(|now| Ok(now.or(&self.diamond(x, again)?)));
+                    .and_then(|now| Ok(now.or(&self.diamond(x, again)?)?));
                 self.visiting.pop();
                 result
             }
@@ -472,163 +483,98 @@ impl Progress<'_> {
         }
     }
 
-    /// Read `first` and the memory off a state BDD (they are fixed along its top chain) and
-    /// return the rest: the function over obligations.
-    fn load_state(&mut self, s: &Bdd) -> Bdd {
+    /// Read `first` and the memory off a state (they are fixed along its top chain) and return
+    /// the rest: the function over obligations.
+    fn load_state(&mut self, s: &Dd) -> Dd {
         self.first = true;
         self.mem.iter_mut().for_each(|m| *m = false);
         if !self.has_past {
             return s.clone();
         }
         let ob = self.obligation_base();
-        let mut p = s.root_pointer();
-        while !p.is_terminal() && s.var_of(p).to_index() < ob {
-            let var = s.var_of(p).to_index();
-            let value = s.low_link_of(p).is_zero();
-            if var == self.k {
+        let mut p = s.clone();
+        while let Some((var, hi, lo)) = split(&p) {
+            if var >= ob {
+                break;
+            }
+            let value = lo == self.ff;
+            if var == self.first_var {
                 self.first = value;
             } else {
                 let base = self.memory_base();
                 self.mem[var - base] = value;
             }
-            p = if value {
-                s.high_link_of(p)
-            } else {
-                s.low_link_of(p)
-            };
+            p = if value { hi } else { lo };
         }
-        canonical_at(s, p)
+        p
     }
 
-    fn accepting(&mut self, obligations: &Bdd) -> bool {
-        let mut valuation = vec![false; self.vars.num_vars() as usize];
+    /// Acceptance of a loaded state: its function with every obligation at its end-of-trace
+    /// value, one path through its BDD.
+    fn accepting(&mut self, obligations: &Dd) -> bool {
         let ob = self.obligation_base();
-        let support: Vec<usize> = obligations
-            .support_set()
-            .iter()
-            .map(|v| v.to_index())
-            .collect();
-        for var in support {
+        let mut p = obligations.clone();
+        while let Some((var, hi, lo)) = split(&p) {
             let (f, kind) = self.obligations[var - ob];
-            valuation[var] = match kind {
-                Kind::Strong => false,
-                Kind::Weak => true,
-                Kind::Plain => self.at_end(f),
-            };
-        }
-        crate::alphabet::eval_bdd(obligations, &valuation)
-    }
-
-    /// Acceptance of a state without past given by its node in `below`: its function with every
-    /// obligation at its end-of-trace value, one path of the table.
-    fn accepting_node(&mut self, below: &Below, mut id: u32) -> bool {
-        let ob = self.obligation_base();
-        while id > 1 {
-            let (var, lo, hi) = below.nodes[id as usize];
-            let (f, kind) = self.obligations[var as usize - ob];
             let value = match kind {
                 Kind::Strong => false,
                 Kind::Weak => true,
                 Kind::Plain => self.at_end(f),
             };
-            id = if value { hi } else { lo };
+            p = if value { hi } else { lo };
         }
-        id == 1
+        p == self.tt
     }
 
-    /// The transition BDD of a state without past given by its node in `below`: `compose` done
-    /// over the shared table with one memo for the whole run, since without past a node's
-    /// composition is the same in every state. States share sub-functions (suffixes of their
-    /// obligation sets), so a new state usually costs the if-then-else of its new nodes only.
-    fn transition_node(
-        &mut self,
-        below: &Below,
-        id: u32,
-        memo: &mut FxHashMap<u32, Bdd>,
-    ) -> Result<Bdd, Overflow> {
+    /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
+    /// conjoined with the memory update. `memo` keeps compositions across states when there is
+    /// no past (progressions are then the same in every state).
+    fn transition(&mut self, obligations: &Dd, memo: &mut FxHashMap<Dd, Dd>) -> Res<Dd> {
         loop {
-            if self.implications_changed {
+            if self.has_past || self.implications_changed {
+                // Progressions read the memory, which differs from state to state, or hold
+                // literals closed under fewer implications than are now known.
                 self.cache.clear();
                 memo.clear();
             }
             self.implications_changed = false;
-            if memo.is_empty() {
-                memo.insert(0, self.vars.mk_false());
-                memo.insert(1, self.vars.mk_true());
-            }
             let ob = self.obligation_base();
-            for n in below.post_order(id, |n| memo.contains_key(&n)) {
-                let (var, lo, hi) = below.nodes[n as usize];
-                let (f, _) = self.obligations[var as usize - ob];
-                let cond = self.delta(f)?;
-                let r = Bdd::if_then_else(&cond, &memo[&hi], &memo[&lo]);
-                memo.insert(n, r);
+            let mut t = compose(obligations, memo, &mut |var| {
+                let (f, _) = self.obligations[var - ob];
+                self.delta(f)
+            })?;
+            if self.has_past && t != self.ff {
+                t = t.and(&self.ws.var[self.first_var].not()?)?;
+                for i in 0..self.memory.len() {
+                    let now = self.delta(self.memory[i])?;
+                    t = t.and(&self.ws.var[self.memory_base() + i].equiv(&now)?)?;
+                }
             }
-            if !self.implications_changed {
-                return Ok(memo[&id].clone());
-            }
-        }
-    }
-
-    /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
-    /// conjoined with the memory update.
-    fn transition(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
-        loop {
-            if self.has_past || self.implications_changed {
-                // Progressions read the memory, which differs from state to state.
-                self.cache.clear();
-            }
-            self.implications_changed = false;
-            let t = self.transition_once(obligations)?;
             if !self.implications_changed {
                 return Ok(t);
             }
         }
     }
-
-    fn transition_once(&mut self, obligations: &Bdd) -> Result<Bdd, Overflow> {
-        let ob = self.obligation_base();
-        let (tt, ff) = (self.vars.mk_true(), self.vars.mk_false());
-        let mut t = compose(obligations, &tt, &ff, |var| {
-            let (f, _) = self.obligations[var - ob];
-            self.delta(f)
-        })?;
-        if self.has_past && !t.is_false() {
-            t = t.and(&self.lit(self.k, false));
-            for i in 0..self.memory.len() {
-                let now = self.delta(self.memory[i])?;
-                t = t.and(&self.lit(self.memory_base() + i, true).iff(&now));
-            }
-        }
-        Ok(t)
-    }
 }
 
-/// Replace every variable `v` of `s` by `replacement(v)`, all at once (composition), in one pass
-/// over `s`'s nodes, children first: O(|s|) if-then-else operations plus the replacements.
-fn compose<E>(
-    s: &Bdd,
-    tt: &Bdd,
-    ff: &Bdd,
-    mut replacement: impl FnMut(usize) -> Result<Bdd, E>,
-) -> Result<Bdd, E> {
-    let n = s.size();
-    let mut result: Vec<Bdd> = Vec::with_capacity(n);
-    for i in 0..n {
-        let p = BddPointer::from_index(i);
-        let b = if p.is_zero() {
-            ff.clone()
-        } else if p.is_one() {
-            tt.clone()
-        } else {
-            let cond = replacement(s.var_of(p).to_index())?;
-            let hi = &result[s.high_link_of(p).to_index()];
-            let lo = &result[s.low_link_of(p).to_index()];
-            Bdd::if_then_else(&cond, hi, lo)
-        };
-        result.push(b);
+/// Replace every variable `v` of `s` by `replacement(v)`, all at once (composition): one
+/// if-then-else per node of `s` not already in `memo`, children first.
+fn compose(
+    s: &Dd,
+    memo: &mut FxHashMap<Dd, Dd>,
+    replacement: &mut impl FnMut(usize) -> Res<Dd>,
+) -> Res<Dd> {
+    if let Some(r) = memo.get(s) {
+        return Ok(r.clone());
     }
-    Ok(result.pop().unwrap_or_else(|| ff.clone()))
+    let Some((var, hi, lo)) = split(s) else {
+        return Ok(s.clone());
+    };
+    let h = compose(&hi, memo, replacement)?;
+    let l = compose(&lo, memo, replacement)?;
+    let r = replacement(var)?.ite(&h, &l)?;
+    memo.insert(s.clone(), r.clone());
+    Ok(r)
 }
 
 const IMPLICATION_DEPTH: u32 = 8;
@@ -694,144 +640,51 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
     Ok(out)
 }
 
-/// The states found so far, by their node in [`Below`]; state 0 (the initial state) has none.
+/// The states found so far, by their function; state 0 (the initial state) is kept apart from
+/// the index.
 struct States {
-    node: Vec<u32>,
-    index: FxHashMap<u32, u32>,
+    function: Vec<Dd>,
+    index: FxHashMap<Dd, u32>,
     max: usize,
 }
 
 impl States {
-    /// The leaf of the state whose obligations are `node`, added if new.
-    fn leaf(&mut self, node: u32) -> Result<Ref, Fail> {
-        if let Some(&id) = self.index.get(&node) {
+    /// The leaf of the state whose function is `f`, added if new.
+    fn leaf(&mut self, f: &Dd) -> Res<Ref> {
+        if let Some(&id) = self.index.get(f) {
             return Ok(Ref::leaf(id));
         }
-        if self.node.len() >= self.max {
+        if self.function.len() >= self.max {
             return Err(Fail::Error(TranslateError::TooManyStates(self.max)));
         }
-        let id = self.node.len() as u32;
-        self.node.push(node);
-        self.index.insert(node, id);
+        let id = self.function.len() as u32;
+        self.function.push(f.clone());
+        self.index.insert(f.clone(), id);
         Ok(Ref::leaf(id))
     }
 }
 
-/// A hash-consed table of BDD nodes over the variables below the fluents (first flag, memory,
-/// obligations): 0 is false, 1 is true. Equal ids are equal functions, because the nodes come
-/// from reduced BDDs and are shared.
-struct Below {
-    num_vars: u16,
-    nodes: Vec<(u16, u32, u32)>,
-    unique: FxHashMap<(u16, u32, u32), u32>,
-}
-
-impl Below {
-    fn new(num_vars: u16) -> Below {
-        Below {
-            num_vars,
-            nodes: vec![(num_vars, 0, 0), (num_vars, 1, 1)],
-            unique: FxHashMap::default(),
-        }
-    }
-
-    fn mk(&mut self, var: u16, lo: u32, hi: u32) -> u32 {
-        let next = self.nodes.len() as u32;
-        let id = *self.unique.entry((var, lo, hi)).or_insert(next);
-        if id == next {
-            self.nodes.push((var, lo, hi));
-        }
-        id
-    }
-
-    /// The inner nodes below `id` (itself included) for which `done` is false, children before
-    /// parents and low before high, each once: the order in which a memo over the table is
-    /// filled. Terminals (0 and 1) are never listed.
-    fn post_order(&self, id: u32, done: impl Fn(u32) -> bool) -> Vec<u32> {
-        let mut out = Vec::new();
-        let mut listed = rustc_hash::FxHashSet::default();
-        let mut stack = vec![(id, false)];
-        while let Some((n, expanded)) = stack.pop() {
-            if n <= 1 || done(n) || (!expanded && listed.contains(&n)) {
-                continue;
+/// The diagram of `t` above the fluent variables (`var < k`), into `out`; `successor` gives
+/// the leaf of each sub-function below them. `top` memoizes the nodes of this `t`.
+fn cut(
+    t: &Dd,
+    k: usize,
+    out: &mut Diagram,
+    top: &mut FxHashMap<Dd, Ref>,
+    successor: &mut impl FnMut(&Dd) -> Res<Ref>,
+) -> Res<Ref> {
+    match split(t) {
+        Some((var, hi, lo)) if var < k => {
+            if let Some(&r) = top.get(t) {
+                return Ok(r);
             }
-            if expanded {
-                if listed.insert(n) {
-                    out.push(n);
-                }
-            } else {
-                let (_, lo, hi) = self.nodes[n as usize];
-                stack.push((n, true));
-                stack.push((hi, false));
-                stack.push((lo, false));
-            }
+            let h = cut(&hi, k, out, top, successor)?;
+            let l = cut(&lo, k, out, top, successor)?;
+            let r = out.mk(var as u16, l, h);
+            top.insert(t.clone(), r);
+            Ok(r)
         }
-        out
-    }
-
-    /// Does the support of node `id` contain a variable for which `pick` holds? Memoized in
-    /// `memo` (valid while `pick` does not change).
-    fn touches(
-        &self,
-        id: u32,
-        pick: &impl Fn(u16) -> bool,
-        memo: &mut FxHashMap<u32, bool>,
-    ) -> bool {
-        for n in self.post_order(id, |n| memo.contains_key(&n)) {
-            let (var, lo, hi) = self.nodes[n as usize];
-            let get = |c: u32| c > 1 && memo[&c];
-            let v = pick(var) || get(lo) || get(hi);
-            memo.insert(n, v);
-        }
-        id > 1 && memo[&id]
-    }
-
-    /// The node of a BDD over the same variables.
-    fn intern(&mut self, bdd: &Bdd) -> u32 {
-        let mut id: Vec<u32> = Vec::with_capacity(bdd.size());
-        for i in 0..bdd.size() {
-            let p = BddPointer::from_index(i);
-            id.push(if p.is_terminal() {
-                u32::from(p.is_one())
-            } else {
-                let (lo, hi) = (
-                    bdd.low_link_of(p).to_index(),
-                    bdd.high_link_of(p).to_index(),
-                );
-                self.mk(bdd.var_of(p).to_index() as u16, id[lo], id[hi])
-            });
-        }
-        id.last().copied().unwrap_or(0)
-    }
-
-    /// The function of node `id` as a BDD in canonical layout.
-    fn bdd(&self, id: u32) -> Bdd {
-        let mut out = vec![BddNode::mk_zero(self.num_vars)];
-        if id == 0 {
-            return canonical_nodes(&out, BddPointer::zero());
-        }
-        out.push(BddNode::mk_one(self.num_vars));
-        let mut new_index: FxHashMap<u32, u32> = FxHashMap::default();
-        new_index.insert(0, 0);
-        new_index.insert(1, 1);
-        for n in self.post_order(id, |_| false) {
-            let (var, lo, hi) = self.nodes[n as usize];
-            let node = BddNode::mk_node(
-                BddVariable::from_index(var as usize),
-                BddPointer::from_index(new_index[&lo] as usize),
-                BddPointer::from_index(new_index[&hi] as usize),
-            );
-            new_index.insert(n, out.len() as u32);
-            out.push(node);
-        }
-        // Emitted children first, low before high, from reduced shared nodes: this is already
-        // the canonical layout.
-        let bdd = Bdd::from_nodes(&out).expect("nodes copied from reduced BDDs form a valid BDD");
-        debug_assert_eq!(
-            bdd,
-            canonical_nodes(&out, BddPointer::from_index(out.len() - 1))
-        );
-        bdd
+        _ => successor(t),
     }
 }
 
@@ -841,13 +694,81 @@ pub(crate) struct Construction {
     pub obligations: usize,
 }
 
+/// The BDD manager that the progression runs of one translation share, with the functions of
+/// its variables (the fluents first, then each run's block). One per translation, because
+/// creating a manager starts its worker and garbage-collection threads (about 0.2 ms,
+/// measured), which the compositional strategy would otherwise pay once per temporal part.
+pub(crate) struct Workspace {
+    fluents: usize,
+    /// Node table size of the next manager, and the largest allowed.
+    nodes: usize,
+    max_nodes: usize,
+    manager: Option<BDDManagerRef>,
+    /// The function of each variable (its level: the manager never reorders).
+    var: Vec<Dd>,
+}
+
+impl Workspace {
+    /// A workspace for translations over `alphabet` (no manager is made until one is needed).
+    pub(crate) fn new(alphabet: &Alphabet) -> Workspace {
+        Workspace::with_nodes(alphabet, INITIAL_NODES, MAX_NODES)
+    }
+
+    fn with_nodes(alphabet: &Alphabet, nodes: usize, max_nodes: usize) -> Workspace {
+        Workspace {
+            fluents: alphabet.len(),
+            nodes,
+            max_nodes,
+            manager: None,
+            var: Vec::new(),
+        }
+    }
+
+    /// The manager, made with the fluent variables if there is none.
+    fn manager(&mut self) -> Res<BDDManagerRef> {
+        if self.manager.is_none() {
+            self.manager = Some(oxidd::bdd::new_manager(self.nodes, 1 << 12, 1));
+            self.var.clear();
+            self.add_vars(self.fluents)?;
+        }
+        Ok(self.manager.clone().expect("made above"))
+    }
+
+    /// `n` fresh variables at the bottom of the order.
+    fn add_vars(&mut self, n: usize) -> Res<()> {
+        let manager = self
+            .manager
+            .as_ref()
+            .expect("variables are added to a manager");
+        let fresh = manager.with_manager_exclusive(|m| {
+            let vars = m.add_vars(n as u32);
+            oxidd::util::AllocResult::from_iter(vars.map(|v| Dd::var(m, v)))
+        })?;
+        self.var.extend::<Vec<Dd>>(fresh);
+        Ok(())
+    }
+
+    /// Drop the full manager so that the next one is larger; false if it cannot grow.
+    fn grow(&mut self) -> bool {
+        self.manager = None;
+        self.var.clear();
+        if self.nodes >= self.max_nodes {
+            return false;
+        }
+        self.nodes = self.nodes.saturating_mul(GROWTH);
+        true
+    }
+}
+
 pub(crate) fn translate_direct(
+    ws: &mut Workspace,
     arena: &mut Arena,
     f: Formula,
     alphabet: &Arc<Alphabet>,
     config: &TranslateConfig,
     at_last: bool,
 ) -> Result<(SharedDfa, Construction), TranslateError> {
+    debug_assert_eq!(ws.fluents, alphabet.len());
     // A pure-past formula speaks of the last position: π ⊨ φ iff π, 0 ⊨ F(last ∧ φ). The
     // compositional strategy reads pure-past parts of a future formula at position 0 instead.
     let root = if at_last {
@@ -866,204 +787,188 @@ pub(crate) fn translate_direct(
         fluent_var.insert(a, id.index());
     }
     let memory = memory_of(arena, root)?;
-    let has_past = arena.has_past(root);
-    let mut capacity = 2 * arena.subformulas(root).len() + 8;
+    let run = Run {
+        root,
+        k: alphabet.len(),
+        fluent_var: &fluent_var,
+        memory: &memory,
+        has_past: arena.has_past(root),
+        config,
+    };
     loop {
-        match run(
-            arena,
-            root,
-            alphabet,
-            &fluent_var,
-            &memory,
-            has_past,
-            capacity,
-            config,
-        ) {
-            Err(Fail::Overflow) => capacity *= 2,
+        match run.run(ws, arena) {
+            Err(Fail::Full) if ws.grow() => {}
+            Err(Fail::Full) => return Err(TranslateError::OutOfNodes(ws.nodes)),
             Err(Fail::Error(e)) => return Err(e),
             Ok(done) => return Ok(done),
         }
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run(
-    arena: &mut Arena,
+/// What one run of progression needs besides the arena and the workspace.
+struct Run<'a> {
     root: Formula,
-    alphabet: &Arc<Alphabet>,
-    fluent_var: &FxHashMap<Atom, usize>,
-    memory: &[Formula],
+    /// Number of fluents: variables `0..k`.
+    k: usize,
+    fluent_var: &'a FxHashMap<Atom, usize>,
+    memory: &'a [Formula],
     has_past: bool,
-    capacity: usize,
-    config: &TranslateConfig,
-) -> Result<(SharedDfa, Construction), Fail> {
-    let k = alphabet.len();
-    let total = k + 1 + memory.len() + capacity;
-    if total >= u16::MAX as usize {
-        return Err(Fail::Error(TranslateError::TooManyVariables(total)));
-    }
-    let vars = Vars(total as u16);
-    let mut p = Progress {
-        arena,
-        fluent_var: fluent_var.clone(),
-        vars,
-        k,
-        memory: memory.to_vec(),
-        memory_index: memory.iter().enumerate().map(|(i, &m)| (m, i)).collect(),
-        has_past,
-        obligations: Vec::new(),
-        obligation_index: FxHashMap::default(),
-        implied_by: Vec::new(),
-        implications_changed: false,
-        implication_version: 0,
-        capacity,
-        cache: FxHashMap::default(),
-        visiting: Vec::new(),
-        end_visiting: Vec::new(),
-        first: true,
-        mem: vec![false; memory.len()],
-    };
+    config: &'a TranslateConfig,
+}
 
-    // State 0 is the initial state, kept apart from every other state because it alone decides
-    // the empty trace (a later state with the same obligations may accept where it must not).
-    let root_obligation = canonical(&p.obligation(root, Kind::Plain)?);
-    p.discover(root)?;
-    let initial_accepting = match config.empty_trace {
-        EmptyTrace::Exclude => false,
-        EmptyTrace::Include => p.accepting(&root_obligation),
-    };
-    let initial_state = if has_past {
-        let mut s = root_obligation.and(&p.lit(k, true));
-        for i in 0..memory.len() {
-            s = s.and(&p.lit(k + 1 + i, false));
+impl Run<'_> {
+    fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
+        let k = self.k;
+        let manager = ws.manager()?;
+        let (tt, ff, nodes_before) =
+            manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.num_inner_nodes()));
+        let first_var = ws.var.len();
+        ws.add_vars(1 + self.memory.len())?;
+        let mut p = Progress {
+            arena,
+            ws,
+            tt,
+            ff,
+            fluent_var: self.fluent_var.clone(),
+            first_var,
+            memory: self.memory.to_vec(),
+            memory_index: self
+                .memory
+                .iter()
+                .enumerate()
+                .map(|(i, &m)| (m, i))
+                .collect(),
+            has_past: self.has_past,
+            obligations: Vec::new(),
+            obligation_index: FxHashMap::default(),
+            implied_by: Vec::new(),
+            implications_changed: false,
+            cache: FxHashMap::default(),
+            visiting: Vec::new(),
+            end_visiting: Vec::new(),
+            first: true,
+            mem: vec![false; self.memory.len()],
+        };
+
+        // State 0 is the initial state, kept apart from every other state because it alone
+        // decides the empty trace (a later state with the same obligations may accept where it
+        // must not).
+        let root_obligation = p.obligation(self.root, Kind::Plain)?;
+        p.discover(self.root)?;
+        let initial_accepting = match self.config.empty_trace {
+            EmptyTrace::Exclude => false,
+            EmptyTrace::Include => p.accepting(&root_obligation),
+        };
+        let mut initial_state = root_obligation;
+        if self.has_past {
+            initial_state = initial_state.and(&p.ws.var[first_var])?;
+            for i in 0..self.memory.len() {
+                initial_state = initial_state.and(&p.ws.var[first_var + 1 + i].not()?)?;
+            }
         }
-        canonical(&s)
-    } else {
-        root_obligation
-    };
 
-    // Successor states are interned by their node in one hash-consed table of the BDD parts
-    // below the fluents (`Below`): a state's identity is then one integer, found in one pass
-    // over the transition BDD, and its BDD is rebuilt from the table only when it is expanded.
-    let mut below = Below::new(total as u16);
-    let mut states = States {
-        node: vec![u32::MAX],
-        index: FxHashMap::default(),
-        max: config.max_states,
-    };
-    let mut out = SharedDfa::default();
-    let mut peak = 0;
-    let mut top: Vec<Ref> = Vec::new();
-    let mut node_of: Vec<u32> = Vec::new();
-    let mut closed: FxHashMap<u32, u32> = FxHashMap::default();
-    let mut composed: FxHashMap<u32, Bdd> = FxHashMap::default();
-    let mut touched: FxHashMap<u32, bool> = FxHashMap::default();
-    let mut closed_version = p.implication_version;
-    let mut next = 0;
-    while next < states.node.len() {
-        let t = if has_past {
-            let s = if next == 0 {
-                initial_state.clone()
-            } else {
-                below.bdd(states.node[next])
-            };
+        let mut states = States {
+            function: vec![initial_state],
+            index: FxHashMap::default(),
+            max: self.config.max_states,
+        };
+        let mut out = SharedDfa::default();
+        let mut composed: FxHashMap<Dd, Dd> = FxHashMap::default();
+        let mut top: FxHashMap<Dd, Ref> = FxHashMap::default();
+        let mut next = 0;
+        while next < states.function.len() {
+            let s = states.function[next].clone();
             let obligations = p.load_state(&s);
-            out.accepting
-                .push(next == 0 && initial_accepting || next > 0 && p.accepting(&obligations));
-            p.transition(&obligations)?
-        } else {
-            // Without past, a state is its function over obligations alone, read and composed
-            // straight from the shared table.
-            let id = if next == 0 {
-                below.intern(&initial_state)
+            let accepting = if next == 0 {
+                initial_accepting
             } else {
-                states.node[next]
+                p.accepting(&obligations)
             };
-            out.accepting
-                .push(next == 0 && initial_accepting || next > 0 && p.accepting_node(&below, id));
-            p.transition_node(&below, id, &mut composed)?
-        };
-        peak = peak.max(t.size());
-        if p.implication_version != closed_version {
-            closed.clear();
-            touched.clear();
-            closed_version = p.implication_version;
+            out.accepting.push(accepting);
+            let t = p.transition(&obligations, &mut composed)?;
+            top.clear();
+            let root = cut(&t, k, &mut out.diagram, &mut top, &mut |below| {
+                states.leaf(below)
+            })?;
+            out.roots.push(root);
+            next += 1;
         }
-        // One pass over T, children first: nodes below the fluents are interned (each boundary
-        // node is a successor state), nodes on fluents become this state's diagram.
-        let size = t.size();
-        top.clear();
-        top.resize(size, Ref::leaf(0));
-        node_of.clear();
-        node_of.resize(size, 0);
-        // A successor is closed up under the implications (see `close_up`) before it is interned,
-        // so successors equal up to the implications are one state; closing is cached by node.
-        let ob = p.obligation_base();
-        let implied =
-            |var: u16| (var as usize) >= ob && !p.implied_by[var as usize - ob].is_empty();
-        let mut successor = |n: u32, below: &mut Below| -> Result<Ref, Fail> {
-            let c = match closed.get(&n) {
-                Some(&c) => c,
-                // Closing changes nothing when no obligation of the successor is implied by
-                // another.
-                None if !below.touches(n, &implied, &mut touched) => n,
-                None => {
-                    let c = below.intern(&p.close_up(&below.bdd(n)));
-                    closed.insert(n, c);
-                    c
-                }
-            };
-            states.leaf(c)
-        };
-        let is_top = |i: usize| {
-            let p = BddPointer::from_index(i);
-            !p.is_terminal() && t.var_of(p).to_index() < k
-        };
-        for i in 0..size {
-            let ptr = BddPointer::from_index(i);
-            if ptr.is_terminal() {
-                node_of[i] = u32::from(ptr.is_one());
-                continue;
-            }
-            let var = t.var_of(ptr).to_index();
-            let (lo, hi) = (
-                t.low_link_of(ptr).to_index(),
-                t.high_link_of(ptr).to_index(),
-            );
-            debug_assert!(
-                lo < i && hi < i,
-                "biodivine node vectors are children-first"
-            );
-            if var >= k {
-                node_of[i] = below.mk(var as u16, node_of[lo], node_of[hi]);
-            } else {
-                let l = if is_top(lo) {
-                    top[lo]
-                } else {
-                    successor(node_of[lo], &mut below)?
-                };
-                let h = if is_top(hi) {
-                    top[hi]
-                } else {
-                    successor(node_of[hi], &mut below)?
-                };
-                top[i] = out.diagram.mk(var as u16, l, h);
-            }
-        }
-        let root = t.root_pointer().to_index();
-        let root = if is_top(root) {
-            top[root]
-        } else {
-            successor(node_of[root], &mut below)?
-        };
-        out.roots.push(root);
-        next += 1;
+        let nodes_after = manager.with_manager_shared(|m| m.num_inner_nodes());
+        Ok((
+            out,
+            Construction {
+                peak_bdd_nodes: nodes_after.saturating_sub(nodes_before),
+                obligations: p.obligations.len(),
+            },
+        ))
     }
-    Ok((
-        out,
-        Construction {
-            peak_bdd_nodes: peak,
-            obligations: p.obligations.len(),
-        },
-    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::minimize::{Algorithm, minimize_shared};
+
+    /// `F(p ∧ X^n last)` with its alphabet: 2^(n+1) states, about 5 · 2^n progression nodes.
+    fn nth_last(n: usize) -> (Arena, Formula, Arc<Alphabet>) {
+        let mut arena = Arena::new();
+        let p = arena.atom_formula("p");
+        let mut x = arena.intern(Node::Last);
+        for _ in 0..n {
+            x = arena.next(x);
+        }
+        let body = arena.and2(p, x);
+        let f = arena.eventually(body);
+        let alphabet = Arc::new(Alphabet::new(["p"]).unwrap());
+        (arena, f, alphabet)
+    }
+
+    fn run(ws: &mut Workspace, n: usize) -> Result<SharedDfa, TranslateError> {
+        let (mut arena, f, alphabet) = nth_last(n);
+        let config = TranslateConfig::default();
+        translate_direct(ws, &mut arena, f, &alphabet, &config, false).map(|(d, _)| d)
+    }
+
+    #[test]
+    fn a_full_node_table_is_retried_larger_with_the_same_result() {
+        let (_, _, alphabet) = nth_last(0);
+        let roomy = run(&mut Workspace::new(&alphabet), 7).unwrap();
+        let mut tight = Workspace::with_nodes(&alphabet, 16, 1 << 20);
+        let retried = run(&mut tight, 7).unwrap();
+        assert!(
+            tight.nodes > 16,
+            "the first table was too small and had to grow"
+        );
+        // The initial state is kept apart from the equal state {F(p ∧ X^7 last)} reached later.
+        assert_eq!(retried.num_states(), (1 << 8) + 1);
+        assert_eq!(retried.roots, roomy.roots);
+        assert_eq!(retried.accepting, roomy.accepting);
+        assert_eq!(retried.diagram.nodes(), roomy.diagram.nodes());
+    }
+
+    #[test]
+    fn a_node_table_that_cannot_grow_enough_is_a_typed_error() {
+        let (_, _, alphabet) = nth_last(0);
+        let mut ws = Workspace::with_nodes(&alphabet, 16, 64);
+        assert!(matches!(
+            run(&mut ws, 9),
+            Err(TranslateError::OutOfNodes(64))
+        ));
+    }
+
+    #[test]
+    fn runs_sharing_a_workspace_equal_runs_in_fresh_ones() {
+        let (_, _, alphabet) = nth_last(0);
+        let mut shared = Workspace::new(&alphabet);
+        for n in [3, 1, 4] {
+            let a = run(&mut shared, n).unwrap();
+            let b = run(&mut Workspace::new(&alphabet), n).unwrap();
+            let (a, b) = (
+                minimize_shared(&a, Algorithm::Moore),
+                minimize_shared(&b, Algorithm::Moore),
+            );
+            assert_eq!(a.num_states(), 1 << (n + 1));
+            assert_eq!((a.roots, a.accepting), (b.roots, b.accepting));
+        }
+    }
 }

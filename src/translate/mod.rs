@@ -90,9 +90,9 @@ pub enum TranslateError {
     /// The DFA grew past the state limit.
     #[error("more than {0} states: raise the state limit or simplify the formula")]
     TooManyStates(usize),
-    /// The formula needs more BDD variables than available.
-    #[error("the formula needs {0} BDD variables, more than the 65,534 available")]
-    TooManyVariables(usize),
+    /// Progression needed more BDD nodes than its node table can hold.
+    #[error("progression needs more than {0} BDD nodes: simplify the formula or split it")]
+    OutOfNodes(usize),
     /// A product of the compositional strategy failed.
     #[error(transparent)]
     Product(#[from] crate::product::ProductError),
@@ -141,7 +141,8 @@ pub fn translate_with_alphabet(
 pub struct TranslateStats {
     /// States before minimization.
     pub raw_states: usize,
-    /// Largest transition BDD built during construction (nodes).
+    /// BDD nodes that progression created (all of a run's transitions share them; for the
+    /// compositional strategy, the largest part's count).
     pub peak_bdd_nodes: usize,
     /// Obligations (temporal subformulas tracked for the next position).
     pub obligations: usize,
@@ -175,7 +176,8 @@ pub fn translate_with_stats(
     let (raw, construction) = match config.strategy {
         Strategy::Direct => {
             let at_last = arena.is_pure_past(f);
-            direct::translate_direct(&mut arena.clone(), f, alphabet, config, at_last)?
+            let mut ws = direct::Workspace::new(alphabet);
+            direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)?
         }
         Strategy::Compositional => {
             compositional::translate_compositional(arena, f, alphabet, config)?
@@ -205,7 +207,8 @@ pub fn translate_unminimized(
     match config.strategy {
         Strategy::Direct => {
             let at_last = arena.is_pure_past(f);
-            direct::translate_direct(&mut arena.clone(), f, alphabet, config, at_last)
+            let mut ws = direct::Workspace::new(alphabet);
+            direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)
                 .map(|(d, _)| d.to_dfa(alphabet))
         }
         Strategy::Compositional => {
