@@ -102,12 +102,10 @@ impl Diagram {
         }
     }
 
-    /// An empty table with room for `n` nodes.
-    pub(crate) fn with_capacity(n: usize) -> Diagram {
-        Diagram {
-            nodes: Vec::with_capacity(n),
-            unique: FxHashMap::with_capacity_and_hasher(n, Default::default()),
-        }
+    /// Remove every node, keeping the allocations.
+    pub(crate) fn clear(&mut self) {
+        self.nodes.clear();
+        self.unique.clear();
     }
 
     /// Number of inner nodes.
@@ -248,18 +246,34 @@ impl SharedDfa {
     /// initial state (targets of a state in the order a low-first walk of its diagram meets
     /// them). The DFA keeps the diagram and builds each state's guards when first asked for.
     pub(crate) fn to_dfa(&self, alphabet: &Arc<Alphabet>) -> Dfa {
-        let mut walk = Walk::new(self.diagram.len());
+        // Breadth-first over states, each state's targets in low-first order. A node already
+        // visited (from any state) is skipped: every leaf below it is numbered already, so the
+        // numbering is the one of walking each state's diagram on its own, at the cost of the
+        // shared table once instead of every state's diagram unshared (3^n nodes against
+        // n·2^n for a conjunction of n eventualities).
+        let mut visited = vec![false; self.diagram.len()];
         let mut new_id = vec![u32::MAX; self.num_states()];
         let mut order = vec![self.initial];
         new_id[self.initial as usize] = 0;
+        let mut stack = Vec::new();
         let mut head = 0;
         while head < order.len() {
-            let s = order[head] as usize;
+            stack.push(self.roots[order[head] as usize]);
             head += 1;
-            for t in self.targets(s, &mut walk) {
-                if new_id[t as usize] == u32::MAX {
-                    new_id[t as usize] = order.len() as u32;
-                    order.push(t);
+            while let Some(r) = stack.pop() {
+                match r.target() {
+                    Some(t) if new_id[t as usize] == u32::MAX => {
+                        new_id[t as usize] = order.len() as u32;
+                        order.push(t);
+                    }
+                    Some(_) => {}
+                    None if visited[r.index()] => {}
+                    None => {
+                        visited[r.index()] = true;
+                        let n = self.diagram.node(r);
+                        stack.push(n.hi);
+                        stack.push(n.lo);
+                    }
                 }
             }
         }

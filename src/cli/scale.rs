@@ -63,6 +63,14 @@ pub struct Args {
     /// Seed of the random families.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Stop a member with an error past this many states (before minimization).
+    #[arg(long, default_value_t = 4_000_000)]
+    pub max_states: usize,
+    /// Do not count edges nor build the per-edge guard BDDs after the translation (`edges`,
+    /// `bdd_nodes` and `guards_s` stay empty): for DFAs with too many edges to list, such as
+    /// conj_f past 14 (3^n edges).
+    #[arg(long)]
+    pub no_guards: bool,
     /// Measure in this process (worker threads) instead of one child process per member.
     #[arg(long)]
     pub in_process: bool,
@@ -102,11 +110,13 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
     Ok(StudyConfig {
         translate: TranslateConfig {
             strategy: args.strategy,
+            max_states: args.max_states,
             ..TranslateConfig::default()
         },
         repeat: args.repeat.max(1),
         timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
         seed: args.seed,
+        guards: !args.no_guards,
     })
 }
 
@@ -265,6 +275,11 @@ fn measure_in_child(
         .arg(n.to_string());
     cmd.arg("--repeat").arg(config.repeat.to_string());
     cmd.arg("--seed").arg(config.seed.to_string());
+    cmd.arg("--max-states")
+        .arg(config.translate.max_states.to_string());
+    if !config.guards {
+        cmd.arg("--no-guards");
+    }
     cmd.arg("--strategy").arg(match args.strategy {
         Strategy::Direct => "direct",
         Strategy::Compositional => "compositional",

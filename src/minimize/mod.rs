@@ -100,29 +100,29 @@ fn relabel(mapped: &[Ref], class: &[u32], r: Ref) -> Ref {
     }
 }
 
-/// The whole shared table with leaves renamed to classes, in one pass, children first (so
-/// sub-diagrams shared by several states are relabelled once); `mapped[i]` receives node `i`'s
-/// relabelling.
-fn relabel_all(dfa: &SharedDfa, class: &[u32], mapped: &mut [Ref]) -> Diagram {
-    let nodes = dfa.diagram.nodes();
-    let mut table = Diagram::with_capacity(nodes.len());
-    for (i, n) in nodes.iter().enumerate() {
+/// The whole shared table with leaves renamed to classes, into `table` (emptied first), in one
+/// pass, children first (so sub-diagrams shared by several states are relabelled once);
+/// `mapped[i]` receives node `i`'s relabelling.
+fn relabel_all(dfa: &SharedDfa, class: &[u32], mapped: &mut [Ref], table: &mut Diagram) {
+    table.clear();
+    for (i, n) in dfa.diagram.nodes().iter().enumerate() {
         let lo = relabel(mapped, class, n.lo);
         let hi = relabel(mapped, class, n.hi);
         mapped[i] = table.mk(n.var, lo, hi);
     }
-    table
 }
 
 fn moore(dfa: &SharedDfa) -> Vec<u32> {
     let (mut class, mut count) = initial_partition(dfa);
     let nodes = dfa.diagram.nodes();
     let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
+    // Reused by every round: a table allocated afresh each round is page-faulted in again.
+    let mut table = Diagram::default();
     loop {
         // One pass over the shared table, children first, relabels every state's diagram at
         // once: equal relabelled roots mean equal transitions up to the current classes.
-        // Only equality of the relabelled roots matters, so the table itself is dropped.
-        relabel_all(dfa, &class, &mut mapped);
+        // Only equality of the relabelled roots matters, so the table itself is not kept.
+        relabel_all(dfa, &class, &mut mapped, &mut table);
         let mut ids: FxHashMap<(u32, Ref), u32> = FxHashMap::default();
         let mut next = Vec::with_capacity(class.len());
         for (s, &root) in dfa.roots.iter().enumerate() {
@@ -279,10 +279,10 @@ fn quotient(dfa: &SharedDfa, class: &[u32]) -> SharedDfa {
     }
     let mut mapped = vec![Ref::leaf(0); dfa.diagram.len()];
     let mut out = SharedDfa {
-        diagram: relabel_all(dfa, class, &mut mapped),
         initial: class[dfa.initial as usize],
         ..SharedDfa::default()
     };
+    relabel_all(dfa, class, &mut mapped, &mut out.diagram);
     let mut names = Vec::with_capacity(count);
     for rep in representative.into_iter().flatten() {
         out.roots.push(relabel(&mapped, class, dfa.roots[rep]));

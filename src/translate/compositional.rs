@@ -117,13 +117,24 @@ impl Parts<'_> {
     }
 }
 
-/// `dfa` with the empty word accepted iff `accept`: a fresh initial state with the old initial
-/// state's transitions when the verdict on ε must change.
+/// `dfa` with the empty word accepted iff `accept`, kept minimal. When the verdict on ε must
+/// change, the new initial state has the old one's transitions and acceptance `accept`: in a
+/// minimal DFA whose diagram is hash-consed, a state with the same language is one with the
+/// same root and that acceptance, which then becomes the initial state; otherwise a fresh
+/// initial state is added, distinguishable from every other state. Either way the result is
+/// minimal again (the old initial state may be left unreachable, which `to_dfa` drops).
 fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
-    if d.accepting[d.initial as usize] == accept {
+    let initial = d.initial as usize;
+    if d.accepting[initial] == accept {
         return d;
     }
-    d.roots.push(d.roots[d.initial as usize]);
+    let root = d.roots[initial];
+    let same = (0..d.num_states()).find(|&s| d.roots[s] == root && d.accepting[s] == accept);
+    if let Some(same) = same {
+        d.initial = same as u32;
+        return d;
+    }
+    d.roots.push(root);
     d.accepting.push(accept);
     d.initial = d.num_states() as u32 - 1;
     if let Some(names) = &mut d.names {
@@ -148,12 +159,69 @@ pub(crate) fn translate_compositional(
         construction: Construction {
             peak_bdd_nodes: 0,
             obligations: 0,
+            minimal: false,
         },
     };
+    // Minimal, with a hash-consed diagram: every part and every product is minimized (by a
+    // quotient into a fresh hash-consed table), and complementing a complete minimal DFA keeps
+    // it minimal; `with_empty_word` keeps it so.
     let combined = parts.dfa(f)?;
     let accept_empty = match config.empty_trace {
         EmptyTrace::Exclude => false,
         EmptyTrace::Include => !at_last && combined.accepting[combined.initial as usize],
     };
+    parts.construction.minimal = true;
     Ok((with_empty_word(combined, accept_empty), parts.construction))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{Dialect, parse_formula};
+    use crate::translate::{Strategy, translate};
+
+    fn dfa(text: &str, strategy: Strategy, empty_trace: EmptyTrace) -> crate::automaton::Dfa {
+        let mut arena = Arena::new();
+        let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+        let config = TranslateConfig {
+            strategy,
+            empty_trace,
+            ..TranslateConfig::default()
+        };
+        translate(&arena, f, &config).unwrap()
+    }
+
+    /// `G(last -> a)`, "the last letter has a", is translated with ε accepted; its initial state
+    /// and the state after a `!a` have the same transitions. Rejecting ε must then make the
+    /// latter the initial state (2 states), not add a third equivalent one.
+    #[test]
+    fn flipping_the_empty_word_reuses_an_equivalent_state() {
+        let text = "G(last -> a)";
+        for mode in [EmptyTrace::Exclude, EmptyTrace::Include] {
+            let compositional = dfa(text, Strategy::Compositional, mode);
+            let direct = dfa(text, Strategy::Direct, mode);
+            assert_eq!(compositional.num_states(), 2, "{mode:?}");
+            assert_eq!(direct.num_states(), 2, "{mode:?}");
+            assert_eq!(
+                crate::product::equivalent(&compositional, &direct).unwrap(),
+                None
+            );
+            assert_eq!(
+                compositional.accepts::<[bool; 1]>(&[]),
+                mode == EmptyTrace::Include
+            );
+            assert!(compositional.accepts(&[[false], [true]]));
+            assert!(!compositional.accepts(&[[true], [false]]));
+        }
+    }
+
+    /// `G a` with ε rejected: no state has the initial state's transitions and rejects, so a
+    /// fresh initial state is added (3 states: start, all-a so far, sink).
+    #[test]
+    fn flipping_the_empty_word_adds_a_state_when_none_is_equivalent() {
+        let d = dfa("G a", Strategy::Compositional, EmptyTrace::Exclude);
+        assert_eq!(d.num_states(), 3);
+        assert!(!d.accepts::<[bool; 1]>(&[]));
+        assert!(d.accepts(&[[true], [true]]));
+    }
 }

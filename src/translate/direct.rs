@@ -692,6 +692,8 @@ fn cut(
 pub(crate) struct Construction {
     pub peak_bdd_nodes: usize,
     pub obligations: usize,
+    /// The constructed DFA is minimal already (so the translation does not minimize it again).
+    pub minimal: bool,
 }
 
 /// The BDD manager that the progression runs of one translation share, with the functions of
@@ -899,6 +901,7 @@ impl Run<'_> {
             Construction {
                 peak_bdd_nodes: nodes_after.saturating_sub(nodes_before),
                 obligations: p.obligations.len(),
+                minimal: false,
             },
         ))
     }

@@ -148,7 +148,9 @@ pub struct TranslateStats {
     pub obligations: usize,
     /// Wall time of the construction, seconds.
     pub construct_seconds: f64,
-    /// Wall time of minimization, seconds.
+    /// Wall time of the final minimization, seconds: zero when the construction's result is
+    /// minimal already, as the compositional strategy's usually is (it minimizes every part
+    /// and product, counted in `construct_seconds`).
     pub minimize_seconds: f64,
 }
 
@@ -185,7 +187,11 @@ pub fn translate_with_stats(
     };
     let construct_seconds = start.elapsed().as_secs_f64();
     let start = std::time::Instant::now();
-    let minimal = minimize::minimize_shared(&raw, config.minimization).to_dfa(alphabet);
+    let minimal = if construction.minimal {
+        raw.to_dfa(alphabet)
+    } else {
+        minimize::minimize_shared(&raw, config.minimization).to_dfa(alphabet)
+    };
     debug_assert_eq!(minimal.validate(), Ok(()));
     let stats = TranslateStats {
         raw_states: raw.num_states(),
