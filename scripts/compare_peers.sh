@@ -8,10 +8,11 @@
 # For each n: the member is emitted by `bolt scale --emit FAMILY --dialect ltlf2dfa` and given
 # to the wrappers of /work/shared/peers (run_ltlf2dfa.sh; run_flloat.sh when n <= FLLOAT_MAX,
 # default 0 = never), each with a PEER_TIMEOUT (default 60 s); a tool that times out or fails is
-# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat 1` (one child
-# process per member, killed at the same timeout) and its `total_s` is the in-process time of
-# the translation to the minimal DFA (shared transition diagram); a second line, tool
-# `bolt+guards`, adds `guards_s`, the time to build every per-edge guard BDD as well.
+# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat 1 --no-guards`
+# (one child process per member, killed at the same timeout) and its `total_s` is the
+# in-process time of the translation to the minimal DFA (shared transition diagram); tool
+# `bolt+guards` is a second study without `--no-guards`, its `total_s + guards_s` the time to
+# build every per-edge guard BDD as well.
 # Output on stdout, one line per run: family,n,tool,states,seconds
 # (states: the normalised minimal DFA, or timeout/error). A state count that differs from
 # bolt's is reported on stderr as MISMATCH.
@@ -67,17 +68,24 @@ flloat_max="${3:-0}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# bolt: one study over all sizes.
-"$BOLT" scale "$fam" --n "$(echo "$sizes" | tr ' ' ',')" --repeat 1 \
+# bolt: one study over all sizes to the minimal DFA (`--no-guards`), and one that also builds
+# every per-edge guard (its own timeout: on conj_f past 14 the 3^n guards do not fit).
+sizes_csv="$(echo "$sizes" | tr ' ' ',')"
+"$BOLT" scale "$fam" --n "$sizes_csv" --repeat 1 --no-guards \
   --timeout "$PEER_TIMEOUT" --out "$tmp/bolt" > /dev/null
-"$venv/bin/python" - "$tmp/bolt/scale.csv" "$fam" > "$tmp/bolt.csv" <<'PY'
+"$BOLT" scale "$fam" --n "$sizes_csv" --repeat 1 \
+  --timeout "$PEER_TIMEOUT" --out "$tmp/guards" > /dev/null
+"$venv/bin/python" - "$tmp/bolt/scale.csv" "$tmp/guards/scale.csv" "$fam" > "$tmp/bolt.csv" <<'PY'
 import csv, sys
-for r in csv.DictReader(open(sys.argv[1])):
-    if r["status"] == "ok":
-        print(f'{sys.argv[2]},{r["n"]},bolt,{r["states"]},{r["total_s"]}')
-        print(f'{sys.argv[2]},{r["n"]},bolt+guards,{r["states"]},{float(r["total_s"]) + float(r["guards_s"]):.6f}')
-    else:
-        print(f'{sys.argv[2]},{r["n"]},bolt,{r["status"].split(":")[0]},NA')
+for path, tool in ((sys.argv[1], "bolt"), (sys.argv[2], "bolt+guards")):
+    for r in csv.DictReader(open(path)):
+        if r["status"] != "ok":
+            print(f'{sys.argv[3]},{r["n"]},{tool},{r["status"].split(":")[0]},NA')
+        elif tool == "bolt":
+            print(f'{sys.argv[3]},{r["n"]},bolt,{r["states"]},{r["total_s"]}')
+        else:
+            total = float(r["total_s"]) + float(r["guards_s"])
+            print(f'{sys.argv[3]},{r["n"]},bolt+guards,{r["states"]},{total:.6f}')
 PY
 cat "$tmp/bolt.csv"
 

@@ -60,21 +60,29 @@ pub(crate) struct Node {
 /// One well-mixed word per node: the unique tables hold millions of nodes whose fields differ
 /// in few bits (leaves carry their flag in bit 31), which a field-by-field multiplicative hash
 /// clusters.
-impl std::hash::Hash for Node {
-    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+impl Node {
+    fn mixed_hash(&self) -> u64 {
         let mut x = (u64::from(self.lo.0) << 32 | u64::from(self.hi.0))
             ^ u64::from(self.var).wrapping_mul(0x9e37_79b9_7f4a_7c15);
         x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
         x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        state.write_u64(x ^ (x >> 31));
+        x ^ (x >> 31)
     }
 }
 
-/// A hash-consed table of reduced decision nodes with state leaves.
+impl std::hash::Hash for Node {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        state.write_u64(self.mixed_hash());
+    }
+}
+
+/// A hash-consed table of reduced decision nodes with state leaves. The unique table holds
+/// node ids only (4 bytes a slot, the nodes themselves are in `nodes`): a quarter of the memory
+/// of a map keyed by nodes, which matters when it holds tens of millions of them.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Diagram {
     nodes: Vec<Node>,
-    unique: FxHashMap<Node, u32>,
+    unique: hashbrown::HashTable<u32>,
 }
 
 impl Diagram {
@@ -84,13 +92,22 @@ impl Diagram {
             return lo;
         }
         let node = Node { var, lo, hi };
-        let next = self.nodes.len() as u32;
-        let id = *self.unique.entry(node).or_insert(next);
-        if id == next {
-            debug_assert!(next < LEAF, "more than 2^31 diagram nodes");
-            self.nodes.push(node);
+        let nodes = &self.nodes;
+        let entry = self.unique.entry(
+            node.mixed_hash(),
+            |&id| nodes[id as usize] == node,
+            |&id| nodes[id as usize].mixed_hash(),
+        );
+        match entry {
+            hashbrown::hash_table::Entry::Occupied(e) => Ref(*e.get()),
+            hashbrown::hash_table::Entry::Vacant(e) => {
+                let id = self.nodes.len() as u32;
+                debug_assert!(id < LEAF, "more than 2^31 diagram nodes");
+                e.insert(id);
+                self.nodes.push(node);
+                Ref(id)
+            }
         }
-        Ref(id)
     }
 
     /// A table to read only: `nodes` must already be reduced and distinct, children first
@@ -98,7 +115,7 @@ impl Diagram {
     fn frozen(nodes: Vec<Node>) -> Diagram {
         Diagram {
             nodes,
-            unique: FxHashMap::default(),
+            unique: hashbrown::HashTable::new(),
         }
     }
 
