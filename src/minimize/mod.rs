@@ -132,7 +132,9 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
         }
         let new_count = ids.len();
         class = next;
-        if new_count == count {
+        // Stable when no class split, or when every state is alone in its class (nothing is
+        // left to split: this saves the confirming round on DFAs that were minimal already).
+        if new_count == count || new_count == class.len() {
             return class;
         }
         count = new_count;

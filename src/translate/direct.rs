@@ -510,20 +510,27 @@ impl Progress<'_> {
     }
 
     /// Acceptance of a loaded state: its function with every obligation at its end-of-trace
-    /// value, one path through its BDD.
-    fn accepting(&mut self, obligations: &Dd) -> bool {
-        let ob = self.obligation_base();
-        let mut p = obligations.clone();
-        while let Some((var, hi, lo)) = split(&p) {
-            let (f, kind) = self.obligations[var - ob];
-            let value = match kind {
-                Kind::Strong => false,
-                Kind::Weak => true,
-                Kind::Plain => self.at_end(f),
-            };
-            p = if value { hi } else { lo };
+    /// value, one path through its BDD. `memo` keeps the answer per node under the same rule as
+    /// the compositions (across states when there is no past), so a new state usually costs one
+    /// step down to a node answered before.
+    fn accepting(&mut self, obligations: &Dd, memo: &mut FxHashMap<Dd, bool>) -> bool {
+        if let Some(&a) = memo.get(obligations) {
+            return a;
         }
-        p == self.tt
+        let a = match split(obligations) {
+            None => *obligations == self.tt,
+            Some((var, hi, lo)) => {
+                let (f, kind) = self.obligations[var - self.obligation_base()];
+                let value = match kind {
+                    Kind::Strong => false,
+                    Kind::Weak => true,
+                    Kind::Plain => self.at_end(f),
+                };
+                self.accepting(if value { &hi } else { &lo }, memo)
+            }
+        };
+        memo.insert(obligations.clone(), a);
+        a
     }
 
     /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
@@ -859,7 +866,7 @@ impl Run<'_> {
         p.discover(self.root)?;
         let initial_accepting = match self.config.empty_trace {
             EmptyTrace::Exclude => false,
-            EmptyTrace::Include => p.accepting(&root_obligation),
+            EmptyTrace::Include => p.accepting(&root_obligation, &mut FxHashMap::default()),
         };
         let mut initial_state = root_obligation;
         if self.has_past {
@@ -876,15 +883,20 @@ impl Run<'_> {
         };
         let mut out = SharedDfa::default();
         let mut composed: FxHashMap<Dd, Dd> = FxHashMap::default();
+        let mut accepted: FxHashMap<Dd, bool> = FxHashMap::default();
         let mut top: FxHashMap<Dd, Ref> = FxHashMap::default();
         let mut next = 0;
         while next < states.function.len() {
             let s = states.function[next].clone();
             let obligations = p.load_state(&s);
+            if self.has_past {
+                // End-of-trace values of plain obligations read the memory.
+                accepted.clear();
+            }
             let accepting = if next == 0 {
                 initial_accepting
             } else {
-                p.accepting(&obligations)
+                p.accepting(&obligations, &mut accepted)
             };
             out.accepting.push(accepting);
             let t = p.transition(&obligations, &mut composed)?;
