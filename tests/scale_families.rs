@@ -101,6 +101,27 @@ fn study_rows_carry_sizes_and_expected_sizes() {
 }
 
 #[test]
+fn guards_are_measured_unless_the_study_skips_them() {
+    let with = StudyConfig {
+        repeat: 1,
+        ..StudyConfig::default()
+    };
+    let without = StudyConfig {
+        guards: false,
+        ..with.clone()
+    };
+    let subject = Subject::Family(Family::ConjF);
+    let m = |config: &StudyConfig| measure(&subject, 3, config)[0].measurement.clone().unwrap();
+    let (a, b) = (m(&with), m(&without));
+    // F p1 & F p2 & F p3: 8 states; from the state with k eventualities still open there is
+    // one edge per subset of them that the letter fulfils (2^k): 27 edges in all.
+    assert_eq!(a.edges, Some(27));
+    assert!(a.bdd_nodes.is_some_and(|n| n >= 27) && a.guards_seconds.is_some());
+    assert_eq!((b.edges, b.bdd_nodes, b.guards_seconds), (None, None, None));
+    assert_eq!(b.states, 8);
+}
+
+#[test]
 fn a_tiny_timeout_records_timeout_and_stops_the_family() {
     let config = StudyConfig {
         repeat: 1,

@@ -77,12 +77,19 @@ impl std::hash::Hash for Node {
 }
 
 /// A hash-consed table of reduced decision nodes with state leaves. The unique table holds
-/// node ids only (4 bytes a slot, the nodes themselves are in `nodes`): a quarter of the memory
-/// of a map keyed by nodes, which matters when it holds tens of millions of them.
+/// each node's id and 32 bits of its hash (8 bytes a slot; the nodes themselves are in
+/// `nodes`): half the memory of a map keyed by nodes, which matters when it holds tens of
+/// millions of them, and growing it never reads the nodes back.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Diagram {
     nodes: Vec<Node>,
-    unique: hashbrown::HashTable<u32>,
+    unique: hashbrown::HashTable<(u32, u32)>,
+}
+
+/// The table hash of a slot from its stored 32 bits: high bits pick the control tag, low bits
+/// the bucket.
+fn slot_hash(h: u32) -> u64 {
+    u64::from(h) << 32 | u64::from(h)
 }
 
 impl Diagram {
@@ -92,18 +99,19 @@ impl Diagram {
             return lo;
         }
         let node = Node { var, lo, hi };
+        let h = (node.mixed_hash() >> 32) as u32;
         let nodes = &self.nodes;
         let entry = self.unique.entry(
-            node.mixed_hash(),
-            |&id| nodes[id as usize] == node,
-            |&id| nodes[id as usize].mixed_hash(),
+            slot_hash(h),
+            |&(id, hh)| hh == h && nodes[id as usize] == node,
+            |&(_, hh)| slot_hash(hh),
         );
         match entry {
-            hashbrown::hash_table::Entry::Occupied(e) => Ref(*e.get()),
+            hashbrown::hash_table::Entry::Occupied(e) => Ref(e.get().0),
             hashbrown::hash_table::Entry::Vacant(e) => {
                 let id = self.nodes.len() as u32;
                 debug_assert!(id < LEAF, "more than 2^31 diagram nodes");
-                e.insert(id);
+                e.insert((id, h));
                 self.nodes.push(node);
                 Ref(id)
             }
