@@ -829,8 +829,9 @@ impl Run<'_> {
     fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
         let k = self.k;
         let manager = ws.manager()?;
+        // `approx_num_inner_nodes` is one counter; the exact count locks every level.
         let (tt, ff, nodes_before) =
-            manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.num_inner_nodes()));
+            manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
         let first_var = ws.var.len();
         ws.add_vars(1 + self.memory.len())?;
         let mut p = Progress {
@@ -907,7 +908,7 @@ impl Run<'_> {
             out.roots.push(root);
             next += 1;
         }
-        let nodes_after = manager.with_manager_shared(|m| m.num_inner_nodes());
+        let nodes_after = manager.with_manager_shared(|m| m.approx_num_inner_nodes());
         Ok((
             out,
             Construction {
