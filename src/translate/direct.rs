@@ -69,8 +69,11 @@ impl From<oxidd::error::OutOfMemory> for Fail {
 
 type Res<T> = Result<T, Fail>;
 
-/// Node table of the first run, and the factor by which a full table grows.
-const INITIAL_NODES: usize = 1 << 26;
+/// Node tables: a small one first, since making a manager with a large table costs 0.4–6 ms
+/// (measured; most of a small translation), then a large one when it fills, then 4× larger.
+/// The work lost to a full small table is at most what 2^16 nodes cost.
+const SMALL_NODES: usize = 1 << 16;
+const LARGE_NODES: usize = 1 << 26;
 const GROWTH: usize = 4;
 const MAX_NODES: usize = 1 << 31;
 
@@ -720,7 +723,7 @@ pub(crate) struct Workspace {
 impl Workspace {
     /// A workspace for translations over `alphabet` (no manager is made until one is needed).
     pub(crate) fn new(alphabet: &Alphabet) -> Workspace {
-        Workspace::with_nodes(alphabet, INITIAL_NODES, MAX_NODES)
+        Workspace::with_nodes(alphabet, SMALL_NODES, MAX_NODES)
     }
 
     fn with_nodes(alphabet: &Alphabet, nodes: usize, max_nodes: usize) -> Workspace {
@@ -764,7 +767,12 @@ impl Workspace {
         if self.nodes >= self.max_nodes {
             return false;
         }
-        self.nodes = self.nodes.saturating_mul(GROWTH);
+        let next = if self.nodes < LARGE_NODES {
+            LARGE_NODES
+        } else {
+            self.nodes.saturating_mul(GROWTH)
+        };
+        self.nodes = next.min(self.max_nodes);
         true
     }
 }
