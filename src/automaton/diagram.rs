@@ -70,12 +70,6 @@ impl Node {
     }
 }
 
-impl std::hash::Hash for Node {
-    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
-        state.write_u64(self.mixed_hash());
-    }
-}
-
 /// A hash-consed table of reduced decision nodes with state leaves. The unique table holds
 /// each node's id and 32 bits of its hash (8 bytes a slot; the nodes themselves are in
 /// `nodes`): half the memory of a map keyed by nodes, which matters when it holds tens of

@@ -13,9 +13,10 @@
 //!
 //! The BDDs of progression live in an oxidd manager (shared nodes, O(1) equality and hashing),
 //! one per translation (a [`Workspace`], shared by the temporal parts of the compositional
-//! strategy, each with its own block of variables below the fluents): a state *is* its function, a new state usually costs the few nodes it does not share
-//! with states found before, and the composition is memoized per node for the whole run when
-//! there is no past (without past a node's composition is the same in every state). biodivine's
+//! strategy, each with its own block of variables below the fluents): a state *is* its
+//! function, a new state usually costs the few nodes it does not share with states found
+//! before, and compositions and acceptance are memoized per node for the whole run when there
+//! is no past (without past a node's composition is the same in every state). biodivine's
 //! owned BDDs, used everywhere else, cost O(size) per operation and per comparison, which made
 //! this loop quadratic on formulas with many states (measured in docs/scaling.md). Obligation
 //! variables are added to the manager as progression discovers them; when its node table is
@@ -100,12 +101,12 @@ struct Progress<'a> {
     ws: &'a mut Workspace,
     tt: Dd,
     ff: Dd,
-    fluent_var: FxHashMap<Atom, usize>,
+    fluent_var: &'a FxHashMap<Atom, usize>,
     /// This run's first variable, the `first` flag; memory and obligations follow it.
     first_var: usize,
     /// Past subformulas whose previous value is remembered; memory variable
     /// `first_var + 1 + i`.
-    memory: Vec<Formula>,
+    memory: &'a [Formula],
     memory_index: FxHashMap<Formula, usize>,
     /// Whether a `first` flag (variable `k`) and memory are used at all.
     has_past: bool,
@@ -847,9 +848,9 @@ impl Run<'_> {
             ws,
             tt,
             ff,
-            fluent_var: self.fluent_var.clone(),
+            fluent_var: self.fluent_var,
             first_var,
-            memory: self.memory.to_vec(),
+            memory: self.memory,
             memory_index: self
                 .memory
                 .iter()
