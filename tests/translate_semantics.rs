@@ -200,11 +200,11 @@ fn minimization_laws() {
         // The minimal DFA is unique: both algorithms find the same size, never more than the input.
         assert_eq!(moore.num_states(), hop.num_states());
         assert!(moore.num_states() <= raw.num_states());
-        // Minimizing a minimal DFA changes nothing.
-        assert_eq!(
-            minimize(&moore, Algorithm::Moore).num_states(),
-            moore.num_states()
-        );
+        // Minimizing a minimal DFA changes nothing (the path that renames leaves in place).
+        let again = minimize(&moore, Algorithm::Moore);
+        again.validate().unwrap();
+        assert_eq!(again.num_states(), moore.num_states());
+        assert_eq!(bolt::product::equivalent(&again, &moore).unwrap(), None);
         assert_eq!(
             minimize(&hop, Algorithm::Hopcroft).num_states(),
             hop.num_states()

@@ -121,6 +121,18 @@ impl Diagram {
         }
     }
 
+    /// The table with every leaf `t` renamed to `rename(t)`, in place and without hashing:
+    /// when the renaming is injective on the leaves, nodes stay distinct and reduced. The
+    /// result is read-only, like [`Diagram::frozen`].
+    pub(crate) fn with_leaves_renamed(mut self, rename: impl Fn(u32) -> u32) -> Diagram {
+        let leaf = |r: Ref| r.target().map_or(r, |t| Ref::leaf(rename(t)));
+        for n in &mut self.nodes {
+            n.lo = leaf(n.lo);
+            n.hi = leaf(n.hi);
+        }
+        Diagram::frozen(self.nodes)
+    }
+
     /// Remove every node, keeping the allocations.
     pub(crate) fn clear(&mut self) {
         self.nodes.clear();

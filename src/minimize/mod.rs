@@ -67,18 +67,67 @@ impl std::str::FromStr for Algorithm {
 /// assert_eq!(minimize(&d, Algorithm::Hopcroft).num_states(), 2);
 /// ```
 pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
-    minimize_shared(&SharedDfa::from_dfa(dfa), algorithm).to_dfa(dfa.alphabet())
+    minimize_shared(SharedDfa::from_dfa(dfa), algorithm).to_dfa(dfa.alphabet())
 }
 
 /// The minimal DFA of a shared-diagram DFA. Unreachable states may be present: they are
 /// classified like the others, and [`SharedDfa::to_dfa`] keeps only what the initial state
 /// reaches.
-pub(crate) fn minimize_shared(dfa: &SharedDfa, algorithm: Algorithm) -> SharedDfa {
+pub(crate) fn minimize_shared(dfa: SharedDfa, algorithm: Algorithm) -> SharedDfa {
     let class = match algorithm {
-        Algorithm::Moore => moore(dfa),
-        Algorithm::Hopcroft => hopcroft(dfa),
+        Algorithm::Moore => moore(&dfa),
+        Algorithm::Hopcroft => hopcroft(&dfa),
     };
-    quotient(dfa, &class)
+    if distinct_count(&class) == dfa.num_states() {
+        renumbered(dfa, &class)
+    } else {
+        quotient(&dfa, &class)
+    }
+}
+
+/// How many distinct classes `class` uses.
+fn distinct_count(class: &[u32]) -> usize {
+    let mut seen = vec![false; class.len()];
+    let mut count = 0;
+    for &c in class {
+        if let Some(slot) = seen.get_mut(c as usize)
+            && !*slot
+        {
+            *slot = true;
+            count += 1;
+        }
+    }
+    count
+}
+
+/// The quotient of a partition with one state per class (the DFA was minimal already): state
+/// `s` becomes state `class[s]`, and the shared table is kept with its leaves renamed in place
+/// (an injective renaming keeps it reduced and hash-consed), where [`quotient`] would rebuild it
+/// node by node through a unique table — a whole pass over tables of 10^8 nodes on the
+/// conjunction families, whose products are all minimal.
+fn renumbered(dfa: SharedDfa, class: &[u32]) -> SharedDfa {
+    let n = dfa.num_states();
+    let leaf = |r: Ref| r.target().map_or(r, |t| Ref::leaf(class[t as usize]));
+    let mut roots = vec![Ref::leaf(0); n];
+    let mut accepting = vec![false; n];
+    for s in 0..n {
+        roots[class[s] as usize] = leaf(dfa.roots[s]);
+        accepting[class[s] as usize] = dfa.accepting[s];
+    }
+    let names = dfa.names.map(|names| {
+        let mut out = vec![String::new(); n];
+        for (s, name) in names.into_iter().enumerate() {
+            out[class[s] as usize] = name;
+        }
+        out
+    });
+    SharedDfa {
+        diagram: dfa.diagram.with_leaves_renamed(|t| class[t as usize]),
+        roots,
+        accepting,
+        initial: class[dfa.initial as usize],
+        names,
+    }
 }
 
 fn initial_partition(dfa: &SharedDfa) -> (Vec<u32>, usize) {
@@ -297,4 +346,63 @@ fn quotient(dfa: &SharedDfa, class: &[u32]) -> SharedDfa {
         out.names = Some(names);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::automaton::StateId;
+    use crate::syntax::{Arena, Dialect, parse_formula};
+    use crate::translate::{TranslateConfig, translate};
+
+    /// On a minimal DFA (one class per state), renaming the leaves in place must give the very
+    /// DFA that rebuilding the table through the unique table gives: same states, same
+    /// acceptance, same successor on every letter, whatever the numbering of the classes.
+    #[test]
+    fn renaming_a_minimal_dfa_in_place_equals_rebuilding_its_quotient() {
+        for text in [
+            "F a & G(b -> X[!] c)",
+            "a U (b U c)",
+            "G(a -> F b) & G(b -> F c)",
+            "F(a & X[!] X[!] b) | G c",
+        ] {
+            let mut arena = Arena::new();
+            let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+            let dfa = translate(&arena, f, &TranslateConfig::default()).unwrap();
+            let shared = SharedDfa::from_dfa(&dfa);
+            assert_eq!(
+                distinct_count(&moore(&shared)),
+                shared.num_states(),
+                "{text}"
+            );
+            // Moore numbers a discrete partition in state order; reversed, the renaming is
+            // not the identity (Hopcroft's numbering need not be either).
+            let n = shared.num_states() as u32;
+            let class: Vec<u32> = (0..n).rev().collect();
+            let alphabet = dfa.alphabet();
+            let rebuilt = quotient(&shared, &class).to_dfa(alphabet);
+            let renamed = renumbered(shared, &class).to_dfa(alphabet);
+            assert_eq!(renamed.num_states(), rebuilt.num_states(), "{text}");
+            assert_eq!(renamed.initial(), rebuilt.initial());
+            let k = alphabet.len();
+            for s in 0..renamed.num_states() {
+                let s = StateId(s as u32);
+                assert_eq!(renamed.is_accepting(s), rebuilt.is_accepting(s), "{text}");
+                for bits in 0..1u32 << k {
+                    let letter: Vec<bool> = (0..k).map(|i| bits >> i & 1 == 1).collect();
+                    assert_eq!(
+                        renamed.step(s, &letter),
+                        rebuilt.step(s, &letter),
+                        "{text}: state {s:?}, letter {letter:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn distinct_count_counts_each_class_once() {
+        assert_eq!(distinct_count(&[0, 2, 2, 1, 0]), 3);
+        assert_eq!(distinct_count(&[]), 0);
+    }
 }

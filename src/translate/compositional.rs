@@ -36,7 +36,7 @@ struct Parts<'a> {
 }
 
 impl Parts<'_> {
-    fn reduce(&self, d: &SharedDfa) -> SharedDfa {
+    fn reduce(&self, d: SharedDfa) -> SharedDfa {
         minimize_shared(d, self.config.minimization)
     }
 
@@ -47,7 +47,7 @@ impl Parts<'_> {
         op: BoolOp,
     ) -> Result<SharedDfa, TranslateError> {
         let p = product_shared(a, b, op, self.config.max_states)?;
-        Ok(self.reduce(&p))
+        Ok(self.reduce(p))
     }
 
     /// The parts combined by `op`, the two smallest first, stopping early on an empty
@@ -106,7 +106,7 @@ impl Parts<'_> {
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
-                Ok(self.reduce(&d))
+                Ok(self.reduce(d))
             }
         }
     }

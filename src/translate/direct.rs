@@ -989,8 +989,8 @@ mod tests {
             let a = run(&mut shared, n).unwrap();
             let b = run(&mut Workspace::new(&alphabet), n).unwrap();
             let (a, b) = (
-                minimize_shared(&a, Algorithm::Moore),
-                minimize_shared(&b, Algorithm::Moore),
+                minimize_shared(a, Algorithm::Moore),
+                minimize_shared(b, Algorithm::Moore),
             );
             assert_eq!(a.num_states(), 1 << (n + 1));
             assert_eq!((a.roots, a.accepting), (b.roots, b.accepting));

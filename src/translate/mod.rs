@@ -187,14 +187,15 @@ pub fn translate_with_stats(
     };
     let construct_seconds = start.elapsed().as_secs_f64();
     let start = std::time::Instant::now();
+    let raw_states = raw.num_states();
     let minimal = if construction.minimal {
         raw.to_dfa(alphabet)
     } else {
-        minimize::minimize_shared(&raw, config.minimization).to_dfa(alphabet)
+        minimize::minimize_shared(raw, config.minimization).to_dfa(alphabet)
     };
     debug_assert_eq!(minimal.validate(), Ok(()));
     let stats = TranslateStats {
-        raw_states: raw.num_states(),
+        raw_states,
         peak_bdd_nodes: construction.peak_bdd_nodes,
         obligations: construction.obligations,
         construct_seconds,
