@@ -38,6 +38,7 @@
 #![allow(clippy::mutable_key_type)]
 
 use oxidd::bdd::{BDDFunction as Dd, BDDManagerRef};
+use oxidd::util::Ref as DdRef;
 use oxidd::{BooleanFunction, Function, HasLevel, Manager, ManagerRef, Node as DdNode};
 use rustc_hash::FxHashMap;
 
@@ -69,6 +70,25 @@ impl From<oxidd::error::OutOfMemory> for Fail {
 }
 
 type Res<T> = Result<T, Fail>;
+
+/// The manager and its edges, as seen under the manager's lock: the loops that run once per
+/// state walk borrowed edges there, so that reading a node costs no reference counting, and key
+/// their memos by node id (a node of a state's function lives as long as the state). Plain BDDs
+/// carry no edge tag, hence the `()` given to `cofactors_node`.
+type Mgr<'id> = <Dd as Function>::Manager<'id>;
+type DdEdge<'id> = <Mgr<'id> as Manager>::Edge;
+
+fn node_id(e: DdRef<'_, DdEdge<'_>>) -> u32 {
+    e.node_id() as u32
+}
+
+/// Why a composition under the lock stopped.
+enum Stop {
+    Full,
+    /// The progression of this obligation is not known yet: computed outside the lock (it may
+    /// add variables), then the composition resumes from its memo.
+    Need(usize),
+}
 
 /// Node tables: a small one first, since making a manager with a large table costs 0.4–6 ms
 /// (measured; most of a small translation), then a large one when it fills, then 4× larger.
@@ -118,6 +138,12 @@ struct Progress<'a> {
     /// fewer implications, so the transition is computed again (see `transition`).
     implications_changed: bool,
     cache: FxHashMap<Formula, Dd>,
+    /// The progression of each obligation, for compositions (a copy of `cache`'s entries
+    /// indexed by obligation, readable under the manager's lock).
+    replacement: Vec<Option<Dd>>,
+    /// The node id of `tt`, and a buffer for the path that `accepting` walks.
+    tt_id: u32,
+    path: Vec<u32>,
     visiting: Vec<(Regex, Formula)>,
     end_visiting: Vec<(Regex, Formula)>,
     /// Values of `first` and the memory for the state being expanded.
@@ -517,43 +543,74 @@ impl Progress<'_> {
     /// value, one path through its BDD. `memo` keeps the answer per node under the same rule as
     /// the compositions (across states when there is no past), so a new state usually costs one
     /// step down to a node answered before.
-    fn accepting(&mut self, obligations: &Dd, memo: &mut FxHashMap<Dd, bool>) -> bool {
-        if let Some(&a) = memo.get(obligations) {
-            return a;
-        }
-        let a = match split(obligations) {
-            None => *obligations == self.tt,
-            Some((var, hi, lo)) => {
-                let (f, kind) = self.obligations[var - self.obligation_base()];
-                let value = match kind {
-                    Kind::Strong => false,
-                    Kind::Weak => true,
-                    Kind::Plain => self.at_end(f),
-                };
-                self.accepting(if value { &hi } else { &lo }, memo)
+    fn accepting(&mut self, obligations: &Dd, memo: &mut FxHashMap<u32, bool>) -> bool {
+        let ob = self.obligation_base();
+        let tt = self.tt_id;
+        let mut path = std::mem::take(&mut self.path);
+        let value = obligations.with_manager_shared(|m, root| {
+            // One lifetime for the root and the children met below it.
+            let mut e: DdRef<'_, DdEdge<'_>> = root;
+            loop {
+                let id = node_id(e);
+                if let Some(&a) = memo.get(&id) {
+                    break a;
+                }
+                path.push(id);
+                match m.get_node(e) {
+                    DdNode::Terminal(_) => break id == tt,
+                    DdNode::Inner(node) => {
+                        let (f, kind) = self.obligations[node.level() as usize - ob];
+                        let value = match kind {
+                            Kind::Strong => false,
+                            Kind::Weak => true,
+                            Kind::Plain => self.at_end(f),
+                        };
+                        let (hi, lo) = Dd::cofactors_node((), node);
+                        e = if value { hi } else { lo };
+                    }
+                }
             }
-        };
-        memo.insert(obligations.clone(), a);
-        a
+        });
+        for id in path.drain(..) {
+            memo.insert(id, value);
+        }
+        self.path = path;
+        value
     }
 
     /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
     /// conjoined with the memory update. `memo` keeps compositions across states when there is
     /// no past (progressions are then the same in every state).
-    fn transition(&mut self, obligations: &Dd, memo: &mut FxHashMap<Dd, Dd>) -> Res<Dd> {
+    fn transition(&mut self, obligations: &Dd, memo: &mut FxHashMap<u32, Dd>) -> Res<Dd> {
+        if self.has_past {
+            // Progressions read the memory, which differs from state to state.
+            self.forget_progressions(memo);
+        }
         loop {
-            if self.has_past || self.implications_changed {
-                // Progressions read the memory, which differs from state to state, or hold
-                // literals closed under fewer implications than are now known.
-                self.cache.clear();
-                memo.clear();
+            if self.implications_changed {
+                // Progressions computed so far hold literals closed under fewer implications
+                // than are now known.
+                self.implications_changed = false;
+                self.forget_progressions(memo);
             }
-            self.implications_changed = false;
             let ob = self.obligation_base();
-            let mut t = compose(obligations, memo, &mut |var| {
-                let (f, _) = self.obligations[var - ob];
-                self.delta(f)
-            })?;
+            let replacement = &self.replacement;
+            let composed = obligations.with_manager_shared(|m, e| {
+                compose(m, e, memo, replacement, ob)?;
+                Ok(memo[&node_id(e)].clone())
+            });
+            let mut t = match composed {
+                Ok(t) => t,
+                Err(Stop::Full) => return Err(Fail::Full),
+                Err(Stop::Need(i)) => {
+                    let d = self.delta(self.obligations[i].0)?;
+                    if self.replacement.len() <= i {
+                        self.replacement.resize(i + 1, None);
+                    }
+                    self.replacement[i] = Some(d);
+                    continue;
+                }
+            };
             if self.has_past && t != self.ff {
                 t = t.and(&self.ws.var[self.first_var].not()?)?;
                 for i in 0..self.memory.len() {
@@ -566,26 +623,43 @@ impl Progress<'_> {
             }
         }
     }
+
+    fn forget_progressions(&mut self, memo: &mut FxHashMap<u32, Dd>) {
+        self.cache.clear();
+        self.replacement.clear();
+        memo.clear();
+    }
 }
 
-/// Replace every variable `v` of `s` by `replacement(v)`, all at once (composition): one
-/// if-then-else per node of `s` not already in `memo`, children first.
-fn compose(
-    s: &Dd,
-    memo: &mut FxHashMap<Dd, Dd>,
-    replacement: &mut impl FnMut(usize) -> Res<Dd>,
-) -> Res<Dd> {
-    if let Some(r) = memo.get(s) {
-        return Ok(r.clone());
+/// Replace every obligation variable of `e` (variable `ob + i` is obligation `i`) by its
+/// progression `replacement[i]`, all at once (composition): one if-then-else per node not
+/// already in `memo`, children first; `memo` then holds the result of `e`.
+fn compose<'id>(
+    m: &Mgr<'id>,
+    e: DdRef<'_, DdEdge<'id>>,
+    memo: &mut FxHashMap<u32, Dd>,
+    replacement: &[Option<Dd>],
+    ob: usize,
+) -> Result<(), Stop> {
+    let id = node_id(e);
+    if memo.contains_key(&id) {
+        return Ok(());
     }
-    let Some((var, hi, lo)) = split(s) else {
-        return Ok(s.clone());
+    let DdNode::Inner(node) = m.get_node(e) else {
+        memo.insert(id, Dd::from_edge_ref(m, e));
+        return Ok(());
     };
-    let h = compose(&hi, memo, replacement)?;
-    let l = compose(&lo, memo, replacement)?;
-    let r = replacement(var)?.ite(&h, &l)?;
-    memo.insert(s.clone(), r.clone());
-    Ok(r)
+    let i = node.level() as usize - ob;
+    let Some(r) = replacement.get(i).and_then(Option::as_ref) else {
+        return Err(Stop::Need(i));
+    };
+    let (hi, lo) = Dd::cofactors_node((), node);
+    compose(m, hi, memo, replacement, ob)?;
+    compose(m, lo, memo, replacement, ob)?;
+    let (h, l) = (&memo[&node_id(hi)], &memo[&node_id(lo)]);
+    let edge = Dd::ite_edge(m, r.as_edge(m), h.as_edge(m), l.as_edge(m)).map_err(|_| Stop::Full)?;
+    memo.insert(id, Dd::from_edge(m, edge));
+    Ok(())
 }
 
 const IMPLICATION_DEPTH: u32 = 8;
@@ -652,50 +726,53 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 }
 
 /// The states found so far, by their function; state 0 (the initial state) is kept apart from
-/// the index.
+/// the index, which is keyed by the node of each function (kept alive by `function`).
 struct States {
     function: Vec<Dd>,
-    index: FxHashMap<Dd, u32>,
+    index: FxHashMap<u32, u32>,
     max: usize,
 }
 
 impl States {
-    /// The leaf of the state whose function is `f`, added if new.
-    fn leaf(&mut self, f: &Dd) -> Res<Ref> {
-        if let Some(&id) = self.index.get(f) {
+    /// The leaf of the state whose function is `e`, added if new.
+    fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
+        if let Some(&id) = self.index.get(&node_id(e)) {
             return Ok(Ref::leaf(id));
         }
         if self.function.len() >= self.max {
             return Err(Fail::Error(TranslateError::TooManyStates(self.max)));
         }
         let id = self.function.len() as u32;
-        self.function.push(f.clone());
-        self.index.insert(f.clone(), id);
+        self.function.push(Dd::from_edge_ref(m, e));
+        self.index.insert(node_id(e), id);
         Ok(Ref::leaf(id))
     }
 }
 
-/// The diagram of `t` above the fluent variables (`var < k`), into `out`; `successor` gives
-/// the leaf of each sub-function below them. `top` memoizes the nodes of this `t`.
-fn cut(
-    t: &Dd,
+/// The diagram of `e` above the fluent variables (`var < k`), into `out`; each distinct
+/// sub-function below them is a successor, a leaf of `states`. `top` memoizes the nodes of this
+/// transition.
+fn cut<'id>(
+    m: &Mgr<'id>,
+    e: DdRef<'_, DdEdge<'id>>,
     k: usize,
     out: &mut Diagram,
-    top: &mut FxHashMap<Dd, Ref>,
-    successor: &mut impl FnMut(&Dd) -> Res<Ref>,
+    top: &mut FxHashMap<u32, Ref>,
+    states: &mut States,
 ) -> Res<Ref> {
-    match split(t) {
-        Some((var, hi, lo)) if var < k => {
-            if let Some(&r) = top.get(t) {
+    match m.get_node(e) {
+        DdNode::Inner(node) if (node.level() as usize) < k => {
+            if let Some(&r) = top.get(&node_id(e)) {
                 return Ok(r);
             }
-            let h = cut(&hi, k, out, top, successor)?;
-            let l = cut(&lo, k, out, top, successor)?;
-            let r = out.mk(var as u16, l, h);
-            top.insert(t.clone(), r);
+            let (hi, lo) = Dd::cofactors_node((), node);
+            let h = cut(m, hi, k, out, top, states)?;
+            let l = cut(m, lo, k, out, top, states)?;
+            let r = out.mk(node.level() as u16, l, h);
+            top.insert(node_id(e), r);
             Ok(r)
         }
-        _ => successor(t),
+        _ => states.leaf(m, e),
     }
 }
 
@@ -841,6 +918,7 @@ impl Run<'_> {
         // `approx_num_inner_nodes` is one counter; the exact count locks every level.
         let (tt, ff, nodes_before) =
             manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
+        let tt_id = tt.with_manager_shared(|_, e| node_id(e));
         let first_var = ws.var.len();
         ws.add_vars(1 + self.memory.len())?;
         let mut p = Progress {
@@ -863,6 +941,9 @@ impl Run<'_> {
             implied_by: Vec::new(),
             implications_changed: false,
             cache: FxHashMap::default(),
+            replacement: Vec::new(),
+            tt_id,
+            path: Vec::new(),
             visiting: Vec::new(),
             end_visiting: Vec::new(),
             first: true,
@@ -892,9 +973,9 @@ impl Run<'_> {
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();
-        let mut composed: FxHashMap<Dd, Dd> = FxHashMap::default();
-        let mut accepted: FxHashMap<Dd, bool> = FxHashMap::default();
-        let mut top: FxHashMap<Dd, Ref> = FxHashMap::default();
+        let mut composed: FxHashMap<u32, Dd> = FxHashMap::default();
+        let mut accepted: FxHashMap<u32, bool> = FxHashMap::default();
+        let mut top: FxHashMap<u32, Ref> = FxHashMap::default();
         let mut next = 0;
         while next < states.function.len() {
             let s = states.function[next].clone();
@@ -911,8 +992,8 @@ impl Run<'_> {
             out.accepting.push(accepting);
             let t = p.transition(&obligations, &mut composed)?;
             top.clear();
-            let root = cut(&t, k, &mut out.diagram, &mut top, &mut |below| {
-                states.leaf(below)
+            let root = t.with_manager_shared(|m, e| {
+                cut(m, e, k, &mut out.diagram, &mut top, &mut states)
             })?;
             out.roots.push(root);
             next += 1;
