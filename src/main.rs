@@ -47,8 +47,20 @@ fn main() -> ExitCode {
         Some(Command::Scale(args)) => cli::scale::run(&args),
     };
     // Every command renders its own located errors; what reaches here is a usage or I/O error.
+    // A closed stdout (`bolt … | head`) is the reader's choice, not a failure: end quietly.
     outcome.unwrap_or_else(|e| {
+        if closed_pipe(&e) {
+            return ExitCode::SUCCESS;
+        }
         eprintln!("error: {e:#}");
         ExitCode::from(2)
+    })
+}
+
+fn closed_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|cause| {
+        cause
+            .downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
     })
 }

@@ -162,3 +162,40 @@ fn eval_exit_codes_and_errors() {
     );
     assert_eq!(bolt(&["eval", "G (a", e]).status.code(), Some(2));
 }
+
+/// A reader that closes the pipe early (`bolt … | head -1`) ends the command quietly with
+/// success: no panic from a failed print, no error message, for the commands that print many
+/// lines (translate writes through its own writer, the others through `outln!`).
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    let batch = std::env::temp_dir().join(format!("bolt-pipe-{}.txt", std::process::id()));
+    std::fs::write(&batch, "F(a & X[!] b)\n".repeat(3_000)).unwrap();
+    let batch_arg = batch.to_str().unwrap().to_owned();
+    let commands: [Vec<&str>; 3] = [
+        vec!["scale", "--emit", "conj_f", "--n", "1..5000"],
+        vec!["translate", "--batch", &batch_arg, "--format", "stats"],
+        vec![],
+    ];
+    for args in commands {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_bolt"))
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        // The reader is dropped here: the pipe is closed after one line.
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!first.is_empty(), "{args:?} printed nothing");
+        assert!(out.status.success(), "{args:?}: {:?} {stderr}", out.status);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert!(!stderr.contains("error"), "{args:?}: {stderr}");
+    }
+    let _ = std::fs::remove_file(&batch);
+}

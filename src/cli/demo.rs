@@ -23,20 +23,20 @@ const SPEC: &str = include_str!("../../specs/cocktail.bolt");
 
 /// Run the demonstration.
 pub fn run() -> anyhow::Result<ExitCode> {
-    println!(
+    outln!(
         "bolt {} — LTLf/LDLf/PLTLf to minimal symbolic DFAs, and restraining bolts\n",
         env!("CARGO_PKG_VERSION")
     );
-    println!("1. The built-in spec document specs/cocktail.bolt:");
+    outln!("1. The built-in spec document specs/cocktail.bolt:");
     let spec = Spec::parse(SPEC, &[]).map_err(|e| anyhow::anyhow!("built-in spec: {e}"))?;
     let alphabet = Arc::new(Alphabet::new(&spec.fluents)?);
     let mut dfas = Vec::new();
-    println!(
+    outln!(
         "   {} fluents; {} formulas\n",
         spec.fluents.len(),
         spec.formulas.len()
     );
-    println!("2. Each formula translated to its minimal DFA:");
+    outln!("2. Each formula translated to its minimal DFA:");
     for nf in &spec.formulas {
         let start = Instant::now();
         let dfa = translate_with_alphabet(
@@ -51,7 +51,7 @@ pub fn run() -> anyhow::Result<ExitCode> {
         } else {
             text
         };
-        println!(
+        outln!(
             "   {:<24} {:>3} states {:>4} edges  {:>7.2} ms   {shown}",
             nf.name,
             dfa.num_states(),
@@ -60,7 +60,7 @@ pub fn run() -> anyhow::Result<ExitCode> {
         );
         dfas.push(dfa);
     }
-    println!("\n3. A trace checked by the monitor (john, a minor, is served a beer):");
+    outln!("\n3. A trace checked by the monitor (john, a minor, is served a beer):");
     let mut monitor = Monitor::new(&dfas, &MonitorConfig::default())?;
     let steps: [&[&str]; 3] = [
         &["john_minor"],
@@ -76,9 +76,9 @@ pub fn run() -> anyhow::Result<ExitCode> {
         monitor.step(&letter);
     }
     for (nf, v) in spec.formulas.iter().zip(monitor.verdicts()) {
-        println!("   {:<24} {v}", nf.name);
+        outln!("   {:<24} {v}", nf.name);
     }
-    println!("\n4. A CRM agent in the 5×5 grid world, restrained by `F(red & F(green & F blue))`:");
+    outln!("\n4. A CRM agent in the 5×5 grid world, restrained by `F(red & F(green & F blue))`:");
     let mut env = make_env("gridworld", &EnvOptions::new())?;
     let text = env.default_spec().unwrap_or_default();
     let grid_spec = Spec::parse(&text, &[]).map_err(|e| anyhow::anyhow!("grid spec: {e}"))?;
@@ -102,7 +102,7 @@ pub fn run() -> anyhow::Result<ExitCode> {
         .rev()
         .find(|r| r.greedy)
         .is_some_and(|r| r.goal);
-    println!(
+    outln!(
         "   {} episodes, {} environment steps in {:.2} s; the greedy policy {} the bolt",
         result.episodes,
         result.env_steps,
@@ -113,7 +113,7 @@ pub fn run() -> anyhow::Result<ExitCode> {
             "does not yet satisfy"
         }
     );
-    println!(
+    outln!(
         "\nNext: `bolt --help`, `bolt translate 'G(a -> F b)' --format dot`, `bolt train --list`."
     );
     Ok(ExitCode::SUCCESS)

@@ -92,9 +92,9 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                 String::new()
             };
             if !input.is_spec {
-                println!("{prefix}{value}");
+                outln!("{prefix}{value}");
             } else {
-                println!("{prefix}{}: {value}", nf.name);
+                outln!("{prefix}{}: {value}", nf.name);
             }
         }
     }

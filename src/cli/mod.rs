@@ -1,4 +1,16 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
+//!
+//! Output goes through [`outln!`], which returns a failed write (a closed pipe, a full disk) as
+//! an error instead of panicking as `println!` does; `main` ends quietly on a closed pipe.
+
+/// `println!` that returns the write error to the caller (which must return a `Result` whose
+/// error converts from `std::io::Error`).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*)?;
+    }};
+}
 
 pub mod check;
 pub mod demo;

@@ -35,30 +35,31 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     if input.is_spec {
         for nf in &input.formulas {
             let shown = print::to_string(&input.arena, nf.formula, Dialect::Default);
-            println!("{} (reward {}): {shown}", nf.name, nf.reward);
-            summary(&input.arena, nf.formula, "  ");
+            outln!("{} (reward {}): {shown}", nf.name, nf.reward);
+            summary(&input.arena, nf.formula, "  ")?;
         }
     } else {
         if !args.source.define.is_empty() {
             eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
         }
         for nf in &input.formulas {
-            println!(
+            outln!(
                 "{}",
                 print::to_string(&input.arena, nf.formula, Dialect::Default)
             );
-            summary(&input.arena, nf.formula, "");
+            summary(&input.arena, nf.formula, "")?;
         }
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn summary(arena: &Arena, f: Formula, indent: &str) {
+fn summary(arena: &Arena, f: Formula, indent: &str) -> std::io::Result<()> {
     let atoms: Vec<&str> = arena
         .atoms(f)
         .into_iter()
         .map(|a| arena.atom_name(a))
         .collect();
-    println!("{indent}atoms: {}", atoms.join(", "));
-    println!("{indent}size: {}", arena.size(f));
+    outln!("{indent}atoms: {}", atoms.join(", "));
+    outln!("{indent}size: {}", arena.size(f));
+    Ok(())
 }

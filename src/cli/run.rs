@@ -50,7 +50,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let obs = AgentView::new(env.as_mut()).reset(args.seed);
     bolt.reset();
     let mut s = bolt.encode(obs, n_obs);
-    println!(
+    outln!(
         "start  {}  q={:?}",
         env.render(),
         bolt.states().iter().map(|q| q.0).collect::<Vec<_>>()
@@ -73,7 +73,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             .collect();
         step += 1;
         total += r.reward + b.reward;
-        println!(
+        outln!(
             "{step:>5}  {}{seen}  {}  {{{}}}  q={:?}  reward {}",
             actions.get(a.index()).map_or("?", String::as_str),
             env.render(),
@@ -87,7 +87,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         s = bolt.encode(r.observation, n_obs);
     }
     let summary = bolt.summary();
-    println!(
+    outln!(
         "{step} steps, return {total}, score {}, goal {}",
         summary.score,
         if summary.goal {

@@ -130,7 +130,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                         .map_or("?".to_owned(), |s| s.to_string())
                 })
                 .collect();
-            println!("{:<16} states for n = 1..5: {}", f.name(), sizes.join(", "));
+            outln!("{:<16} states for n = 1..5: {}", f.name(), sizes.join(", "));
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -142,7 +142,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             for &n in &sizes {
                 let (arena, formulas) = s.member(n, config.seed).map_err(anyhow::Error::msg)?;
                 for (_, f) in formulas {
-                    println!("{}", emit(&arena, f, args.dialect));
+                    outln!("{}", emit(&arena, f, args.dialect));
                 }
             }
         }
@@ -157,7 +157,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             ..config
         };
         for row in measure(subject, *n, &config) {
-            println!("{}", serde_json::to_string(&row)?);
+            outln!("{}", serde_json::to_string(&row)?);
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -173,6 +173,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     };
     let exe = std::env::current_exe().context("cannot find the bolt executable")?;
     let mut done = 0u64;
+    // A closed stdout does not stop the study: the files are its result.
+    let mut print_error = None;
     let rows = run_study_with(
         &subjects,
         &sizes,
@@ -194,7 +196,9 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             done += 1;
             bar.set_position(done);
             for r in rows {
-                print_row(r);
+                if print_error.is_none() {
+                    print_error = print_row(r).err();
+                }
             }
         },
     );
@@ -205,11 +209,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let png = args.out.join("scale.png");
     write_csv(&rows, &csv)?;
     write_png(&rows, &png, 1800, 600)?;
+    if let Some(e) = print_error {
+        return Err(e.into());
+    }
     let colours: Vec<String> = legend(&rows)
         .into_iter()
         .map(|(l, c)| format!("{l}={c}"))
         .collect();
-    println!(
+    outln!(
         "wrote {} and {} (panels: states, peak BDD nodes, seconds; colours: {})",
         csv.display(),
         png.display(),
@@ -218,7 +225,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_row(r: &StudyRow) {
+fn print_row(r: &StudyRow) -> std::io::Result<()> {
     let name = if r.formula.is_empty() {
         r.subject.clone()
     } else {
@@ -230,13 +237,18 @@ fn print_row(r: &StudyRow) {
                 Some(e) if e != m.states as u64 => format!("  (expected {e}!)"),
                 _ => String::new(),
             };
-            println!(
+            outln!(
                 "{name:<20} n={:<4} states {:<9} raw {:<9} peak nodes {:<9} {:.4} s{check}",
-                r.n, m.states, m.raw_states, m.peak_bdd_nodes, m.total_seconds
+                r.n,
+                m.states,
+                m.raw_states,
+                m.peak_bdd_nodes,
+                m.total_seconds
             );
         }
-        None => println!("{name:<20} n={:<4} {}", r.n, r.status),
+        None => outln!("{name:<20} n={:<4} {}", r.n, r.status),
     }
+    Ok(())
 }
 
 /// One row saying why member `n` has no measurement.

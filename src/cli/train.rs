@@ -185,7 +185,7 @@ pub fn env_options(defines: &[(String, i64)]) -> EnvOptions {
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     if args.list {
         for e in registry() {
-            println!("{:<12} {}", e.name, e.about);
+            outln!("{:<12} {}", e.name, e.about);
         }
         return Ok(ExitCode::SUCCESS);
     }
@@ -285,13 +285,13 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     };
     let n_obs = env.info().num_observations;
     Policy::from_learner(&result.learner, meta, n_obs).save(&out("policy.json"))?;
-    print_summary(&result, &args.out);
+    print_summary(&result, &args.out)?;
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_summary(r: &bolt::agent::TrainResult, out: &Path) {
+fn print_summary(r: &bolt::agent::TrainResult, out: &Path) -> std::io::Result<()> {
     let first_goal = r.curve.iter().find(|row| row.greedy && row.goal);
-    println!(
+    outln!(
         "{} episodes, {} env steps, {:.2} s ({:.0} steps/s), {} updates; Q-table {} ({} bytes)",
         r.episodes,
         r.env_steps,
@@ -306,12 +306,15 @@ fn print_summary(r: &bolt::agent::TrainResult, out: &Path) {
         r.learner.table().memory_bytes(),
     );
     match (r.best_greedy_score(), first_goal) {
-        (_, Some(g)) => println!(
+        (_, Some(g)) => outln!(
             "greedy goal first reached after {} episodes, {} env steps, {:.2} s",
-            g.episode, g.env_steps, g.seconds
+            g.episode,
+            g.env_steps,
+            g.seconds
         ),
-        (Some(s), None) => println!("greedy goal never reached; best greedy score {s}"),
-        (None, None) => println!("no greedy evaluation ran"),
+        (Some(s), None) => outln!("greedy goal never reached; best greedy score {s}"),
+        (None, None) => outln!("no greedy evaluation ran"),
     }
-    println!("wrote {}/curve.csv, curve.png, policy.json", out.display());
+    outln!("wrote {}/curve.csv, curve.png, policy.json", out.display());
+    Ok(())
 }
