@@ -8,7 +8,7 @@
 # For each n: the member is emitted by `bolt scale --emit FAMILY --dialect ltlf2dfa` and given
 # to the wrappers of /work/shared/peers (run_ltlf2dfa.sh; run_flloat.sh when n <= FLLOAT_MAX,
 # default 0 = never), each with a PEER_TIMEOUT (default 60 s); a tool that times out or fails is
-# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat 1 --no-guards`
+# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat $REPEAT --no-guards`
 # (one child process per member, killed at the same timeout) and its `total_s` is the
 # in-process time of the translation to the minimal DFA (shared transition diagram); tool
 # `bolt+guards` is a second study without `--no-guards`, its `total_s + guards_s` the time to
@@ -18,7 +18,9 @@
 # bolt's is reported on stderr as MISMATCH.
 #
 # Environment: BOLT (default target/release/bolt), PEERS (default /work/shared/peers),
-# PEER_TIMEOUT (seconds), PEERS_VENV (the wrappers' virtualenv, default ~/.peers-venv).
+# PEER_TIMEOUT (seconds), PEERS_VENV (the wrappers' virtualenv, default ~/.peers-venv),
+# REPEAT (default 1): runs per member of every tool, the median reported (bolt's own
+# `--repeat`; a tool's member that fails once is reported failed).
 # The tools are never part of bolt's build or tests.
 set -euo pipefail
 
@@ -26,6 +28,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BOLT="${BOLT:-$here/target/release/bolt}"
 PEERS="${PEERS:-/work/shared/peers}"
 export PEER_TIMEOUT="${PEER_TIMEOUT:-60}"
+REPEAT="${REPEAT:-1}"
 venv="${PEERS_VENV:-$HOME/.peers-venv}"
 
 if [ "${1:-}" = "--header" ]; then
@@ -71,9 +74,9 @@ trap 'rm -rf "$tmp"' EXIT
 # bolt: one study over all sizes to the minimal DFA (`--no-guards`), and one that also builds
 # every per-edge guard (its own timeout: on conj_f past 14 the 3^n guards do not fit).
 sizes_csv="$(echo "$sizes" | tr ' ' ',')"
-"$BOLT" scale "$fam" --n "$sizes_csv" --repeat 1 --no-guards \
+"$BOLT" scale "$fam" --n "$sizes_csv" --repeat "$REPEAT" --no-guards \
   --timeout "$PEER_TIMEOUT" --out "$tmp/bolt" > /dev/null
-"$BOLT" scale "$fam" --n "$sizes_csv" --repeat 1 \
+"$BOLT" scale "$fam" --n "$sizes_csv" --repeat "$REPEAT" \
   --timeout "$PEER_TIMEOUT" --out "$tmp/guards" > /dev/null
 "$venv/bin/python" - "$tmp/bolt/scale.csv" "$tmp/guards/scale.csv" "$fam" > "$tmp/bolt.csv" <<'PY'
 import csv, sys
@@ -101,9 +104,16 @@ for n in $sizes; do
     if [ "$tool" = flloat ] && { [ $stopped_flloat = 1 ] || [ "$n" -gt "$flloat_max" ]; }; then
       continue
     fi
-    line="$("$PEERS/run_$tool.sh" "$formula")"
-    states="$(echo "$line" | field states)"
-    seconds="$(echo "$line" | field seconds)"
+    runs=""
+    for _ in $(seq 1 "$REPEAT"); do
+      line="$("$PEERS/run_$tool.sh" "$formula")"
+      states="$(echo "$line" | field states)"
+      seconds="$(echo "$line" | field seconds)"
+      case "$states" in ''|*[!0-9]*) runs="$seconds"; break ;; esac
+      runs="$runs $seconds"
+    done
+    # The median of the runs (the failed run's time when one failed).
+    seconds="$(echo $runs | tr ' ' '\n' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }')"
     echo "$fam,$n,$tool,$states,$seconds"
     case "$states" in
       ''|*[!0-9]*)
