@@ -90,11 +90,11 @@ enum Stop {
     Need(usize),
 }
 
-/// Node tables: 2^26 nodes first (oxidd reserves the table's address space and touches only
-/// what is used: a manager with this table measured no slower to make and use on tiny
-/// translations than one of 2^16 nodes, which a large translation would fill and redo), then 4×
-/// larger each time one fills.
-const INITIAL_NODES: usize = 1 << 26;
+/// Node tables: a small one first, since making a manager with a large table costs 0.4–6 ms
+/// (measured; most of a small translation), then a large one when it fills, then 4× larger.
+/// The work lost to a full small table is at most what 2^16 nodes cost.
+const SMALL_NODES: usize = 1 << 16;
+const LARGE_NODES: usize = 1 << 26;
 const GROWTH: usize = 4;
 const MAX_NODES: usize = 1 << 31;
 
@@ -801,7 +801,7 @@ pub(crate) struct Workspace {
 impl Workspace {
     /// A workspace for translations over `alphabet` (no manager is made until one is needed).
     pub(crate) fn new(alphabet: &Alphabet) -> Workspace {
-        Workspace::with_nodes(alphabet, INITIAL_NODES, MAX_NODES)
+        Workspace::with_nodes(alphabet, SMALL_NODES, MAX_NODES)
     }
 
     fn with_nodes(alphabet: &Alphabet, nodes: usize, max_nodes: usize) -> Workspace {
@@ -845,7 +845,12 @@ impl Workspace {
         if self.nodes >= self.max_nodes {
             return false;
         }
-        self.nodes = self.nodes.saturating_mul(GROWTH).min(self.max_nodes);
+        let next = if self.nodes < LARGE_NODES {
+            LARGE_NODES
+        } else {
+            self.nodes.saturating_mul(GROWTH)
+        };
+        self.nodes = next.min(self.max_nodes);
         true
     }
 }
