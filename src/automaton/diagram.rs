@@ -133,6 +133,14 @@ impl Diagram {
         Diagram::frozen(self.nodes)
     }
 
+    /// Remove the nodes made after the first `len` (nothing made before refers to them).
+    pub(crate) fn truncate(&mut self, len: usize) {
+        if len < self.nodes.len() {
+            self.nodes.truncate(len);
+            self.unique.retain(|&mut (id, _)| (id as usize) < len);
+        }
+    }
+
     /// Remove every node, keeping the allocations.
     pub(crate) fn clear(&mut self) {
         self.nodes.clear();

@@ -106,6 +106,7 @@ impl Parts<'_> {
                 self.construction.peak_bdd_nodes =
                     self.construction.peak_bdd_nodes.max(c.peak_bdd_nodes);
                 self.construction.obligations += c.obligations;
+                self.construction.moves += c.moves;
                 Ok(self.reduce(d))
             }
         }
@@ -160,6 +161,7 @@ pub(crate) fn translate_compositional(
             peak_bdd_nodes: 0,
             obligations: 0,
             minimal: false,
+            moves: 0,
         },
     };
     // Minimal, with a hash-consed diagram: every part and every product is minimized (by a

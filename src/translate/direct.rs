@@ -20,7 +20,7 @@
 //! owned BDDs, used everywhere else, cost O(size) per operation and per comparison, which made
 //! this loop quadratic on formulas with many states (measured in docs/scaling.md). Obligation
 //! variables are added to the manager as progression discovers them; when its node table is
-//! full the run starts again in a manager with a larger one.
+//! full the run moves its states to a manager with a larger one and goes on.
 //!
 //! Obligations come in three kinds that differ only at the end of the trace: strong (`X[!]ψ`,
 //! false at the end), weak (`WX ψ`, true at the end) and plain (LDLf `<ϕ>ψ`: ψ at the next
@@ -39,7 +39,8 @@
 
 use oxidd::bdd::{BDDFunction as Dd, BDDManagerRef};
 use oxidd::util::Ref as DdRef;
-use oxidd::{BooleanFunction, Function, HasLevel, Manager, ManagerRef, Node as DdNode};
+use oxidd::{BooleanFunction, Function, HasLevel, InnerNode, Manager, ManagerRef, Node as DdNode};
+use oxidd_core::LevelView;
 use rustc_hash::FxHashMap;
 
 use super::{TranslateConfig, TranslateError};
@@ -90,9 +91,11 @@ enum Stop {
     Need(usize),
 }
 
-/// Node tables: a small one first, since making a manager with a large table costs 0.4–6 ms
-/// (measured; most of a small translation), then a large one when it fills, then 4× larger.
-/// The work lost to a full small table is at most what 2^16 nodes cost.
+/// Node tables: a small one first, then a large one when it fills, then 4× larger. oxidd
+/// allocates a table of 2 MiB or more (2^17 nodes of 16 bytes) on transparent huge pages, whose
+/// first touch zeroes 2 MiB: a manager with such a table measured 0.2–0.3 ms slower to make and
+/// use (median of 41) than one just under the threshold, most of a small translation. A run
+/// that fills the small table moves its states to the large one ([`move_to_larger`]).
 const SMALL_NODES: usize = 1 << 16;
 const LARGE_NODES: usize = 1 << 26;
 const GROWTH: usize = 4;
@@ -782,6 +785,8 @@ pub(crate) struct Construction {
     pub obligations: usize,
     /// The constructed DFA is minimal already (so the translation does not minimize it again).
     pub minimal: bool,
+    /// How many times progression moved its states to a larger node table.
+    pub moves: usize,
 }
 
 /// The BDD manager that the progression runs of one translation share, with the functions of
@@ -884,12 +889,12 @@ pub(crate) fn translate_direct(
     let memory = memory_of(arena, root)?;
     let run = Run {
         root,
-        k: alphabet.len(),
         fluent_var: &fluent_var,
         memory: &memory,
         has_past: arena.has_past(root),
         config,
     };
+    // A table too small for the set-up itself (before any state is expanded) starts the run again.
     loop {
         match run.run(ws, arena) {
             Err(Fail::Full) if ws.grow() => {}
@@ -903,8 +908,6 @@ pub(crate) fn translate_direct(
 /// What one run of progression needs besides the arena and the workspace.
 struct Run<'a> {
     root: Formula,
-    /// Number of fluents: variables `0..k`.
-    k: usize,
     fluent_var: &'a FxHashMap<Atom, usize>,
     memory: &'a [Formula],
     has_past: bool,
@@ -913,7 +916,6 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
-        let k = self.k;
         let manager = ws.manager()?;
         // `approx_num_inner_nodes` is one counter; the exact count locks every level.
         let (tt, ff, nodes_before) =
@@ -973,40 +975,224 @@ impl Run<'_> {
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();
-        let mut composed: FxHashMap<u32, Dd> = FxHashMap::default();
-        let mut accepted: FxHashMap<u32, bool> = FxHashMap::default();
-        let mut top: FxHashMap<u32, Ref> = FxHashMap::default();
+        let mut memos = Memos::default();
+        let mut nodes_before = nodes_before;
+        let mut moves = 0;
         let mut next = 0;
         while next < states.function.len() {
-            let s = states.function[next].clone();
-            let obligations = p.load_state(&s);
-            if self.has_past {
-                // End-of-trace values of plain obligations read the memory.
-                accepted.clear();
+            let done = out.diagram.len();
+            match expand(
+                &mut p,
+                &mut states,
+                &mut out,
+                &mut memos,
+                next,
+                initial_accepting,
+            ) {
+                Ok(()) => next += 1,
+                Err(Fail::Full) => {
+                    // The state is expanded again in the larger table, with the states found so
+                    // far (those its partial cut found included: it finds them again, with the
+                    // same numbers) and none of the diagram nodes its partial cut made.
+                    out.diagram.truncate(done);
+                    memos = Memos::default();
+                    nodes_before = move_to_larger(&mut p, &mut states)?;
+                    moves += 1;
+                }
+                Err(e) => return Err(e),
             }
-            let accepting = if next == 0 {
-                initial_accepting
-            } else {
-                p.accepting(&obligations, &mut accepted)
-            };
-            out.accepting.push(accepting);
-            let t = p.transition(&obligations, &mut composed)?;
-            top.clear();
-            let root = t.with_manager_shared(|m, e| {
-                cut(m, e, k, &mut out.diagram, &mut top, &mut states)
-            })?;
-            out.roots.push(root);
-            next += 1;
         }
-        let nodes_after = manager.with_manager_shared(|m| m.approx_num_inner_nodes());
+        let nodes_after =
+            p.ws.manager()?
+                .with_manager_shared(|m| m.approx_num_inner_nodes());
         Ok((
             out,
             Construction {
                 peak_bdd_nodes: nodes_after.saturating_sub(nodes_before),
                 obligations: p.obligations.len(),
                 minimal: false,
+                moves,
             },
         ))
+    }
+}
+
+/// The memos of one run, valid for one manager: compositions, acceptance per node, and the
+/// cut of the current transition.
+#[derive(Default)]
+struct Memos {
+    composed: FxHashMap<u32, Dd>,
+    accepted: FxHashMap<u32, bool>,
+    top: FxHashMap<u32, Ref>,
+}
+
+/// Expand state `next`: its acceptance, its transition and the transition's diagram, pushed
+/// to `out` only once all three are known (a full node table leaves `out` as it was, but for
+/// diagram nodes, which the caller truncates).
+fn expand(
+    p: &mut Progress<'_>,
+    states: &mut States,
+    out: &mut SharedDfa,
+    memos: &mut Memos,
+    next: usize,
+    initial_accepting: bool,
+) -> Res<()> {
+    let s = states.function[next].clone();
+    let obligations = p.load_state(&s);
+    if p.has_past {
+        // End-of-trace values of plain obligations read the memory.
+        memos.accepted.clear();
+    }
+    let accepting = if next == 0 {
+        initial_accepting
+    } else {
+        p.accepting(&obligations, &mut memos.accepted)
+    };
+    let t = p.transition(&obligations, &mut memos.composed)?;
+    memos.top.clear();
+    let k = p.ws.fluents;
+    let root =
+        t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.top, states))?;
+    out.accepting.push(accepting);
+    out.roots.push(root);
+    Ok(())
+}
+
+/// State functions outside any manager: nodes children first, each `(level, then, else)` with
+/// children as indices into `nodes` or the constants [`P_TRUE`] and [`P_FALSE`].
+struct Portable {
+    nodes: Vec<(u32, u32, u32)>,
+    roots: Vec<u32>,
+}
+
+const P_TRUE: u32 = u32::MAX;
+const P_FALSE: u32 = u32::MAX - 1;
+
+impl Portable {
+    fn export(functions: &[Dd], tt_id: u32) -> Portable {
+        let mut out = Portable {
+            nodes: Vec::new(),
+            roots: Vec::with_capacity(functions.len()),
+        };
+        let Some(first) = functions.first() else {
+            return out;
+        };
+        let mut index: FxHashMap<u32, u32> = FxHashMap::default();
+        first.with_manager_shared(|m, _| {
+            for f in functions {
+                let root = out.node(m, f.as_edge(m), tt_id, &mut index);
+                out.roots.push(root);
+            }
+        });
+        out
+    }
+
+    fn node<'id>(
+        &mut self,
+        m: &Mgr<'id>,
+        e: DdRef<'_, DdEdge<'id>>,
+        tt_id: u32,
+        index: &mut FxHashMap<u32, u32>,
+    ) -> u32 {
+        let id = node_id(e);
+        if let Some(&i) = index.get(&id) {
+            return i;
+        }
+        let i = match m.get_node(e) {
+            DdNode::Terminal(_) if id == tt_id => P_TRUE,
+            DdNode::Terminal(_) => P_FALSE,
+            DdNode::Inner(node) => {
+                let (hi, lo) = Dd::cofactors_node((), node);
+                let (h, l) = (
+                    self.node(m, hi, tt_id, index),
+                    self.node(m, lo, tt_id, index),
+                );
+                self.nodes.push((node.level(), h, l));
+                self.nodes.len() as u32 - 1
+            }
+        };
+        index.insert(id, i);
+        i
+    }
+
+    /// The functions again, each node at level `level(l)` for its old level `l`, made directly
+    /// in the new manager's unique table (its children are made first and lie below it, as
+    /// they did), under one lock.
+    fn import(&self, tt: &Dd, ff: &Dd, level: impl Fn(u32) -> u32) -> Res<Vec<Dd>> {
+        tt.with_manager_shared(|m, _| {
+            let mut built: Vec<Dd> = Vec::with_capacity(self.nodes.len());
+            for &(l, h, e) in &self.nodes {
+                let child = |i: u32| match i {
+                    P_TRUE => tt.as_edge(m),
+                    P_FALSE => ff.as_edge(m),
+                    i => built[i as usize].as_edge(m),
+                };
+                let level = level(l);
+                let node = <Mgr<'_> as Manager>::InnerNode::new(
+                    level,
+                    [m.clone_edge(child(h)), m.clone_edge(child(e))],
+                );
+                let f = m.level(level).get_or_insert(node)?;
+                built.push(Dd::from_edge(m, f));
+            }
+            let get = |i: u32| match i {
+                P_TRUE => tt.clone(),
+                P_FALSE => ff.clone(),
+                i => built[i as usize].clone(),
+            };
+            Ok(self.roots.iter().map(|&r| get(r)).collect())
+        })
+    }
+}
+
+/// Move the run to a manager with a larger node table, keeping every state found and every
+/// obligation: the states' functions are copied out of the full manager and rebuilt in the new
+/// one, with the run's block of variables first after the fluents. Returns the new manager's
+/// node count before the states were rebuilt (the base of the run's node statistic).
+fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<usize> {
+    let portable = Portable::export(&states.function, p.tt_id);
+    states.function.clear();
+    states.index.clear();
+    p.cache.clear();
+    p.replacement.clear();
+    let old_first = p.first_var as u32;
+    let fluents = p.ws.fluents as u32;
+    loop {
+        if !p.ws.grow() {
+            return Err(Fail::Error(TranslateError::OutOfNodes(p.ws.nodes)));
+        }
+        let rebuilt = (|| {
+            let manager = p.ws.manager()?;
+            let (tt, ff, before) =
+                manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
+            p.tt_id = tt.with_manager_shared(|_, e| node_id(e));
+            p.tt = tt;
+            p.ff = ff;
+            p.first_var = p.ws.var.len();
+            p.ws.add_vars(1 + p.memory.len() + p.obligations.len())?;
+            let first = p.first_var;
+            let level = |l: u32| {
+                if l < fluents {
+                    l
+                } else {
+                    l - old_first + first as u32
+                }
+            };
+            let functions = portable.import(&p.tt, &p.ff, level)?;
+            Ok((functions, before))
+        })();
+        match rebuilt {
+            Ok((functions, before)) => {
+                for (i, f) in functions.iter().enumerate().skip(1) {
+                    let id = f.with_manager_shared(|_, e| node_id(e));
+                    states.index.insert(id, i as u32);
+                }
+                states.function = functions;
+                return Ok(before);
+            }
+            Err(Fail::Full) => continue,
+            Err(e) => return Err(e),
+        }
     }
 }
 
@@ -1050,6 +1236,69 @@ mod tests {
         assert_eq!(retried.roots, roomy.roots);
         assert_eq!(retried.accepting, roomy.accepting);
         assert_eq!(retried.diagram.nodes(), roomy.diagram.nodes());
+    }
+
+    /// Tables big enough to start a run but not to finish it make progression move its states
+    /// to a larger table mid-run (not start over); the result must be the very diagram, state
+    /// numbering and acceptance of a roomy run, with past operators and LDLf too (their states
+    /// hold the `first` flag and memory, whose variables move with them), and after another
+    /// run in the same workspace (the moved variables then change levels).
+    #[test]
+    fn moving_to_a_larger_table_mid_run_changes_nothing() {
+        let formulas = [
+            "F(p & X[!] X[!] X[!] X[!] X[!] X[!] X[!] last)",
+            "G(a -> O b) & F(c & Y a)",
+            "<(a ; b)* ; c>tt | G(a -> F b)",
+        ];
+        let mut moves = 0;
+        for text in formulas {
+            let mut arena = Arena::new();
+            let f = crate::syntax::parse_formula(&mut arena, text, crate::syntax::Dialect::Default)
+                .unwrap();
+            let names: Vec<String> = arena
+                .atoms(f)
+                .into_iter()
+                .map(|a| arena.atom_name(a).to_owned())
+                .collect();
+            let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+            let config = TranslateConfig::default();
+            let (roomy, _) = translate_direct(
+                &mut Workspace::new(&alphabet),
+                &mut arena.clone(),
+                f,
+                &alphabet,
+                &config,
+                false,
+            )
+            .unwrap();
+            // A run before it in the same workspace (as in the compositional strategy) puts its
+            // variables after that run's block, and a move puts them right after the fluents.
+            let earlier = arena.atom_formula(&names[0]);
+            let earlier = arena.eventually(earlier);
+            for first in [24, 32, 48, 64, 96, 128, 192, 256] {
+                let mut ws = Workspace::with_nodes(&alphabet, first, 1 << 20);
+                translate_direct(
+                    &mut ws,
+                    &mut arena.clone(),
+                    earlier,
+                    &alphabet,
+                    &config,
+                    false,
+                )
+                .unwrap();
+                let (tight, c) =
+                    translate_direct(&mut ws, &mut arena.clone(), f, &alphabet, &config, false)
+                        .unwrap();
+                moves += c.moves;
+                assert_eq!(tight.roots, roomy.roots, "{text}, first table {first}");
+                assert_eq!(
+                    tight.accepting, roomy.accepting,
+                    "{text}, first table {first}"
+                );
+                assert_eq!(tight.diagram.nodes(), roomy.diagram.nodes(), "{text}");
+            }
+        }
+        assert!(moves > 5, "the tight tables moved mid-run ({moves} moves)");
     }
 
     #[test]
