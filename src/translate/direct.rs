@@ -59,7 +59,8 @@ enum Kind {
 
 /// Why a run stopped early.
 enum Fail {
-    /// The manager's node table is full: the caller retries with a larger one.
+    /// The manager's node table is full: the run moves to a larger one (during set-up, it
+    /// starts again in one).
     Full,
     Error(TranslateError),
 }
@@ -916,10 +917,11 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
-        let manager = ws.manager()?;
-        // `approx_num_inner_nodes` is one counter; the exact count locks every level.
-        let (tt, ff, nodes_before) =
-            manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
+        // `approx_num_inner_nodes` is one counter; the exact count locks every level. No handle
+        // on the manager is kept: after a move the full one must be freed.
+        let (tt, ff, nodes_before) = ws
+            .manager()?
+            .with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
         let tt_id = tt.with_manager_shared(|_, e| node_id(e));
         let first_var = ws.var.len();
         ws.add_vars(1 + self.memory.len())?;
