@@ -14,7 +14,7 @@
 //! Leaves are state ids of the owning [`SharedDfa`].
 //!
 //! Conversions: [`SharedDfa::from_dfa`] folds a DFA's guards into the table (one if-then-else
-//! per edge, memoized); [`SharedDfa::to_dfa`] extracts one guard per target — for each target,
+//! per edge, memoized); [`SharedDfa::into_dfa`] extracts one guard per target — for each target,
 //! only the nodes from which it is reachable are visited — and numbers states breadth-first.
 
 use std::sync::{Arc, Mutex};
@@ -231,7 +231,7 @@ impl SharedDfa {
     pub(crate) fn from_dfa(dfa: &Dfa) -> SharedDfa {
         if let Some(b) = dfa.backing() {
             // A DFA built from a diagram still has it: reuse it, unreachable states included
-            // (minimization and `to_dfa` only ever keep what the initial state reaches).
+            // (minimization and `into_dfa` only ever keep what the initial state reaches).
             return SharedDfa {
                 diagram: Diagram::frozen(b.diagram.nodes().to_vec()),
                 roots: b.roots.clone(),
@@ -284,7 +284,7 @@ impl SharedDfa {
     /// The reachable part as a [`Dfa`] over `alphabet`, states numbered breadth-first from the
     /// initial state (targets of a state in the order a low-first walk of its diagram meets
     /// them). The DFA keeps the diagram and builds each state's guards when first asked for.
-    pub(crate) fn to_dfa(&self, alphabet: &Arc<Alphabet>) -> Dfa {
+    pub(crate) fn into_dfa(self, alphabet: &Arc<Alphabet>) -> Dfa {
         // Breadth-first over states, each state's targets in low-first order. A node already
         // visited (from any state) is skipped: every leaf below it is numbered already, so the
         // numbering is the one of walking each state's diagram on its own, at the cost of the
@@ -317,28 +317,21 @@ impl SharedDfa {
             }
         }
         // Renaming leaves injectively keeps every node distinct and reduced, so the node table
-        // is copied with its leaves renamed, in place, without hashing; nodes of unreachable
-        // states keep their old leaves and are never visited.
-        let rename = |r: Ref| match r.target() {
-            Some(t) if new_id[t as usize] != u32::MAX => Ref::leaf(new_id[t as usize]),
-            _ => r,
+        // keeps its nodes with their leaves renamed in place, without hashing; nodes of
+        // unreachable states keep their old leaves and are never visited.
+        let rename = |t: u32| match new_id[t as usize] {
+            u32::MAX => t,
+            new => new,
         };
-        let nodes = self
-            .diagram
-            .nodes()
-            .iter()
-            .map(|n| Node {
-                var: n.var,
-                lo: rename(n.lo),
-                hi: rename(n.hi),
-            })
-            .collect();
-        let diagram = Diagram::frozen(nodes);
         let roots = order
             .iter()
-            .map(|&s| rename(self.roots[s as usize]))
+            .map(|&s| {
+                let r = self.roots[s as usize];
+                r.target().map_or(r, |t| Ref::leaf(rename(t)))
+            })
             .collect();
         let accepting = order.iter().map(|&s| self.accepting[s as usize]).collect();
+        let diagram = self.diagram.with_leaves_renamed(rename);
         let backing = Backing::new(diagram, roots, alphabet.len() as u16);
         let mut dfa = Dfa::from_backing(alphabet.clone(), backing, accepting, StateId(0));
         if let Some(names) = &self.names {
@@ -753,7 +746,7 @@ mod tests {
         walk.walk(&shared.diagram, shared.roots[0]);
         assert_eq!(walk.order.len(), 3);
         assert_eq!(shared.targets(0, &mut walk).len(), 4);
-        let back = shared.to_dfa(d.alphabet());
+        let back = shared.into_dfa(d.alphabet());
         back.validate().unwrap();
         assert_eq!(back.num_states(), 4);
         assert_eq!(back.num_edges(), d.num_edges());
@@ -772,7 +765,7 @@ mod tests {
     #[test]
     fn extracted_guards_are_canonical_cubes() {
         let d = sample();
-        let back = SharedDfa::from_dfa(&d).to_dfa(d.alphabet());
+        let back = SharedDfa::from_dfa(&d).into_dfa(d.alphabet());
         let sizes: Vec<usize> = back
             .edges(StateId(0))
             .iter()

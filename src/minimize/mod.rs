@@ -67,11 +67,11 @@ impl std::str::FromStr for Algorithm {
 /// assert_eq!(minimize(&d, Algorithm::Hopcroft).num_states(), 2);
 /// ```
 pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
-    minimize_shared(SharedDfa::from_dfa(dfa), algorithm).to_dfa(dfa.alphabet())
+    minimize_shared(SharedDfa::from_dfa(dfa), algorithm).into_dfa(dfa.alphabet())
 }
 
 /// The minimal DFA of a shared-diagram DFA. Unreachable states may be present: they are
-/// classified like the others, and [`SharedDfa::to_dfa`] keeps only what the initial state
+/// classified like the others, and [`SharedDfa::into_dfa`] keeps only what the initial state
 /// reaches.
 pub(crate) fn minimize_shared(dfa: SharedDfa, algorithm: Algorithm) -> SharedDfa {
     let class = match algorithm {
@@ -380,8 +380,8 @@ mod tests {
             let n = shared.num_states() as u32;
             let class: Vec<u32> = (0..n).rev().collect();
             let alphabet = dfa.alphabet();
-            let rebuilt = quotient(&shared, &class).to_dfa(alphabet);
-            let renamed = renumbered(shared, &class).to_dfa(alphabet);
+            let rebuilt = quotient(&shared, &class).into_dfa(alphabet);
+            let renamed = renumbered(shared, &class).into_dfa(alphabet);
             assert_eq!(renamed.num_states(), rebuilt.num_states(), "{text}");
             assert_eq!(renamed.initial(), rebuilt.initial());
             let k = alphabet.len();

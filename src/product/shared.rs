@@ -175,7 +175,7 @@ mod tests {
             let shared =
                 product_shared(&SharedDfa::from_dfa(&x), &SharedDfa::from_dfa(&y), op, 100)
                     .unwrap()
-                    .to_dfa(&ab);
+                    .into_dfa(&ab);
             shared.validate().unwrap();
             let letters = [[false, false], [true, false], [false, true], [true, true]];
             for w1 in letters {

@@ -123,7 +123,7 @@ impl Parts<'_> {
 /// minimal DFA whose diagram is hash-consed, a state with the same language is one with the
 /// same root and that acceptance, which then becomes the initial state; otherwise a fresh
 /// initial state is added, distinguishable from every other state. Either way the result is
-/// minimal again (the old initial state may be left unreachable, which `to_dfa` drops).
+/// minimal again (the old initial state may be left unreachable, which `into_dfa` drops).
 fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
     let initial = d.initial as usize;
     if d.accepting[initial] == accept {

@@ -588,14 +588,16 @@ impl Progress<'_> {
     fn transition(&mut self, obligations: &Dd, memo: &mut FxHashMap<u32, Dd>) -> Res<Dd> {
         if self.has_past {
             // Progressions read the memory, which differs from state to state.
-            self.forget_progressions(memo);
+            self.forget_progressions();
+            memo.clear();
         }
         loop {
             if self.implications_changed {
                 // Progressions computed so far hold literals closed under fewer implications
                 // than are now known.
                 self.implications_changed = false;
-                self.forget_progressions(memo);
+                self.forget_progressions();
+                memo.clear();
             }
             let ob = self.obligation_base();
             let replacement = &self.replacement;
@@ -628,10 +630,10 @@ impl Progress<'_> {
         }
     }
 
-    fn forget_progressions(&mut self, memo: &mut FxHashMap<u32, Dd>) {
+    /// Drop every progression computed (they are recomputed when next needed).
+    fn forget_progressions(&mut self) {
         self.cache.clear();
         self.replacement.clear();
-        memo.clear();
     }
 }
 
@@ -830,6 +832,18 @@ impl Workspace {
         Ok(self.manager.clone().expect("made above"))
     }
 
+    /// The manager's constants `tt` and `ff`, the node id of `tt` and the manager's node count
+    /// (`approx_num_inner_nodes`, one counter: the exact count locks every level), making the
+    /// manager if there is none. No handle on the manager is kept: after a move the full one
+    /// must be freed.
+    fn constants(&mut self) -> Res<(Dd, Dd, u32, usize)> {
+        let (tt, ff, nodes) = self
+            .manager()?
+            .with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
+        let tt_id = tt.with_manager_shared(|_, e| node_id(e));
+        Ok((tt, ff, tt_id, nodes))
+    }
+
     /// `n` fresh variables at the bottom of the order.
     fn add_vars(&mut self, n: usize) -> Res<()> {
         let manager = self
@@ -917,12 +931,7 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
-        // `approx_num_inner_nodes` is one counter; the exact count locks every level. No handle
-        // on the manager is kept: after a move the full one must be freed.
-        let (tt, ff, nodes_before) = ws
-            .manager()?
-            .with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
-        let tt_id = tt.with_manager_shared(|_, e| node_id(e));
+        let (tt, ff, tt_id, nodes_before) = ws.constants()?;
         let first_var = ws.var.len();
         ws.add_vars(1 + self.memory.len())?;
         let mut p = Progress {
@@ -1155,35 +1164,13 @@ fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<usize> {
     let portable = Portable::export(&states.function, p.tt_id);
     states.function.clear();
     states.index.clear();
-    p.cache.clear();
-    p.replacement.clear();
+    p.forget_progressions();
     let old_first = p.first_var as u32;
-    let fluents = p.ws.fluents as u32;
     loop {
         if !p.ws.grow() {
             return Err(Fail::Error(TranslateError::OutOfNodes(p.ws.nodes)));
         }
-        let rebuilt = (|| {
-            let manager = p.ws.manager()?;
-            let (tt, ff, before) =
-                manager.with_manager_shared(|m| (Dd::t(m), Dd::f(m), m.approx_num_inner_nodes()));
-            p.tt_id = tt.with_manager_shared(|_, e| node_id(e));
-            p.tt = tt;
-            p.ff = ff;
-            p.first_var = p.ws.var.len();
-            p.ws.add_vars(1 + p.memory.len() + p.obligations.len())?;
-            let first = p.first_var;
-            let level = |l: u32| {
-                if l < fluents {
-                    l
-                } else {
-                    l - old_first + first as u32
-                }
-            };
-            let functions = portable.import(&p.tt, &p.ff, level)?;
-            Ok((functions, before))
-        })();
-        match rebuilt {
+        match rebuild(p, &portable, old_first) {
             Ok((functions, before)) => {
                 for (i, f) in functions.iter().enumerate().skip(1) {
                     let id = f.with_manager_shared(|_, e| node_id(e));
@@ -1196,6 +1183,24 @@ fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<usize> {
             Err(e) => return Err(e),
         }
     }
+}
+
+/// The states of `portable` in the workspace's new manager, with the run's block (which began
+/// at `old_first`) right after the fluents; and the manager's node count before them.
+fn rebuild(p: &mut Progress<'_>, portable: &Portable, old_first: u32) -> Res<(Vec<Dd>, usize)> {
+    let (tt, ff, tt_id, before) = p.ws.constants()?;
+    (p.tt, p.ff, p.tt_id) = (tt, ff, tt_id);
+    p.first_var = p.ws.var.len();
+    p.ws.add_vars(1 + p.memory.len() + p.obligations.len())?;
+    let (fluents, first) = (p.ws.fluents as u32, p.first_var as u32);
+    let level = |l: u32| {
+        if l < fluents {
+            l
+        } else {
+            l - old_first + first
+        }
+    };
+    Ok((portable.import(&p.tt, &p.ff, level)?, before))
 }
 
 #[cfg(test)]

@@ -189,9 +189,9 @@ pub fn translate_with_stats(
     let start = std::time::Instant::now();
     let raw_states = raw.num_states();
     let minimal = if construction.minimal {
-        raw.to_dfa(alphabet)
+        raw.into_dfa(alphabet)
     } else {
-        minimize::minimize_shared(raw, config.minimization).to_dfa(alphabet)
+        minimize::minimize_shared(raw, config.minimization).into_dfa(alphabet)
     };
     debug_assert_eq!(minimal.validate(), Ok(()));
     let stats = TranslateStats {
@@ -216,11 +216,11 @@ pub fn translate_unminimized(
             let at_last = arena.is_pure_past(f);
             let mut ws = direct::Workspace::new(alphabet);
             direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)
-                .map(|(d, _)| d.to_dfa(alphabet))
+                .map(|(d, _)| d.into_dfa(alphabet))
         }
         Strategy::Compositional => {
             compositional::translate_compositional(arena, f, alphabet, config)
-                .map(|(d, _)| d.to_dfa(alphabet))
+                .map(|(d, _)| d.into_dfa(alphabet))
         }
     }
 }
