@@ -43,6 +43,7 @@ use oxidd::{BooleanFunction, Function, HasLevel, InnerNode, Manager, ManagerRef,
 use oxidd_core::LevelView;
 use rustc_hash::FxHashMap;
 
+use super::node_map::NodeMap;
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
 use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
@@ -547,7 +548,7 @@ impl Progress<'_> {
     /// value, one path through its BDD. `memo` keeps the answer per node under the same rule as
     /// the compositions (across states when there is no past), so a new state usually costs one
     /// step down to a node answered before.
-    fn accepting(&mut self, obligations: &Dd, memo: &mut FxHashMap<u32, bool>) -> bool {
+    fn accepting(&mut self, obligations: &Dd, memo: &mut NodeMap<bool>) -> bool {
         let ob = self.obligation_base();
         let tt = self.tt_id;
         let mut path = std::mem::take(&mut self.path);
@@ -556,7 +557,7 @@ impl Progress<'_> {
             let mut e: DdRef<'_, DdEdge<'_>> = root;
             loop {
                 let id = node_id(e);
-                if let Some(&a) = memo.get(&id) {
+                if let Some(&a) = memo.get(id) {
                     break a;
                 }
                 path.push(id);
@@ -583,13 +584,14 @@ impl Progress<'_> {
     }
 
     /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
-    /// conjoined with the memory update. `memo` keeps compositions across states when there is
-    /// no past (progressions are then the same in every state).
-    fn transition(&mut self, obligations: &Dd, memo: &mut FxHashMap<u32, Dd>) -> Res<Dd> {
+    /// conjoined with the memory update. `memos.composed` keeps compositions across states when
+    /// there is no past (progressions are then the same in every state); `memos.top` is keyed
+    /// by nodes of those compositions, which the memo keeps alive, so it is cleared with it.
+    fn transition(&mut self, obligations: &Dd, memos: &mut Memos) -> Res<Dd> {
         if self.has_past {
             // Progressions read the memory, which differs from state to state.
             self.forget_progressions();
-            memo.clear();
+            memos.forget_compositions();
         }
         loop {
             if self.implications_changed {
@@ -597,13 +599,14 @@ impl Progress<'_> {
                 // than are now known.
                 self.implications_changed = false;
                 self.forget_progressions();
-                memo.clear();
+                memos.forget_compositions();
             }
             let ob = self.obligation_base();
             let replacement = &self.replacement;
+            let memo = &mut memos.composed;
             let composed = obligations.with_manager_shared(|m, e| {
                 compose(m, e, memo, replacement, ob)?;
-                Ok(memo[&node_id(e)].clone())
+                Ok(memo[node_id(e)].clone())
             });
             let mut t = match composed {
                 Ok(t) => t,
@@ -643,12 +646,12 @@ impl Progress<'_> {
 fn compose<'id>(
     m: &Mgr<'id>,
     e: DdRef<'_, DdEdge<'id>>,
-    memo: &mut FxHashMap<u32, Dd>,
+    memo: &mut NodeMap<Dd>,
     replacement: &[Option<Dd>],
     ob: usize,
 ) -> Result<(), Stop> {
     let id = node_id(e);
-    if memo.contains_key(&id) {
+    if memo.contains(id) {
         return Ok(());
     }
     let DdNode::Inner(node) = m.get_node(e) else {
@@ -662,7 +665,7 @@ fn compose<'id>(
     let (hi, lo) = Dd::cofactors_node((), node);
     compose(m, hi, memo, replacement, ob)?;
     compose(m, lo, memo, replacement, ob)?;
-    let (h, l) = (&memo[&node_id(hi)], &memo[&node_id(lo)]);
+    let (h, l) = (&memo[node_id(hi)], &memo[node_id(lo)]);
     let edge = Dd::ite_edge(m, r.as_edge(m), h.as_edge(m), l.as_edge(m)).map_err(|_| Stop::Full)?;
     memo.insert(id, Dd::from_edge(m, edge));
     Ok(())
@@ -735,14 +738,14 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 /// the index, which is keyed by the node of each function (kept alive by `function`).
 struct States {
     function: Vec<Dd>,
-    index: FxHashMap<u32, u32>,
+    index: NodeMap<u32>,
     max: usize,
 }
 
 impl States {
     /// The leaf of the state whose function is `e`, added if new.
     fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
-        if let Some(&id) = self.index.get(&node_id(e)) {
+        if let Some(&id) = self.index.get(node_id(e)) {
             return Ok(Ref::leaf(id));
         }
         if self.function.len() >= self.max {
@@ -763,12 +766,12 @@ fn cut<'id>(
     e: DdRef<'_, DdEdge<'id>>,
     k: usize,
     out: &mut Diagram,
-    top: &mut FxHashMap<u32, Ref>,
+    top: &mut NodeMap<Ref>,
     states: &mut States,
 ) -> Res<Ref> {
     match m.get_node(e) {
         DdNode::Inner(node) if (node.level() as usize) < k => {
-            if let Some(&r) = top.get(&node_id(e)) {
+            if let Some(&r) = top.get(node_id(e)) {
                 return Ok(r);
             }
             let (hi, lo) = Dd::cofactors_node((), node);
@@ -970,7 +973,7 @@ impl Run<'_> {
         p.discover(self.root)?;
         let initial_accepting = match self.config.empty_trace {
             EmptyTrace::Exclude => false,
-            EmptyTrace::Include => p.accepting(&root_obligation, &mut FxHashMap::default()),
+            EmptyTrace::Include => p.accepting(&root_obligation, &mut NodeMap::default()),
         };
         let mut initial_state = root_obligation;
         if self.has_past {
@@ -982,7 +985,7 @@ impl Run<'_> {
 
         let mut states = States {
             function: vec![initial_state],
-            index: FxHashMap::default(),
+            index: NodeMap::default(),
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();
@@ -1029,12 +1032,22 @@ impl Run<'_> {
 }
 
 /// The memos of one run, valid for one manager: compositions, acceptance per node, and the
-/// cut of the current transition.
+/// cut of transitions into diagram nodes (kept across states as long as the compositions whose
+/// nodes key it: a sub-function below some fluents met again in another state's transition is
+/// the same part of the diagram, and for states with many successors, such as the subsets of
+/// `F a1 & … & F an`, most of a transition's cut is met again).
 #[derive(Default)]
 struct Memos {
-    composed: FxHashMap<u32, Dd>,
-    accepted: FxHashMap<u32, bool>,
-    top: FxHashMap<u32, Ref>,
+    composed: NodeMap<Dd>,
+    accepted: NodeMap<bool>,
+    top: NodeMap<Ref>,
+}
+
+impl Memos {
+    fn forget_compositions(&mut self) {
+        self.composed.clear();
+        self.top.clear();
+    }
 }
 
 /// Expand state `next`: its acceptance, its transition and the transition's diagram, pushed
@@ -1059,8 +1072,7 @@ fn expand(
     } else {
         p.accepting(&obligations, &mut memos.accepted)
     };
-    let t = p.transition(&obligations, &mut memos.composed)?;
-    memos.top.clear();
+    let t = p.transition(&obligations, memos)?;
     let k = p.ws.fluents;
     let root =
         t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.top, states))?;

@@ -13,6 +13,7 @@
 
 mod compositional;
 mod direct;
+mod node_map;
 mod order;
 
 use std::sync::Arc;
