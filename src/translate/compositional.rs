@@ -58,8 +58,11 @@ impl Parts<'_> {
             .map(|&c| self.dfa(c))
             .collect::<Result<Vec<_>, _>>()?;
         loop {
-            // Largest first, so that the two smallest are popped; ties keep the input order.
-            pool.sort_by_key(|d| std::cmp::Reverse(d.num_states()));
+            // Largest first, so that the two smallest are popped: fewest states, then fewest
+            // diagram nodes (among equal state counts, a product just made is usually the
+            // largest diagram, so that equal parts are combined as a balanced tree rather
+            // than one growing chain); ties keep the input order.
+            pool.sort_by_key(|d| std::cmp::Reverse((d.num_states(), d.diagram.len())));
             match (pool.pop(), pool.pop()) {
                 (Some(x), Some(y)) => {
                     let p = self.combine(&x, &y, op)?;

@@ -103,6 +103,14 @@ const LARGE_NODES: usize = 1 << 26;
 const GROWTH: usize = 4;
 const MAX_NODES: usize = 1 << 31;
 
+/// The level of the top variable of `f` (`u32::MAX` for a constant).
+fn top_level(f: &Dd) -> u32 {
+    f.with_manager_shared(|m, e| match m.get_node(e) {
+        DdNode::Inner(node) => node.level(),
+        DdNode::Terminal(_) => u32::MAX,
+    })
+}
+
 /// The top variable of `f` and its cofactors (then, else), or `None` for a constant.
 fn split(f: &Dd) -> Option<(usize, Dd, Dd)> {
     f.with_manager_shared(|m, e| {
@@ -279,26 +287,8 @@ impl Progress<'_> {
             }
             Node::Start => self.constant(self.first),
             Node::Not(a) => self.delta(a)?.not()?,
-            Node::And(cs) => {
-                let mut acc = self.tt.clone();
-                for &c in cs.iter() {
-                    acc = acc.and(&self.delta(c)?)?;
-                    if acc == self.ff {
-                        break;
-                    }
-                }
-                acc
-            }
-            Node::Or(cs) => {
-                let mut acc = self.ff.clone();
-                for &c in cs.iter() {
-                    acc = acc.or(&self.delta(c)?)?;
-                    if acc == self.tt {
-                        break;
-                    }
-                }
-                acc
-            }
+            Node::And(cs) => self.fold(&cs, false)?,
+            Node::Or(cs) => self.fold(&cs, true)?,
             Node::Implies(a, b) => self.delta(a)?.imp(&self.delta(b)?)?,
             Node::Equiv(a, b) => self.delta(a)?.equiv(&self.delta(b)?)?,
             Node::Xor(a, b) => self.delta(a)?.xor(&self.delta(b)?)?,
@@ -352,6 +342,32 @@ impl Progress<'_> {
             self.cache.insert(f, b.clone());
         }
         Ok(b)
+    }
+
+    /// `δ` of a conjunction (`or` false) or disjunction (`or` true) of `cs`. The operands are
+    /// combined deepest top variable first, so that each one joins a result lying below it:
+    /// for the conjunction of k fluents in their order that is one node per operand, where
+    /// the input order would rebuild the whole result each time (k²/2 nodes; measured on the
+    /// Breakout families, whose bricks are conjunctions of hundreds of fluents).
+    fn fold(&mut self, cs: &[Formula], or: bool) -> Res<Dd> {
+        let absorbing = self.constant(or);
+        let mut parts = Vec::with_capacity(cs.len());
+        for &c in cs {
+            let d = self.delta(c)?;
+            if d == absorbing {
+                return Ok(absorbing);
+            }
+            parts.push(d);
+        }
+        parts.sort_by_key(|d| std::cmp::Reverse(top_level(d)));
+        let mut acc = self.constant(!or);
+        for d in &parts {
+            acc = if or { acc.or(d)? } else { acc.and(d)? };
+            if acc == absorbing {
+                break;
+            }
+        }
+        Ok(acc)
     }
 
     /// Create, ahead of progression, every obligation that progressing `f` can ever create (its
