@@ -50,34 +50,44 @@ impl Parts<'_> {
         Ok(self.reduce(p))
     }
 
-    /// The parts combined by `op`, the two smallest first, stopping early on an empty
-    /// conjunction.
+    /// The parts combined by `op`, stopping early on an empty conjunction. Each step takes the
+    /// smallest part (fewest states, then fewest diagram nodes; ties in input order) and
+    /// combines it with the smallest part that reads one of its fluents, or the smallest
+    /// overall when none does. Parts over common fluents constrain each other, and combining
+    /// them first keeps intermediate products small: on `breakout_ev_r2`, whose eventualities
+    /// are independent of each other but tied to untils over the same fluents, smallest-first
+    /// alone formed products of unrelated eventualities (2^k states) and measured 0.02–2.5 s
+    /// erratically from n = 96 to 128.
     fn fold(&mut self, cs: &[Formula], op: BoolOp) -> Result<SharedDfa, TranslateError> {
-        let mut pool = cs
-            .iter()
-            .map(|&c| self.dfa(c))
-            .collect::<Result<Vec<_>, _>>()?;
+        let mut pool = Vec::with_capacity(cs.len());
+        for &c in cs {
+            let d = self.dfa(c)?;
+            let s = support(&d, self.alphabet.len());
+            pool.push((d, s));
+        }
+        let size = |d: &SharedDfa| (d.num_states(), d.diagram.len());
         loop {
-            // Largest first, so that the two smallest are popped: fewest states, then fewest
-            // diagram nodes (among equal state counts, a product just made is usually the
-            // largest diagram, so that equal parts are combined as a balanced tree rather
-            // than one growing chain); ties keep the input order.
-            pool.sort_by_key(|d| std::cmp::Reverse((d.num_states(), d.diagram.len())));
-            match (pool.pop(), pool.pop()) {
-                (Some(x), Some(y)) => {
-                    let p = self.combine(&x, &y, op)?;
-                    if op == BoolOp::And && !p.accepting.iter().any(|&acc| acc) {
-                        return Ok(p);
-                    }
-                    pool.push(p);
-                }
-                (Some(x), None) => return Ok(x),
-                (None, _) => {
-                    return Err(TranslateError::Product(
-                        crate::product::ProductError::NoOperands,
-                    ));
-                }
+            let Some(x) = (0..pool.len()).min_by_key(|&i| size(&pool[i].0)) else {
+                return Err(TranslateError::Product(
+                    crate::product::ProductError::NoOperands,
+                ));
+            };
+            let (dx, sx) = pool.remove(x);
+            let shares = |s: &[u64]| s.iter().zip(&sx).any(|(a, b)| a & b != 0);
+            let y = (0..pool.len())
+                .filter(|&i| shares(&pool[i].1))
+                .min_by_key(|&i| size(&pool[i].0))
+                .or_else(|| (0..pool.len()).min_by_key(|&i| size(&pool[i].0)));
+            let Some(y) = y else {
+                return Ok(dx);
+            };
+            let (dy, sy) = pool.remove(y);
+            let p = self.combine(&dx, &dy, op)?;
+            if op == BoolOp::And && !p.accepting.iter().any(|&acc| acc) {
+                return Ok(p);
             }
+            let s = sx.iter().zip(&sy).map(|(a, b)| a | b).collect();
+            pool.push((p, s));
         }
     }
 
@@ -119,6 +129,17 @@ impl Parts<'_> {
         let (x, y) = (self.dfa(a)?, self.dfa(b)?);
         self.combine(&x, &y, op)
     }
+}
+
+/// The fluents that `d`'s transitions read (the variables of its diagram), as a bit set over
+/// `fluents` variables.
+fn support(d: &SharedDfa, fluents: usize) -> Vec<u64> {
+    let mut s = vec![0u64; fluents.div_ceil(64)];
+    for n in d.diagram.nodes() {
+        let v = usize::from(n.var);
+        s[v / 64] |= 1 << (v % 64);
+    }
+    s
 }
 
 /// `dfa` with the empty word accepted iff `accept`, kept minimal. When the verdict on ε must
