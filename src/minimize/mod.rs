@@ -167,17 +167,19 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
     let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
     // Reused by every round: a table allocated afresh each round is page-faulted in again.
     let mut table = Diagram::default();
+    let mut ids = Signatures::default();
     loop {
         // One pass over the shared table, children first, relabels every state's diagram at
         // once: equal relabelled roots mean equal transitions up to the current classes.
         // Only equality of the relabelled roots matters, so the table itself is not kept.
         relabel_all(dfa, &class, &mut mapped, &mut table);
-        let mut ids: FxHashMap<(u32, Ref), u32> = FxHashMap::default();
+        ids.reset(table.len() + count);
         let mut next = Vec::with_capacity(class.len());
         for (s, &root) in dfa.roots.iter().enumerate() {
-            let sig = (class[s], relabel(&mapped, &class, root));
-            let n = ids.len() as u32;
-            next.push(*ids.entry(sig).or_insert(n));
+            // A relabelled root is a node of `table` or a leaf naming a class (< count).
+            let r = relabel(&mapped, &class, root);
+            let slot = r.target().map_or(r.index(), |c| table.len() + c as usize);
+            next.push(ids.id(slot, class[s]));
         }
         let new_count = ids.len();
         class = next;
@@ -187,6 +189,47 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
             return class;
         }
         count = new_count;
+    }
+}
+
+/// The numbering of one Moore round: (class, relabelled root) pairs get ids in order of first
+/// appearance. Roots index a dense head array (they are nodes of the round's table or class
+/// leaves), each the start of a chain of the classes seen with that root — almost always one,
+/// since states with equal transitions usually share their class. No hashing: on the 8·10^6
+/// states of nth_last n = 22 the hash map it replaces was most of minimization.
+#[derive(Default)]
+struct Signatures {
+    head: Vec<u32>,
+    /// Entry `i` is the pair with id `i`: its class and the next entry of its root's chain.
+    entries: Vec<(u32, u32)>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl Signatures {
+    fn reset(&mut self, slots: usize) {
+        self.head.clear();
+        self.head.resize(slots, NONE);
+        self.entries.clear();
+    }
+
+    fn id(&mut self, slot: usize, class: u32) -> u32 {
+        let mut e = self.head[slot];
+        while e != NONE {
+            let (c, next) = self.entries[e as usize];
+            if c == class {
+                return e;
+            }
+            e = next;
+        }
+        let id = self.entries.len() as u32;
+        self.entries.push((class, self.head[slot]));
+        self.head[slot] = id;
+        id
+    }
+
+    fn len(&self) -> usize {
+        self.entries.len()
     }
 }
 

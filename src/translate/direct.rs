@@ -99,7 +99,7 @@ enum Stop {
 /// use (median of 41) than one just under the threshold, most of a small translation. A run
 /// that fills the small table moves its states to the large one ([`move_to_larger`]).
 const SMALL_NODES: usize = 1 << 16;
-const LARGE_NODES: usize = 1 << 26;
+const LARGE_NODES: usize = 1 << 28;
 const GROWTH: usize = 4;
 const MAX_NODES: usize = 1 << 31;
 
