@@ -97,7 +97,9 @@ enum Stop {
 /// allocates a table of 2 MiB or more (2^17 nodes of 16 bytes) on transparent huge pages, whose
 /// first touch zeroes 2 MiB: a manager with such a table measured 0.2–0.3 ms slower to make and
 /// use (median of 41) than one just under the threshold, most of a small translation. A run
-/// that fills the small table moves its states to the large one ([`move_to_larger`]).
+/// that fills the small table moves its states to the large one ([`move_to_larger`]). The
+/// large table is only reserved (4 GiB of address space; pages are touched as nodes are made):
+/// a second move, of 2^26 nodes, cost nth_last n = 24 about 50 s (135 s against 86 s).
 const SMALL_NODES: usize = 1 << 16;
 const LARGE_NODES: usize = 1 << 28;
 const GROWTH: usize = 4;
