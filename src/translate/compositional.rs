@@ -241,6 +241,27 @@ mod tests {
         }
     }
 
+    /// Parts over common fluents are combined first: in `F a1 & … & F a12 & G !a1 & … & G !a12`
+    /// the first eventuality meets its invariant (a 2-state product, found empty: the
+    /// translation stops there); taking the two smallest parts in input order would first
+    /// combine two eventualities, a 4-state product, past this test's limit of 3 states.
+    #[test]
+    fn parts_that_share_fluents_are_combined_first() {
+        let n = 12;
+        let fs = (1..=n).map(|i| format!("F a{i}"));
+        let gs = (1..=n).map(|i| format!("G !a{i}"));
+        let text = fs.chain(gs).collect::<Vec<_>>().join(" & ");
+        let mut arena = Arena::new();
+        let f = parse_formula(&mut arena, &text, Dialect::Default).unwrap();
+        let config = TranslateConfig {
+            max_states: 3,
+            ..TranslateConfig::default()
+        };
+        let d = translate(&arena, f, &config).unwrap();
+        assert_eq!(d.num_states(), 1);
+        assert!(!d.accepts(&[[false; 12]]));
+    }
+
     /// `G a` with ε rejected: no state has the initial state's transitions and rejects, so a
     /// fresh initial state is added (3 states: start, all-a so far, sink).
     #[test]

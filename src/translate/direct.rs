@@ -1338,6 +1338,32 @@ mod tests {
         assert!(moves > 5, "the tight tables moved mid-run ({moves} moves)");
     }
 
+    /// The conjunction of k fluents in their order is progressed in about k nodes; joining the
+    /// operands in input order would make k²/2 (each joins above the result built so far, so
+    /// the whole result is rebuilt below it).
+    #[test]
+    fn a_long_conjunction_of_fluents_costs_nodes_linear_in_its_length() {
+        let k = 64;
+        let mut arena = Arena::new();
+        let names: Vec<String> = (0..k).map(|i| format!("b{i}")).collect();
+        let atoms: Vec<Formula> = names.iter().map(|n| arena.atom_formula(n)).collect();
+        let all = arena.and(atoms);
+        let f = arena.eventually(all);
+        let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+        let config = TranslateConfig::default();
+        let (d, c) = translate_direct(
+            &mut Workspace::new(&alphabet),
+            &mut arena,
+            f,
+            &alphabet,
+            &config,
+            false,
+        )
+        .unwrap();
+        assert_eq!(minimize_shared(d, Algorithm::Moore).num_states(), 2);
+        assert!(c.peak_bdd_nodes < 4 * k, "{} nodes", c.peak_bdd_nodes);
+    }
+
     #[test]
     fn a_node_table_that_cannot_grow_enough_is_a_typed_error() {
         let (_, _, alphabet) = nth_last(0);
