@@ -651,6 +651,77 @@ impl Progress<'_> {
         }
     }
 
+    /// Without past: the diagram of a loaded state's transition, into `out`. The obligations
+    /// below the root are composed as in [`Progress::transition`]; the root's own composition
+    /// `ite(δ(ψ), H, L)` is cut as it is made ([`cut_ite`]), so that its nodes above the fluents
+    /// — one or more per state, garbage as soon as the state is expanded — are never made.
+    fn cut_transition(
+        &mut self,
+        obligations: &Dd,
+        memos: &mut Memos,
+        out: &mut Diagram,
+        states: &mut States,
+    ) -> Res<Ref> {
+        let k = self.ws.fluents;
+        loop {
+            if self.implications_changed {
+                self.implications_changed = false;
+                self.forget_progressions();
+                memos.forget_compositions();
+            }
+            let (ob, tt) = (self.obligation_base(), self.tt_id);
+            let replacement = &self.replacement;
+            let step = obligations.with_manager_shared(|m, e| -> Res<Result<Ref, usize>> {
+                let composed = |memos: &mut Memos, e| match compose(
+                    m,
+                    e,
+                    &mut memos.composed,
+                    replacement,
+                    ob,
+                ) {
+                    Ok(()) => Ok(Ok(())),
+                    Err(Stop::Need(i)) => Ok(Err(i)),
+                    Err(Stop::Full) => Err(Fail::Full),
+                };
+                let node = match m.get_node(e) {
+                    DdNode::Inner(node) if !memos.composed.contains(node_id(e)) => node,
+                    _ => {
+                        // A constant, or the function of a node composed for an earlier state.
+                        if let Err(i) = composed(memos, e)? {
+                            return Ok(Err(i));
+                        }
+                        let t = memos.composed[node_id(e)].clone();
+                        return cut(m, t.as_edge(m), k, out, &mut memos.top, states).map(Ok);
+                    }
+                };
+                let i = node.level() as usize - ob;
+                let Some(r) = replacement.get(i).and_then(Option::as_ref) else {
+                    return Ok(Err(i));
+                };
+                let (hi, lo) = Dd::cofactors_node((), node);
+                for child in [hi, lo] {
+                    if let Err(i) = composed(memos, child)? {
+                        return Ok(Err(i));
+                    }
+                }
+                let h = memos.composed[node_id(hi)].clone();
+                let l = memos.composed[node_id(lo)].clone();
+                let args = [r, &h, &l].map(|d| d.as_edge(m));
+                cut_ite(m, args, k, tt, out, memos, states).map(Ok)
+            })?;
+            match step {
+                Ok(root) => return Ok(root),
+                Err(i) => {
+                    let d = self.delta(self.obligations[i].0)?;
+                    if self.replacement.len() <= i {
+                        self.replacement.resize(i + 1, None);
+                    }
+                    self.replacement[i] = Some(d);
+                }
+            }
+        }
+    }
+
     /// Drop every progression computed (they are recomputed when next needed).
     fn forget_progressions(&mut self) {
         self.cache.clear();
@@ -801,6 +872,60 @@ fn cut<'id>(
         }
         _ => states.leaf(m, e),
     }
+}
+
+/// The diagram of `ite(f, g, h)` above the fluent variables, as [`cut`] gives it, without
+/// making that function's nodes above the fluents (which are only ever cut: a state's
+/// transition is its last composition, `ite(δ(ψ), H, L)` for the obligation ψ at its root).
+/// Below the fluents each distinct `ite` of the cofactors is a successor, made and added to
+/// `states`. `memo` keys the triples met, by node ids that the compositions keep alive.
+#[allow(clippy::too_many_arguments)]
+fn cut_ite<'a, 'id>(
+    m: &'a Mgr<'id>,
+    [f, g, h]: [DdRef<'a, DdEdge<'id>>; 3],
+    k: usize,
+    tt: u32,
+    out: &mut Diagram,
+    memos: &mut Memos,
+    states: &mut States,
+) -> Res<Ref> {
+    let id = node_id(f);
+    if id == tt || g == h {
+        return cut(m, g, k, out, &mut memos.top, states);
+    }
+    let level = |e: DdRef<'_, DdEdge<'id>>| match m.get_node(e) {
+        DdNode::Inner(node) => node.level() as usize,
+        DdNode::Terminal(_) => usize::MAX,
+    };
+    if level(f) == usize::MAX {
+        // `f` is false.
+        return cut(m, h, k, out, &mut memos.top, states);
+    }
+    let v = level(f).min(level(g)).min(level(h));
+    if v >= k {
+        let e = Dd::ite_edge(m, f, g, h)?;
+        let successor = Dd::from_edge(m, e);
+        return states.leaf(m, successor.as_edge(m));
+    }
+    let key = (id, node_id(g), node_id(h));
+    if let Some(&r) = memos.cut_ite.get(&key) {
+        return Ok(r);
+    }
+    let split = |e: DdRef<'a, DdEdge<'id>>| -> (DdRef<'a, DdEdge<'id>>, DdRef<'a, DdEdge<'id>>) {
+        match m.get_node(e) {
+            DdNode::Inner(node) if node.level() as usize == v => {
+                let (hi, lo) = Dd::cofactors_node((), node);
+                (hi, lo)
+            }
+            _ => (e, e),
+        }
+    };
+    let ((f1, f0), (g1, g0), (h1, h0)) = (split(f), split(g), split(h));
+    let hi = cut_ite(m, [f1, g1, h1], k, tt, out, memos, states)?;
+    let lo = cut_ite(m, [f0, g0, h0], k, tt, out, memos, states)?;
+    let r = out.mk(v as u16, lo, hi);
+    memos.cut_ite.insert(key, r);
+    Ok(r)
 }
 
 /// Figures of one construction, for scaling studies.
@@ -1059,12 +1184,14 @@ struct Memos {
     composed: NodeMap<Dd>,
     accepted: NodeMap<bool>,
     top: NodeMap<Ref>,
+    cut_ite: FxHashMap<(u32, u32, u32), Ref>,
 }
 
 impl Memos {
     fn forget_compositions(&mut self) {
         self.composed.clear();
         self.top.clear();
+        self.cut_ite.clear();
     }
 }
 
@@ -1090,10 +1217,13 @@ fn expand(
     } else {
         p.accepting(&obligations, &mut memos.accepted)
     };
-    let t = p.transition(&obligations, memos)?;
-    let k = p.ws.fluents;
-    let root =
-        t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.top, states))?;
+    let root = if p.has_past {
+        let t = p.transition(&obligations, memos)?;
+        let k = p.ws.fluents;
+        t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.top, states))?
+    } else {
+        p.cut_transition(&obligations, memos, &mut out.diagram, states)?
+    };
     out.accepting.push(accepting);
     out.roots.push(root);
     Ok(())
