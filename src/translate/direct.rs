@@ -878,7 +878,10 @@ fn cut<'id>(
 /// making that function's nodes above the fluents (which are only ever cut: a state's
 /// transition is its last composition, `ite(δ(ψ), H, L)` for the obligation ψ at its root).
 /// Below the fluents each distinct `ite` of the cofactors is a successor, made and added to
-/// `states`. `memo` keys the triples met, by node ids that the compositions keep alive.
+/// `states`. `memos.cut_ite` keys the triples met, by node ids that the compositions keep
+/// alive, the root's included: states that differ only in obligations that die at the next
+/// letter share their transition (in nth_last, half of the states: with or without `last`
+/// pending), and without the root in the memo nth_last n = 20 measured 2.5 → 3.2 s.
 #[allow(clippy::too_many_arguments)]
 fn cut_ite<'a, 'id>(
     m: &'a Mgr<'id>,
