@@ -9,7 +9,9 @@
 //! `δ(ψ)` of its formula (a BDD over the fluents and the next obligations), the memory is updated
 //! to the values the past subformulas take now, and the resulting BDD `T` is cut at the fluent
 //! level: each distinct sub-diagram below the fluents is a successor state, and the part above
-//! becomes the state's transition diagram. The alphabet's letters are never enumerated.
+//! becomes the state's transition diagram. Without past, the last composition (that of the
+//! state's root obligation) is cut as it is made ([`cut_ite`]), so the part of `T` above the
+//! fluents, needed only to be cut, is never built. The alphabet's letters are never enumerated.
 //!
 //! The BDDs of progression live in an oxidd manager (shared nodes, O(1) equality and hashing),
 //! one per translation (a [`Workspace`], shared by the temporal parts of the compositional
