@@ -63,9 +63,56 @@ impl<T> std::ops::Index<u32> for NodeMap<T> {
     }
 }
 
+/// A map from triples of node ids `(f, g, h)` to `T`, dense on `h`: the triples with a given
+/// `h` form a chain, which progression's triples keep short (the `ite` of a state's root
+/// obligation, whose else-branch is usually its own). Replaces a hash map of tens of millions
+/// of triples on nth_last n = 22–24.
+pub(super) struct TripleMap<T> {
+    head: NodeMap<u32>,
+    /// `(f, g, value, next entry of the same h)`.
+    entries: Vec<(u32, u32, T, u32)>,
+}
+
+const END: u32 = u32::MAX;
+
+impl<T> Default for TripleMap<T> {
+    fn default() -> Self {
+        TripleMap {
+            head: NodeMap::default(),
+            entries: Vec::new(),
+        }
+    }
+}
+
+impl<T> TripleMap<T> {
+    pub(super) fn get(&self, (f, g, h): (u32, u32, u32)) -> Option<&T> {
+        let mut e = *self.head.get(h)?;
+        while e != END {
+            let (ef, eg, ref value, next) = self.entries[e as usize];
+            if (ef, eg) == (f, g) {
+                return Some(value);
+            }
+            e = next;
+        }
+        None
+    }
+
+    /// Add the value of a triple that is not in the map.
+    pub(super) fn insert_new(&mut self, (f, g, h): (u32, u32, u32), value: T) {
+        let next = self.head.get(h).copied().unwrap_or(END);
+        self.head.insert(h, self.entries.len() as u32);
+        self.entries.push((f, g, value, next));
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.head.clear();
+        self.entries.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::NodeMap;
+    use super::{NodeMap, TripleMap};
     use proptest::prelude::*;
     use std::collections::HashMap;
 
@@ -86,6 +133,26 @@ mod tests {
                 for probe in 0..300 {
                     prop_assert_eq!(dense.get(probe), reference.get(&probe));
                     prop_assert_eq!(dense.contains(probe), reference.contains_key(&probe));
+                }
+            }
+        }
+
+        /// The triple map behaves as a hash map of triples under inserts of new triples and
+        /// clears.
+        #[test]
+        fn triples_behave_as_a_hash_map(ops in prop::collection::vec((0u32..6, 0u32..6, 0u32..40, any::<u8>(), 0u8..30), 0..300)) {
+            let mut dense = TripleMap::default();
+            let mut reference = HashMap::new();
+            for (f, g, h, value, op) in ops {
+                if op == 0 {
+                    dense.clear();
+                    reference.clear();
+                } else if let std::collections::hash_map::Entry::Vacant(e) = reference.entry((f, g, h)) {
+                    e.insert(value);
+                    dense.insert_new((f, g, h), value);
+                }
+                for (f, g, h) in (0..6).flat_map(|f| (0..6).flat_map(move |g| (0..40).map(move |h| (f, g, h)))) {
+                    prop_assert_eq!(dense.get((f, g, h)), reference.get(&(f, g, h)));
                 }
             }
         }
