@@ -45,7 +45,7 @@ use oxidd::{BooleanFunction, Function, HasLevel, InnerNode, Manager, ManagerRef,
 use oxidd_core::LevelView;
 use rustc_hash::FxHashMap;
 
-use super::node_map::{NodeMap, TripleMap};
+use super::node_map::{NodeIndex, NodeMap, TripleMap};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
 use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
@@ -829,14 +829,14 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 /// the index, which is keyed by the node of each function (kept alive by `function`).
 struct States {
     function: Vec<Dd>,
-    index: NodeMap<u32>,
+    index: NodeIndex,
     max: usize,
 }
 
 impl States {
     /// The leaf of the state whose function is `e`, added if new.
     fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
-        if let Some(&id) = self.index.get(node_id(e)) {
+        if let Some(id) = self.index.get(node_id(e)) {
             return Ok(Ref::leaf(id));
         }
         if self.function.len() >= self.max {
@@ -1133,7 +1133,7 @@ impl Run<'_> {
 
         let mut states = States {
             function: vec![initial_state],
-            index: NodeMap::default(),
+            index: NodeIndex::default(),
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();

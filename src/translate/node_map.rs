@@ -63,12 +63,47 @@ impl<T> std::ops::Index<u32> for NodeMap<T> {
     }
 }
 
+/// A map from node ids to `u32` values other than `u32::MAX` (which marks an empty slot): the
+/// same as a [`NodeMap<u32>`] in half the memory, for the maps that grow with the states (the
+/// state of each function, the chains of a [`TripleMap`]: 67 M slots each at nth_last n = 24).
+#[derive(Default)]
+pub(super) struct NodeIndex {
+    slots: Vec<u32>,
+    touched: Vec<u32>,
+}
+
+impl NodeIndex {
+    pub(super) fn get(&self, id: u32) -> Option<u32> {
+        self.slots.get(id as usize).copied().filter(|&v| v != END)
+    }
+
+    /// Set the value of `id` (not `u32::MAX`), replacing any earlier one.
+    pub(super) fn insert(&mut self, id: u32, value: u32) {
+        debug_assert_ne!(value, END);
+        let i = id as usize;
+        if i >= self.slots.len() {
+            let len = (i + 1).max(2 * self.slots.len()).max(64);
+            self.slots.resize(len, END);
+        }
+        if std::mem::replace(&mut self.slots[i], value) == END {
+            self.touched.push(id);
+        }
+    }
+
+    pub(super) fn clear(&mut self) {
+        for &id in &self.touched {
+            self.slots[id as usize] = END;
+        }
+        self.touched.clear();
+    }
+}
+
 /// A map from triples of node ids `(f, g, h)` to `T`, dense on `h`: the triples with a given
 /// `h` form a chain, which progression's triples keep short (the `ite` of a state's root
 /// obligation, whose else-branch is usually its own). Replaces a hash map of tens of millions
 /// of triples on nth_last n = 22–24.
 pub(super) struct TripleMap<T> {
-    head: NodeMap<u32>,
+    head: NodeIndex,
     /// `(f, g, value, next entry of the same h)`.
     entries: Vec<(u32, u32, T, u32)>,
 }
@@ -78,7 +113,7 @@ const END: u32 = u32::MAX;
 impl<T> Default for TripleMap<T> {
     fn default() -> Self {
         TripleMap {
-            head: NodeMap::default(),
+            head: NodeIndex::default(),
             entries: Vec::new(),
         }
     }
@@ -86,7 +121,7 @@ impl<T> Default for TripleMap<T> {
 
 impl<T> TripleMap<T> {
     pub(super) fn get(&self, (f, g, h): (u32, u32, u32)) -> Option<&T> {
-        let mut e = *self.head.get(h)?;
+        let mut e = self.head.get(h)?;
         while e != END {
             let (ef, eg, ref value, next) = self.entries[e as usize];
             if (ef, eg) == (f, g) {
@@ -99,7 +134,7 @@ impl<T> TripleMap<T> {
 
     /// Add the value of a triple that is not in the map.
     pub(super) fn insert_new(&mut self, (f, g, h): (u32, u32, u32), value: T) {
-        let next = self.head.get(h).copied().unwrap_or(END);
+        let next = self.head.get(h).unwrap_or(END);
         self.head.insert(h, self.entries.len() as u32);
         self.entries.push((f, g, value, next));
     }
@@ -112,7 +147,7 @@ impl<T> TripleMap<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::{NodeMap, TripleMap};
+    use super::{NodeIndex, NodeMap, TripleMap};
     use proptest::prelude::*;
     use std::collections::HashMap;
 
@@ -133,6 +168,25 @@ mod tests {
                 for probe in 0..300 {
                     prop_assert_eq!(dense.get(probe), reference.get(&probe));
                     prop_assert_eq!(dense.contains(probe), reference.contains_key(&probe));
+                }
+            }
+        }
+
+        /// The index behaves as a hash map of `u32` values.
+        #[test]
+        fn the_index_behaves_as_a_hash_map(ops in prop::collection::vec((0u32..300, 0u32..1000, 0u8..20), 0..400)) {
+            let mut dense = NodeIndex::default();
+            let mut reference = HashMap::new();
+            for (id, value, op) in ops {
+                if op == 0 {
+                    dense.clear();
+                    reference.clear();
+                } else {
+                    dense.insert(id, value);
+                    reference.insert(id, value);
+                }
+                for probe in 0..300 {
+                    prop_assert_eq!(dense.get(probe), reference.get(&probe).copied());
                 }
             }
         }
