@@ -152,41 +152,26 @@ mod tests {
     use std::collections::HashMap;
 
     proptest! {
-        /// The map behaves as a hash map under any sequence of inserts and clears.
+        /// Both maps behave as a hash map under any sequence of inserts and clears.
         #[test]
-        fn behaves_as_a_hash_map(ops in prop::collection::vec((0u32..300, any::<u8>(), 0u8..20), 0..400)) {
-            let mut dense = NodeMap::default();
+        fn behave_as_a_hash_map(ops in prop::collection::vec((0u32..300, 0u32..1000, 0u8..20), 0..400)) {
+            let mut map = NodeMap::default();
+            let mut index = NodeIndex::default();
             let mut reference = HashMap::new();
             for (id, value, op) in ops {
                 if op == 0 {
-                    dense.clear();
+                    map.clear();
+                    index.clear();
                     reference.clear();
                 } else {
-                    dense.insert(id, value);
+                    map.insert(id, value);
+                    index.insert(id, value);
                     reference.insert(id, value);
                 }
                 for probe in 0..300 {
-                    prop_assert_eq!(dense.get(probe), reference.get(&probe));
-                    prop_assert_eq!(dense.contains(probe), reference.contains_key(&probe));
-                }
-            }
-        }
-
-        /// The index behaves as a hash map of `u32` values.
-        #[test]
-        fn the_index_behaves_as_a_hash_map(ops in prop::collection::vec((0u32..300, 0u32..1000, 0u8..20), 0..400)) {
-            let mut dense = NodeIndex::default();
-            let mut reference = HashMap::new();
-            for (id, value, op) in ops {
-                if op == 0 {
-                    dense.clear();
-                    reference.clear();
-                } else {
-                    dense.insert(id, value);
-                    reference.insert(id, value);
-                }
-                for probe in 0..300 {
-                    prop_assert_eq!(dense.get(probe), reference.get(&probe).copied());
+                    prop_assert_eq!(map.get(probe), reference.get(&probe));
+                    prop_assert_eq!(map.contains(probe), reference.contains_key(&probe));
+                    prop_assert_eq!(index.get(probe), reference.get(&probe).copied());
                 }
             }
         }
