@@ -603,24 +603,15 @@ impl Progress<'_> {
         value
     }
 
-    /// The transition BDD `T` of a loaded state: obligations composed with their progressions,
-    /// conjoined with the memory update. `memos.composed` keeps compositions across states when
-    /// there is no past (progressions are then the same in every state); `memos.top` is keyed
-    /// by nodes of those compositions, which the memo keeps alive, so it is cleared with it.
+    /// With past: the transition BDD `T` of a loaded state, obligations composed with their
+    /// progressions and conjoined with the memory update. Progressions read the memory, which
+    /// differs from state to state, so nothing composed for another state is reused (without
+    /// past, [`Progress::cut_transition`] keeps compositions across states instead).
     fn transition(&mut self, obligations: &Dd, memos: &mut Memos) -> Res<Dd> {
-        if self.has_past {
-            // Progressions read the memory, which differs from state to state.
-            self.forget_progressions();
-            memos.forget_compositions();
-        }
+        self.forget_progressions();
+        memos.forget_compositions();
         loop {
-            if self.implications_changed {
-                // Progressions computed so far hold literals closed under fewer implications
-                // than are now known.
-                self.implications_changed = false;
-                self.forget_progressions();
-                memos.forget_compositions();
-            }
+            self.refresh_if_implied(memos);
             let ob = self.obligation_base();
             let replacement = &self.replacement;
             let memo = &mut memos.composed;
@@ -632,15 +623,11 @@ impl Progress<'_> {
                 Ok(t) => t,
                 Err(Stop::Full) => return Err(Fail::Full),
                 Err(Stop::Need(i)) => {
-                    let d = self.delta(self.obligations[i].0)?;
-                    if self.replacement.len() <= i {
-                        self.replacement.resize(i + 1, None);
-                    }
-                    self.replacement[i] = Some(d);
+                    self.progress_obligation(i)?;
                     continue;
                 }
             };
-            if self.has_past && t != self.ff {
+            if t != self.ff {
                 t = t.and(&self.ws.var[self.first_var].not()?)?;
                 for i in 0..self.memory.len() {
                     let now = self.delta(self.memory[i])?;
@@ -654,7 +641,9 @@ impl Progress<'_> {
     }
 
     /// Without past: the diagram of a loaded state's transition, into `out`. The obligations
-    /// below the root are composed as in [`Progress::transition`]; the root's own composition
+    /// below the root are composed by [`compose`], memoized for the whole run (progressions
+    /// are the same in every state; `memos.top` and `memos.cut_ite` are keyed by nodes that
+    /// memo keeps alive, so they are cleared with it); the root's own composition
     /// `ite(δ(ψ), H, L)` is cut as it is made ([`cut_ite`]), so that its nodes above the fluents
     /// — one or more per state, garbage as soon as the state is expanded — are never made.
     fn cut_transition(
@@ -666,11 +655,7 @@ impl Progress<'_> {
     ) -> Res<Ref> {
         let k = self.ws.fluents;
         loop {
-            if self.implications_changed {
-                self.implications_changed = false;
-                self.forget_progressions();
-                memos.forget_compositions();
-            }
+            self.refresh_if_implied(memos);
             let (ob, tt) = (self.obligation_base(), self.tt_id);
             let replacement = &self.replacement;
             let step = obligations.with_manager_shared(|m, e| -> Res<Result<Ref, usize>> {
@@ -713,14 +698,30 @@ impl Progress<'_> {
             })?;
             match step {
                 Ok(root) => return Ok(root),
-                Err(i) => {
-                    let d = self.delta(self.obligations[i].0)?;
-                    if self.replacement.len() <= i {
-                        self.replacement.resize(i + 1, None);
-                    }
-                    self.replacement[i] = Some(d);
-                }
+                Err(i) => self.progress_obligation(i)?,
             }
+        }
+    }
+
+    /// Compute the progression of obligation `i`, which a composition found missing (outside
+    /// the manager's lock: it may add variables).
+    fn progress_obligation(&mut self, i: usize) -> Res<()> {
+        let d = self.delta(self.obligations[i].0)?;
+        if self.replacement.len() <= i {
+            self.replacement.resize(i + 1, None);
+        }
+        self.replacement[i] = Some(d);
+        Ok(())
+    }
+
+    /// When new implications between obligations were found, drop the progressions and
+    /// compositions made so far: they hold literals closed under fewer implications than are
+    /// now known.
+    fn refresh_if_implied(&mut self, memos: &mut Memos) {
+        if self.implications_changed {
+            self.implications_changed = false;
+            self.forget_progressions();
+            memos.forget_compositions();
         }
     }
 
