@@ -47,6 +47,16 @@ impl Ref {
     pub(crate) fn index(self) -> usize {
         self.0 as usize
     }
+
+    /// The reference as one word (below `u32::MAX`), for tables that store references.
+    pub(crate) fn to_bits(self) -> u32 {
+        self.0
+    }
+
+    /// The reference whose [`Ref::to_bits`] is `bits`.
+    pub(crate) fn from_bits(bits: u32) -> Ref {
+        Ref(bits)
+    }
 }
 
 /// An inner node: `var` decides between `lo` (false) and `hi` (true).
@@ -110,6 +120,17 @@ impl Diagram {
                 Ref(id)
             }
         }
+    }
+
+    /// Append the node `var ? hi : lo` without looking for an equal one: the caller knows it is
+    /// reduced (`lo != hi`) and distinct from every node of the table. A table built this way
+    /// is read-only, like [`Diagram::frozen`] (`mk` would not find its nodes).
+    pub(crate) fn push_distinct(&mut self, var: u16, lo: Ref, hi: Ref) -> Ref {
+        debug_assert_ne!(lo, hi);
+        let id = self.nodes.len() as u32;
+        debug_assert!(id < LEAF, "more than 2^31 diagram nodes");
+        self.nodes.push(Node { var, lo, hi });
+        Ref(id)
     }
 
     /// A table to read only: `nodes` must already be reduced and distinct, children first

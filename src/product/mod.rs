@@ -21,6 +21,7 @@
 //! enumerated. [`equivalent`] explores the xor product lazily and stops at the first pair on
 //! which the operands disagree.
 
+mod pair_map;
 pub(crate) mod shared;
 
 use std::collections::VecDeque;

@@ -6,14 +6,23 @@
 //! states is combined once). Leaves pair up into product states. Decided pairs — where one side
 //! is a sink that fixes the verdict, or both are sinks — are replaced by one sink per verdict,
 //! as in [`super::product_with_config`]. Letters are never enumerated.
+//!
+//! *Distinct by construction*: the operands' diagrams are reduced and hash-consed, so a
+//! reference names one function from letters to operand states, and different references name
+//! different functions. The product's node for a pair of references maps each letter to the
+//! product state of the two operands' targets; when different pairs of operand states are
+//! always different product states (no sink collapses two pairs: see
+//! [`pairs_stay_apart`]), different pairs of references give different functions, hence
+//! different nodes, and none is reduced away (the split variable separates one side). Such a
+//! product appends its nodes without a unique table — which measured half of conj_f's time
+//! (every product there is of this kind). Otherwise each node goes through [`Diagram::mk`].
 
-use rustc_hash::FxHashMap;
-
+use super::pair_map::PairMap;
 use super::{BoolOp, ProductError};
 use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
 
 /// A product state: a pair of operand states, or a decided sink.
-#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, PartialEq, Eq)]
 enum Key {
     Pair(u32, u32),
     Sink(bool),
@@ -26,6 +35,42 @@ fn sinks(d: &SharedDfa) -> Vec<Option<bool>> {
         .collect()
 }
 
+/// A reference of `d` as a dense coordinate: inner nodes first, then leaves.
+fn coordinate(d: &SharedDfa, r: Ref) -> u32 {
+    match r.target() {
+        Some(t) => d.diagram.len() as u32 + t,
+        None => r.index() as u32,
+    }
+}
+
+/// The number of coordinates of `d`'s references.
+fn coordinates(d: &SharedDfa) -> usize {
+    d.diagram.len() + d.num_states()
+}
+
+/// The verdict of `op` when one side (the left one if `left`) is a sink of verdict `v`,
+/// if that fixes it whatever the other side does.
+fn fixed_by(op: BoolOp, v: bool, left: bool) -> Option<bool> {
+    let f = |w: bool| if left { op.apply(v, w) } else { op.apply(w, v) };
+    (f(false) == f(true)).then(|| f(false))
+}
+
+/// Whether every product state is one pair of operand states under `op`: no sink of either
+/// side fixes the verdict (which sends all its pairs to one sink) and there is at most one pair
+/// of sinks (pairs of sinks are decided).
+fn pairs_stay_apart(sink_a: &[Option<bool>], sink_b: &[Option<bool>], op: BoolOp) -> bool {
+    let fixing_a = sink_a
+        .iter()
+        .flatten()
+        .any(|&v| fixed_by(op, v, true).is_some());
+    let fixing_b = sink_b
+        .iter()
+        .flatten()
+        .any(|&v| fixed_by(op, v, false).is_some());
+    let count = |s: &[Option<bool>]| s.iter().flatten().count();
+    !fixing_a && !fixing_b && count(sink_a) * count(sink_b) <= 1
+}
+
 struct Builder<'a> {
     a: &'a SharedDfa,
     b: &'a SharedDfa,
@@ -33,9 +78,15 @@ struct Builder<'a> {
     sink_b: Vec<Option<bool>>,
     op: BoolOp,
     keys: Vec<Key>,
-    index: FxHashMap<Key, u32>,
-    memo: FxHashMap<(Ref, Ref), Ref>,
+    /// State ids of the pairs, by operand states.
+    index: PairMap,
+    /// State ids of the decided sinks, rejecting and accepting.
+    sink_ids: [Option<u32>; 2],
+    /// The product diagram of each pair of references, by [`coordinate`]s.
+    memo: PairMap,
     diagram: Diagram,
+    /// Nodes are appended without hash-consing (see the module documentation).
+    distinct: bool,
     max_states: usize,
 }
 
@@ -43,20 +94,20 @@ impl Builder<'_> {
     fn key(&self, x: u32, y: u32) -> Key {
         let (sa, sb) = (self.sink_a[x as usize], self.sink_b[y as usize]);
         let op = self.op;
-        let fixed_by = |v: bool, left: bool| {
-            let f = |w: bool| if left { op.apply(v, w) } else { op.apply(w, v) };
-            (f(false) == f(true)).then(|| f(false))
-        };
         match (sa, sb) {
             (Some(va), Some(vb)) => Key::Sink(op.apply(va, vb)),
-            (Some(va), None) => fixed_by(va, true).map_or(Key::Pair(x, y), Key::Sink),
-            (None, Some(vb)) => fixed_by(vb, false).map_or(Key::Pair(x, y), Key::Sink),
+            (Some(va), None) => fixed_by(op, va, true).map_or(Key::Pair(x, y), Key::Sink),
+            (None, Some(vb)) => fixed_by(op, vb, false).map_or(Key::Pair(x, y), Key::Sink),
             (None, None) => Key::Pair(x, y),
         }
     }
 
     fn state(&mut self, key: Key) -> Result<u32, ProductError> {
-        if let Some(&id) = self.index.get(&key) {
+        let known = match key {
+            Key::Pair(x, y) => self.index.get(x, y),
+            Key::Sink(v) => self.sink_ids[usize::from(v)],
+        };
+        if let Some(id) = known {
             return Ok(id);
         }
         if self.keys.len() >= self.max_states {
@@ -66,7 +117,10 @@ impl Builder<'_> {
         }
         let id = self.keys.len() as u32;
         self.keys.push(key);
-        self.index.insert(key, id);
+        match key {
+            Key::Pair(x, y) => self.index.insert(x, y, id),
+            Key::Sink(v) => self.sink_ids[usize::from(v)] = Some(id),
+        }
         Ok(id)
     }
 
@@ -75,8 +129,9 @@ impl Builder<'_> {
             let key = self.key(x, y);
             return Ok(Ref::leaf(self.state(key)?));
         }
-        if let Some(&r) = self.memo.get(&(ra, rb)) {
-            return Ok(r);
+        let (ca, cb) = (coordinate(self.a, ra), coordinate(self.b, rb));
+        if let Some(bits) = self.memo.get(ca, cb) {
+            return Ok(Ref::from_bits(bits));
         }
         let node = |d: &SharedDfa, r: Ref| r.target().is_none().then(|| d.diagram.node(r));
         let (na, nb) = (node(self.a, ra), node(self.b, rb));
@@ -90,8 +145,12 @@ impl Builder<'_> {
         let ((a0, a1), (b0, b1)) = (split(na, ra), split(nb, rb));
         let lo = self.apply(a0, b0)?;
         let hi = self.apply(a1, b1)?;
-        let r = self.diagram.mk(var, lo, hi);
-        self.memo.insert((ra, rb), r);
+        let r = if self.distinct {
+            self.diagram.push_distinct(var, lo, hi)
+        } else {
+            self.diagram.mk(var, lo, hi)
+        };
+        self.memo.insert(ca, cb, r.to_bits());
         Ok(r)
     }
 }
@@ -104,16 +163,32 @@ pub(crate) fn product_shared(
     op: BoolOp,
     max_states: usize,
 ) -> Result<SharedDfa, ProductError> {
+    let (sink_a, sink_b) = (sinks(a), sinks(b));
+    let distinct = pairs_stay_apart(&sink_a, &sink_b, op);
+    build(a, b, op, max_states, sink_a, sink_b, distinct)
+}
+
+fn build(
+    a: &SharedDfa,
+    b: &SharedDfa,
+    op: BoolOp,
+    max_states: usize,
+    sink_a: Vec<Option<bool>>,
+    sink_b: Vec<Option<bool>>,
+    distinct: bool,
+) -> Result<SharedDfa, ProductError> {
     let mut builder = Builder {
         a,
         b,
-        sink_a: sinks(a),
-        sink_b: sinks(b),
+        sink_a,
+        sink_b,
         op,
         keys: Vec::new(),
-        index: FxHashMap::default(),
-        memo: FxHashMap::default(),
+        index: PairMap::new(a.num_states(), b.num_states()),
+        sink_ids: [None; 2],
+        memo: PairMap::new(coordinates(a), coordinates(b)),
         diagram: Diagram::default(),
+        distinct,
         max_states,
     };
     let first = builder.key(a.initial, b.initial);
@@ -188,6 +263,73 @@ mod tests {
                 }
             }
         }
+    }
+
+    fn translated(ab: &Arc<Alphabet>, text: &str) -> SharedDfa {
+        use crate::syntax::{Arena, Dialect, parse_formula};
+        use crate::translate::{TranslateConfig, translate_with_alphabet};
+        let mut arena = Arena::new();
+        let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+        let d = translate_with_alphabet(&arena, f, ab, &TranslateConfig::default()).unwrap();
+        SharedDfa::from_dfa(&d)
+    }
+
+    /// How many nodes of `d` repeat an earlier node.
+    fn repeated_nodes(d: &Diagram) -> usize {
+        let mut seen = std::collections::HashSet::new();
+        d.nodes()
+            .iter()
+            .filter(|n| !seen.insert((n.var, n.lo, n.hi)))
+            .count()
+    }
+
+    /// Where pairs stay apart, appending nodes without a unique table gives the very diagram
+    /// that hash-consing gives; where they do not, it would repeat nodes on some products (so
+    /// the rule is needed, not just safe).
+    #[test]
+    fn products_built_without_hash_consing_equal_hash_consed_ones() {
+        let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
+        let texts = [
+            "F a",
+            "F b & F c",
+            "G(a -> F b)",
+            "a U b",
+            "X c",
+            "G !a",
+            "!F(a & b)",
+            "b | F a",
+            "G F c",
+            "F(a & X b)",
+        ];
+        let parts: Vec<SharedDfa> = texts.iter().map(|t| translated(&ab, t)).collect();
+        let (mut apart, mut repeating) = (0, 0);
+        for a in &parts {
+            for b in &parts {
+                for op in [
+                    BoolOp::And,
+                    BoolOp::Or,
+                    BoolOp::Xor,
+                    BoolOp::Implies,
+                    BoolOp::Equiv,
+                ] {
+                    let (sa, sb) = (sinks(a), sinks(b));
+                    let stay = pairs_stay_apart(&sa, &sb, op);
+                    let hashed = build(a, b, op, 1000, sa.clone(), sb.clone(), false).unwrap();
+                    assert_eq!(repeated_nodes(&hashed.diagram), 0);
+                    let pushed = build(a, b, op, 1000, sa, sb, true).unwrap();
+                    if stay {
+                        apart += 1;
+                        assert_eq!(pushed.diagram.nodes(), hashed.diagram.nodes());
+                        assert_eq!(pushed.roots, hashed.roots);
+                        assert_eq!(pushed.accepting, hashed.accepting);
+                    } else if repeated_nodes(&pushed.diagram) > 0 {
+                        repeating += 1;
+                    }
+                }
+            }
+        }
+        assert!(apart >= 50, "only {apart} products kept pairs apart");
+        assert!(repeating > 0, "no product needed hash-consing");
     }
 
     #[test]
