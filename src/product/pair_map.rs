@@ -6,8 +6,8 @@
 //! hashing, no rehash as it fills. The grid is allocated zeroed and never written where no pair
 //! lands, so the operating system provides its pages only as pairs reach them. A grid of at
 //! most [`DENSE_CELLS`] cells is used from the start; a larger one (up to [`MAX_CELLS`]) only
-//! once a hash map has filled a [`DENSITY`]-th of it, so that pairs scattered one to a page over
-//! a grid of gigabytes cannot cost more than a few times the hash map they replace. On
+//! once a hash map has filled a [`DENSITY`]-th of it, so that pairs scattered one to a page
+//! cannot cost much more than the hash map they replace. On
 //! conj_f n = 24 the last product's memo has 2·10^8 pairs on a grid of 7.5·10^8 cells, resident
 //! 0.8 GB where the hash map took about 4 GB and most of the time (docs/scaling.md).
 //!
@@ -16,8 +16,11 @@
 
 use rustc_hash::FxHashMap;
 
-/// Grids up to 2^26 cells (256 MiB of address space) are dense from the start.
-pub(super) const DENSE_CELLS: usize = 1 << 26;
+/// Grids up to 2^16 cells (256 KiB, 64 pages) are dense from the start. Larger ones cost a page
+/// fault for every page that a pair reaches first: with grids up to 2^26 cells dense from the
+/// start, breakout_ev_r2 (many products of few, scattered pairs) measured 2.4–3.3× slower at
+/// n = 80–128 (0.019–0.034 s against 0.0065–0.0145 s).
+pub(super) const DENSE_CELLS: usize = 1 << 16;
 
 /// No grid is larger than 2^30 cells (4 GiB of address space).
 pub(super) const MAX_CELLS: usize = 1 << 30;
