@@ -15,14 +15,6 @@ use bolt::product::{
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
-const OPS: [BoolOp; 5] = [
-    BoolOp::And,
-    BoolOp::Or,
-    BoolOp::Xor,
-    BoolOp::Implies,
-    BoolOp::Equiv,
-];
-
 fn random_dfa(ab: &Arc<Alphabet>, rng: &mut Pcg64, max_states: usize) -> Dfa {
     let n = rng.random_range(1..=max_states);
     let mut d = Dfa::new(ab.clone(), n, StateId(rng.random_range(0..n) as u32));
@@ -104,7 +96,7 @@ fn products_agree_with_both_operands_on_random_words() {
     let mut rng = Pcg64::seed_from_u64(7);
     for _ in 0..40 {
         let (x, y) = (random_dfa(&ab, &mut rng, 6), random_dfa(&ab, &mut rng, 6));
-        for op in OPS {
+        for op in BoolOp::ALL {
             for collapse in [true, false] {
                 let p =
                     product_with_config(&x, &y, op, &ProductConfig::new().collapse_sinks(collapse))
@@ -131,7 +123,7 @@ fn products_agree_with_both_operands_on_every_short_word() {
     let mut rng = Pcg64::seed_from_u64(11);
     for _ in 0..15 {
         let (x, y) = (random_dfa(&ab, &mut rng, 5), random_dfa(&ab, &mut rng, 5));
-        for op in OPS {
+        for op in BoolOp::ALL {
             let p = product(&x, &y, op).unwrap();
             p.validate().unwrap();
             for w in &words {

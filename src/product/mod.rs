@@ -50,6 +50,21 @@ pub enum BoolOp {
 }
 
 impl BoolOp {
+    /// Every operator, in declaration order.
+    ///
+    /// ```
+    /// use bolt::product::BoolOp;
+    /// let symmetric = BoolOp::ALL.iter().filter(|op| op.apply(true, false) == op.apply(false, true));
+    /// assert_eq!(symmetric.count(), 4);
+    /// ```
+    pub const ALL: [BoolOp; 5] = [
+        BoolOp::And,
+        BoolOp::Or,
+        BoolOp::Xor,
+        BoolOp::Implies,
+        BoolOp::Equiv,
+    ];
+
     /// The operator on two verdicts.
     ///
     /// ```

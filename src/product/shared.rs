@@ -240,13 +240,7 @@ mod tests {
     fn shared_product_agrees_with_the_guard_product_on_every_short_word() {
         let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
         let (x, y) = (seen(&ab, 0), seen(&ab, 1));
-        for op in [
-            BoolOp::And,
-            BoolOp::Or,
-            BoolOp::Xor,
-            BoolOp::Implies,
-            BoolOp::Equiv,
-        ] {
+        for op in BoolOp::ALL {
             let shared =
                 product_shared(&SharedDfa::from_dfa(&x), &SharedDfa::from_dfa(&y), op, 100)
                     .unwrap()
@@ -305,13 +299,7 @@ mod tests {
         let (mut apart, mut repeating) = (0, 0);
         for a in &parts {
             for b in &parts {
-                for op in [
-                    BoolOp::And,
-                    BoolOp::Or,
-                    BoolOp::Xor,
-                    BoolOp::Implies,
-                    BoolOp::Equiv,
-                ] {
+                for op in BoolOp::ALL {
                     let (sa, sb) = (sinks(a), sinks(b));
                     let stay = pairs_stay_apart(&sa, &sb, op);
                     let hashed = build(a, b, op, 1000, sa.clone(), sb.clone(), false).unwrap();
