@@ -64,13 +64,16 @@ impl<T> std::ops::Index<u32> for NodeMap<T> {
 }
 
 /// A map from node ids to `u32` values other than `u32::MAX` (which marks an empty slot): the
-/// same as a [`NodeMap<u32>`] in half the memory, for the maps that grow with the states (the
-/// state of each function, the chains of a [`TripleMap`]: 67 M slots each at nth_last n = 24).
+/// same as a [`NodeMap<u32>`] in half the memory, for the state of each function (67 M slots at
+/// nth_last n = 24).
 #[derive(Default)]
 pub(super) struct NodeIndex {
     slots: Vec<u32>,
     touched: Vec<u32>,
 }
+
+/// The empty slot of a [`NodeIndex`].
+const END: u32 = u32::MAX;
 
 impl NodeIndex {
     pub(super) fn get(&self, id: u32) -> Option<u32> {
@@ -98,56 +101,9 @@ impl NodeIndex {
     }
 }
 
-/// A map from triples of node ids `(f, g, h)` to `T`, dense on `h`: the triples with a given
-/// `h` form a chain, which progression's triples keep short (the `ite` of a state's root
-/// obligation, whose else-branch is usually its own). Replaces a hash map of tens of millions
-/// of triples on nth_last n = 22–24.
-pub(super) struct TripleMap<T> {
-    head: NodeIndex,
-    /// `(f, g, value, next entry of the same h)`.
-    entries: Vec<(u32, u32, T, u32)>,
-}
-
-const END: u32 = u32::MAX;
-
-impl<T> Default for TripleMap<T> {
-    fn default() -> Self {
-        TripleMap {
-            head: NodeIndex::default(),
-            entries: Vec::new(),
-        }
-    }
-}
-
-impl<T> TripleMap<T> {
-    pub(super) fn get(&self, (f, g, h): (u32, u32, u32)) -> Option<&T> {
-        let mut e = self.head.get(h)?;
-        while e != END {
-            let (ef, eg, ref value, next) = self.entries[e as usize];
-            if (ef, eg) == (f, g) {
-                return Some(value);
-            }
-            e = next;
-        }
-        None
-    }
-
-    /// Add the value of a triple that is not in the map.
-    pub(super) fn insert_new(&mut self, (f, g, h): (u32, u32, u32), value: T) {
-        let next = self.head.get(h).unwrap_or(END);
-        self.head.insert(h, self.entries.len() as u32);
-        self.entries.push((f, g, value, next));
-    }
-
-    pub(super) fn clear(&mut self) {
-        self.head.clear();
-        self.entries.clear();
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{NodeIndex, NodeMap, TripleMap};
+    use super::{NodeIndex, NodeMap};
     use proptest::prelude::*;
     use std::collections::HashMap;
 
@@ -172,26 +128,6 @@ mod tests {
                     prop_assert_eq!(map.get(probe), reference.get(&probe));
                     prop_assert_eq!(map.contains(probe), reference.contains_key(&probe));
                     prop_assert_eq!(index.get(probe), reference.get(&probe).copied());
-                }
-            }
-        }
-
-        /// The triple map behaves as a hash map of triples under inserts of new triples and
-        /// clears.
-        #[test]
-        fn triples_behave_as_a_hash_map(ops in prop::collection::vec((0u32..6, 0u32..6, 0u32..40, any::<u8>(), 0u8..30), 0..300)) {
-            let mut dense = TripleMap::default();
-            let mut reference = HashMap::new();
-            for (f, g, h, value, op) in ops {
-                if op == 0 {
-                    dense.clear();
-                    reference.clear();
-                } else if let std::collections::hash_map::Entry::Vacant(e) = reference.entry((f, g, h)) {
-                    e.insert(value);
-                    dense.insert_new((f, g, h), value);
-                }
-                for (f, g, h) in (0..6).flat_map(|f| (0..6).flat_map(move |g| (0..40).map(move |h| (f, g, h)))) {
-                    prop_assert_eq!(dense.get((f, g, h)), reference.get(&(f, g, h)));
                 }
             }
         }
