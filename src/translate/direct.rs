@@ -45,7 +45,7 @@ use oxidd::{BooleanFunction, Function, HasLevel, InnerNode, Manager, ManagerRef,
 use oxidd_core::LevelView;
 use rustc_hash::FxHashMap;
 
-use super::node_map::{NodeIndex, NodeMap};
+use super::node_map::{NodeIndex, NodeMap, TripleMap};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
 use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
@@ -914,7 +914,7 @@ fn cut_ite<'a, 'id>(
         return states.leaf(m, successor.as_edge(m));
     }
     let key = (id, node_id(g), node_id(h));
-    if let Some(&r) = memos.cut_ite.get(&key) {
+    if let Some(&r) = memos.cut_ite.get(key) {
         return Ok(r);
     }
     let split = |e: DdRef<'a, DdEdge<'id>>| -> (DdRef<'a, DdEdge<'id>>, DdRef<'a, DdEdge<'id>>) {
@@ -930,7 +930,7 @@ fn cut_ite<'a, 'id>(
     let hi = cut_ite(m, [f1, g1, h1], k, tt, out, memos, states)?;
     let lo = cut_ite(m, [f0, g0, h0], k, tt, out, memos, states)?;
     let r = out.mk(v as u16, lo, hi);
-    memos.cut_ite.insert(key, r);
+    memos.cut_ite.insert_new(key, r);
     Ok(r)
 }
 
@@ -1190,7 +1190,7 @@ struct Memos {
     composed: NodeMap<Dd>,
     accepted: NodeMap<bool>,
     top: NodeMap<Ref>,
-    cut_ite: FxHashMap<(u32, u32, u32), Ref>,
+    cut_ite: TripleMap<Ref>,
 }
 
 impl Memos {

@@ -9,6 +9,8 @@
 //!
 //! Invariant: `touched` lists every id whose slot is `Some`, each once.
 
+use rustc_hash::FxHashMap;
+
 /// A map from node ids (`u32`) to `T`.
 pub(super) struct NodeMap<T> {
     slots: Vec<Option<T>>,
@@ -101,9 +103,82 @@ impl NodeIndex {
     }
 }
 
+/// A map from triples of node ids `(f, g, h)` to `T`, dense on `h`: the first [`CHAIN`]
+/// triples with a given `h` form a chain from `h`'s slot, found without hashing, and further
+/// triples with that `h` go to a hash map. nth_last's triples have distinct else-branches `h`
+/// (its states' own), and the dense chains measured 15–20 % faster there than a hash map of all
+/// triples (locality: recent states have nearby node ids); conjunctions translated directly
+/// share a few `h` among most of their triples, and unbounded chains made them 200× slower.
+///
+/// Invariant: a triple is in the overflow map only if its `h` has a chain of `CHAIN` entries.
+pub(super) struct TripleMap<T> {
+    head: NodeIndex,
+    /// `(f, g, value, next entry of the same h)`.
+    entries: Vec<(u32, u32, T, u32)>,
+    overflow: FxHashMap<(u32, u32, u32), T>,
+}
+
+/// The longest chain walked.
+const CHAIN: usize = 4;
+
+impl<T> Default for TripleMap<T> {
+    fn default() -> Self {
+        TripleMap {
+            head: NodeIndex::default(),
+            entries: Vec::new(),
+            overflow: FxHashMap::default(),
+        }
+    }
+}
+
+impl<T> TripleMap<T> {
+    /// The value of a triple, and the length of its `h`'s chain.
+    fn find(&self, (f, g, h): (u32, u32, u32)) -> (Option<&T>, usize) {
+        let mut e = self.head.get(h).unwrap_or(END);
+        let mut len = 0;
+        while e != END {
+            let (ef, eg, ref value, next) = self.entries[e as usize];
+            if (ef, eg) == (f, g) {
+                return (Some(value), len);
+            }
+            len += 1;
+            e = next;
+        }
+        (None, len)
+    }
+
+    pub(super) fn get(&self, key: (u32, u32, u32)) -> Option<&T> {
+        match self.find(key) {
+            (Some(v), _) => Some(v),
+            (None, CHAIN) => self.overflow.get(&key),
+            (None, _) => None,
+        }
+    }
+
+    /// Add the value of a triple that is not in the map.
+    pub(super) fn insert_new(&mut self, key: (u32, u32, u32), value: T) {
+        let (found, len) = self.find(key);
+        debug_assert!(found.is_none());
+        if len == CHAIN {
+            self.overflow.insert(key, value);
+            return;
+        }
+        let h = key.2;
+        let next = self.head.get(h).unwrap_or(END);
+        self.head.insert(h, self.entries.len() as u32);
+        self.entries.push((key.0, key.1, value, next));
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.head.clear();
+        self.entries.clear();
+        self.overflow.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{NodeIndex, NodeMap};
+    use super::{NodeIndex, NodeMap, TripleMap};
     use proptest::prelude::*;
     use std::collections::HashMap;
 
@@ -128,6 +203,26 @@ mod tests {
                     prop_assert_eq!(map.get(probe), reference.get(&probe));
                     prop_assert_eq!(map.contains(probe), reference.contains_key(&probe));
                     prop_assert_eq!(index.get(probe), reference.get(&probe).copied());
+                }
+            }
+        }
+
+        /// The triple map behaves as a hash map of triples under inserts of new triples and
+        /// clears, with chains past their bound (few `h` values, many `(f, g)` on each).
+        #[test]
+        fn triples_behave_as_a_hash_map(ops in prop::collection::vec((0u32..6, 0u32..6, 0u32..40, any::<u8>(), 0u8..30), 0..300)) {
+            let mut dense = TripleMap::default();
+            let mut reference = HashMap::new();
+            for (f, g, h, value, op) in ops {
+                if op == 0 {
+                    dense.clear();
+                    reference.clear();
+                } else if let std::collections::hash_map::Entry::Vacant(e) = reference.entry((f, g, h)) {
+                    e.insert(value);
+                    dense.insert_new((f, g, h), value);
+                }
+                for (f, g, h) in (0..6).flat_map(|f| (0..6).flat_map(move |g| (0..40).map(move |h| (f, g, h)))) {
+                    prop_assert_eq!(dense.get((f, g, h)), reference.get(&(f, g, h)));
                 }
             }
         }
