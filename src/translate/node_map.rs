@@ -178,9 +178,26 @@ impl<T> TripleMap<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::{NodeIndex, NodeMap, TripleMap};
+    use super::{CHAIN, NodeIndex, NodeMap, TripleMap};
     use proptest::prelude::*;
     use std::collections::HashMap;
+
+    /// Triples sharing one else-branch never make a lookup walk more than a few entries: the
+    /// unbounded chains of the fifth session walked one entry per triple.
+    #[test]
+    fn chains_stay_bounded_when_triples_share_an_else_branch() {
+        let mut map = TripleMap::default();
+        for f in 0..1000 {
+            map.insert_new((f, f % 7, 3), f);
+        }
+        for f in 0..1000 {
+            let (found, walked) = map.find((f, f % 7, 3));
+            assert!(walked <= 8, "walked {walked} entries for triple {f}");
+            assert_eq!(found.or_else(|| map.get((f, f % 7, 3))), Some(&f));
+        }
+        assert_eq!(map.get((5, 0, 3)), None);
+        assert_eq!(map.overflow.len(), 1000 - CHAIN);
+    }
 
     proptest! {
         /// Both maps behave as a hash map under any sequence of inserts and clears.
