@@ -194,9 +194,11 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
 
 /// The numbering of one Moore round: (class, relabelled root) pairs get ids in order of first
 /// appearance. Roots index a dense head array (they are nodes of the round's table or class
-/// leaves), each the start of a chain of the classes seen with that root — almost always one,
-/// since states with equal transitions usually share their class. No hashing: on the 8·10^6
-/// states of nth_last n = 22 the hash map it replaces was most of minimization.
+/// leaves), each the start of a chain of the classes seen with that root. A chain holds at most
+/// two classes: states split by an earlier round's signatures have different signatures under
+/// every finer partition, so states with one relabelled root were only ever told apart by the
+/// initial partition, acceptance. No hashing: on the 8·10^6 states of nth_last n = 22 the hash
+/// map it replaces was most of minimization.
 #[derive(Default)]
 struct Signatures {
     head: Vec<u32>,
