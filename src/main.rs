@@ -35,6 +35,12 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Large translations are bound by the first touch of their tables, which transparent huge
+    // pages made several times slower on the machines measured (see `translate::pages`). It
+    // changes speed only, so a system without the switch just goes on.
+    if std::env::var_os("BOLT_HUGE_PAGES").is_none_or(|v| v != "1") {
+        let _ = bolt::translate::disable_huge_pages();
+    }
     let cli = Cli::parse();
     let outcome = match cli.command {
         None => cli::demo::run(),

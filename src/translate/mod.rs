@@ -15,6 +15,7 @@ mod compositional;
 mod direct;
 mod node_map;
 mod order;
+mod pages;
 
 use std::sync::Arc;
 
@@ -25,6 +26,7 @@ use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula};
 
 pub use order::VariableOrder;
+pub use pages::{disable_huge_pages, huge_pages_disabled};
 
 /// How to build the DFA.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]

@@ -1,0 +1,52 @@
+//! Whether this process backs large tables with transparent huge pages.
+//!
+//! The direct translation's BDD manager (oxidd) asks the kernel for transparent huge pages on
+//! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). On the virtual machines bolt is
+//! measured on (2 cores, Firecracker) the first touch of a huge page is far slower per byte
+//! than that of ordinary 4 KiB pages: a C program touching 2 GiB measured 0.09–0.11 GB/s with
+//! huge pages against 1.5–1.75 GB/s without (0.24 GB/s on memory the host had not backed yet),
+//! and perf gave page zeroing under oxidd's table growth 37 % of nth_last n = 22. Translations
+//! that make millions of nodes are bound by that first touch, so the `bolt` command turns huge
+//! pages off for itself (and the processes it starts) unless `BOLT_HUGE_PAGES=1`; a library
+//! user chooses by calling [`disable_huge_pages`] or not. The figures are in docs/scaling.md.
+//!
+//! The switch is the process's own (Linux `PR_SET_THP_DISABLE`): it does not change what bolt
+//! computes, only how fast, and it is inherited by child processes.
+
+/// Stop this process (and the processes it starts later) from being given transparent huge
+/// pages; `Ok(false)` where the system has no such switch (not Linux).
+///
+/// ```
+/// // Affects only speed: translations give the same automata either way.
+/// let switched = bolt::translate::disable_huge_pages().unwrap();
+/// assert_eq!(switched, cfg!(target_os = "linux"));
+/// ```
+pub fn disable_huge_pages() -> std::io::Result<bool> {
+    #[cfg(target_os = "linux")]
+    {
+        // SAFETY: PR_SET_THP_DISABLE takes plain integer arguments and touches no memory of ours.
+        let rc = unsafe { libc::prctl(libc::PR_SET_THP_DISABLE, 1, 0, 0, 0) };
+        if rc != 0 {
+            return Err(std::io::Error::last_os_error());
+        }
+        Ok(true)
+    }
+    #[cfg(not(target_os = "linux"))]
+    Ok(false)
+}
+
+/// Whether huge pages are off for this process (`false` where there is no switch).
+///
+/// ```
+/// bolt::translate::disable_huge_pages().unwrap();
+/// assert_eq!(bolt::translate::huge_pages_disabled(), cfg!(target_os = "linux"));
+/// ```
+pub fn huge_pages_disabled() -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        // SAFETY: as above; PR_GET_THP_DISABLE returns the flag.
+        (unsafe { libc::prctl(libc::PR_GET_THP_DISABLE, 0, 0, 0, 0) }) == 1
+    }
+    #[cfg(not(target_os = "linux"))]
+    false
+}
