@@ -7,21 +7,72 @@
 //! n = 12). Clearing touches only the entries set since the last clear, so a memo cleared for
 //! every state (formulas with past) costs what it holds, not the table's size.
 //!
-//! Invariant: `touched` lists every id whose slot is `Some`, each once.
+//! Memory is what large translations pay for most (its first touch, see
+//! `translate::pages`), so the vectors grow by a quarter, not double (at nth_last n = 24 the
+//! ids end just past 2^26 and doubling gave the state index 2^27 slots, half of them never
+//! used), and the list of entries set stops being kept once it would be longer than an eighth
+//! of the slots: the next clear resets every slot, at most eight times the cost of the entries
+//! it clears (the lists were 0.6 GB of nth_last n = 24).
+//!
+//! Invariant: unless `Touched::all`, `touched` lists every id whose slot is set, each once.
 
 use rustc_hash::FxHashMap;
+
+/// The ids set since the last clear, or `all` once that list grew past an eighth of the slots.
+#[derive(Default)]
+struct Touched {
+    ids: Vec<u32>,
+    all: bool,
+}
+
+impl Touched {
+    /// Note that `id` was set (it was empty), in a map of `slots` slots.
+    fn note(&mut self, id: u32, slots: usize) {
+        if self.all {
+            return;
+        }
+        if self.ids.len() >= 64 && self.ids.len() * 8 >= slots {
+            self.all = true;
+            self.ids = Vec::new();
+        } else {
+            self.ids.push(id);
+        }
+    }
+
+    /// Empty `slots` (those listed, or all of them) and start listing again.
+    fn clear<S>(&mut self, slots: &mut [S], empty: impl Fn() -> S) {
+        if self.all {
+            slots.iter_mut().for_each(|s| *s = empty());
+            self.all = false;
+        } else {
+            for &id in &self.ids {
+                slots[id as usize] = empty();
+            }
+        }
+        self.ids.clear();
+    }
+}
+
+/// Make `slots` long enough for index `i`, growing by at least a quarter (amortized constant
+/// per insert; large vectors are moved by the allocator without copying).
+fn grow<S>(slots: &mut Vec<S>, i: usize, empty: impl FnMut() -> S) {
+    if i >= slots.len() {
+        let len = (i + 1).max(slots.len() + slots.len() / 4).max(64);
+        slots.resize_with(len, empty);
+    }
+}
 
 /// A map from node ids (`u32`) to `T`.
 pub(super) struct NodeMap<T> {
     slots: Vec<Option<T>>,
-    touched: Vec<u32>,
+    touched: Touched,
 }
 
 impl<T> Default for NodeMap<T> {
     fn default() -> Self {
         NodeMap {
             slots: Vec::new(),
-            touched: Vec::new(),
+            touched: Touched::default(),
         }
     }
 }
@@ -38,21 +89,14 @@ impl<T> NodeMap<T> {
     /// Set the value of `id`, replacing any earlier one.
     pub(super) fn insert(&mut self, id: u32, value: T) {
         let i = id as usize;
-        if i >= self.slots.len() {
-            // Doubling keeps the amortized cost of growth constant per insert.
-            let len = (i + 1).max(2 * self.slots.len()).max(64);
-            self.slots.resize_with(len, || None);
-        }
+        grow(&mut self.slots, i, || None);
         if self.slots[i].replace(value).is_none() {
-            self.touched.push(id);
+            self.touched.note(id, self.slots.len());
         }
     }
 
     pub(super) fn clear(&mut self) {
-        for &id in &self.touched {
-            self.slots[id as usize] = None;
-        }
-        self.touched.clear();
+        self.touched.clear(&mut self.slots, || None);
     }
 }
 
@@ -71,7 +115,7 @@ impl<T> std::ops::Index<u32> for NodeMap<T> {
 #[derive(Default)]
 pub(super) struct NodeIndex {
     slots: Vec<u32>,
-    touched: Vec<u32>,
+    touched: Touched,
 }
 
 /// The empty slot of a [`NodeIndex`].
@@ -86,20 +130,14 @@ impl NodeIndex {
     pub(super) fn insert(&mut self, id: u32, value: u32) {
         debug_assert_ne!(value, END);
         let i = id as usize;
-        if i >= self.slots.len() {
-            let len = (i + 1).max(2 * self.slots.len()).max(64);
-            self.slots.resize(len, END);
-        }
+        grow(&mut self.slots, i, || END);
         if std::mem::replace(&mut self.slots[i], value) == END {
-            self.touched.push(id);
+            self.touched.note(id, self.slots.len());
         }
     }
 
     pub(super) fn clear(&mut self) {
-        for &id in &self.touched {
-            self.slots[id as usize] = END;
-        }
-        self.touched.clear();
+        self.touched.clear(&mut self.slots, || END);
     }
 }
 
@@ -199,15 +237,42 @@ mod tests {
         assert_eq!(map.overflow.len(), 1000 - CHAIN);
     }
 
+    /// Past the listing bound, a clear still empties every slot, and listing starts again.
+    #[test]
+    fn clears_empty_every_slot_once_the_list_stopped() {
+        let mut map = NodeMap::default();
+        let mut index = NodeIndex::default();
+        for round in 0..3u32 {
+            for id in (0..2000).step_by(3) {
+                map.insert(id, id + round);
+                index.insert(id, id + round);
+            }
+            assert!(map.touched.all && index.touched.all);
+            map.clear();
+            index.clear();
+            assert!(!map.touched.all && !index.touched.all);
+            assert!((0..2000).all(|id| map.get(id).is_none() && index.get(id).is_none()));
+            // A few entries are listed again, and only they are cleared.
+            map.insert(7, 1);
+            index.insert(7, 1);
+            assert_eq!(map.touched.ids, [7]);
+            map.clear();
+            index.clear();
+            assert_eq!((map.get(7), index.get(7)), (None, None));
+        }
+    }
+
     proptest! {
-        /// Both maps behave as a hash map under any sequence of inserts and clears.
+        /// Both maps behave as a hash map under any sequence of inserts and clears. Clears come
+        /// once in 10 to 200 operations, so that some runs between clears set enough ids to stop
+        /// the list and others do not.
         #[test]
-        fn behave_as_a_hash_map(ops in prop::collection::vec((0u32..300, 0u32..1000, 0u8..20), 0..400)) {
+        fn behave_as_a_hash_map(ops in prop::collection::vec((0u32..300, 0u32..1000, 0u8..200), 0..400), clears in 1u8..20) {
             let mut map = NodeMap::default();
             let mut index = NodeIndex::default();
             let mut reference = HashMap::new();
             for (id, value, op) in ops {
-                if op == 0 {
+                if op < clears {
                     map.clear();
                     index.clear();
                     reference.clear();
