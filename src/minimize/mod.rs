@@ -165,16 +165,21 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
     let (mut class, mut count) = initial_partition(dfa);
     let nodes = dfa.diagram.nodes();
     let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
-    // Reused by every round: a table allocated afresh each round is page-faulted in again.
+    // Reused by every round: memory allocated afresh is page-faulted in again (see
+    // `translate::pages`); a class vector allocated per round was a fifth of the page faults of
+    // nth_last n = 22 (25 rounds). The table is not reserved at the shared table's size, which
+    // a round can reach: on conj_f n = 22 that cost 0.5 GB more (a round's table there ends at
+    // one node per state, a twelfth of the shared table).
     let mut table = Diagram::default();
-    let mut ids = Signatures::default();
+    let mut ids = Signatures::with_capacity(nodes.len() + class.len(), class.len());
+    let mut next = Vec::with_capacity(class.len());
     loop {
         // One pass over the shared table, children first, relabels every state's diagram at
         // once: equal relabelled roots mean equal transitions up to the current classes.
         // Only equality of the relabelled roots matters, so the table itself is not kept.
         relabel_all(dfa, &class, &mut mapped, &mut table);
         ids.reset(table.len() + count);
-        let mut next = Vec::with_capacity(class.len());
+        next.clear();
         for (s, &root) in dfa.roots.iter().enumerate() {
             // A relabelled root is a node of `table` or a leaf naming a class (< count).
             let r = relabel(&mapped, &class, root);
@@ -182,7 +187,7 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
             next.push(ids.id(slot, class[s]));
         }
         let new_count = ids.len();
-        class = next;
+        std::mem::swap(&mut class, &mut next);
         // Stable when no class split, or when every state is alone in its class (nothing is
         // left to split: this saves the confirming round on DFAs that were minimal already).
         if new_count == count || new_count == class.len() {
@@ -199,7 +204,6 @@ fn moore(dfa: &SharedDfa) -> Vec<u32> {
 /// every finer partition, so states with one relabelled root were only ever told apart by the
 /// initial partition, acceptance. No hashing: on the 8·10^6 states of nth_last n = 22 the hash
 /// map it replaces was most of minimization.
-#[derive(Default)]
 struct Signatures {
     head: Vec<u32>,
     /// Entry `i` is the pair with id `i`: its class and the next entry of its root's chain.
@@ -209,6 +213,14 @@ struct Signatures {
 const NONE: u32 = u32::MAX;
 
 impl Signatures {
+    /// Signatures for rounds of at most `slots` roots and `states` states, without growing.
+    fn with_capacity(slots: usize, states: usize) -> Signatures {
+        Signatures {
+            head: Vec::with_capacity(slots),
+            entries: Vec::with_capacity(states),
+        }
+    }
+
     fn reset(&mut self, slots: usize) {
         self.head.clear();
         self.head.resize(slots, NONE);
