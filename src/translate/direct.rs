@@ -831,12 +831,22 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 struct States {
     function: Vec<Dd>,
     index: NodeIndex,
+    /// The node of the initial state's function when a later state with that function is the
+    /// initial state itself: when the initial state's acceptance is that of its function (it
+    /// differs only when the empty trace is excluded and the function accepts at the end).
+    /// Kept apart otherwise, such a later state was a second copy of the initial state, and the
+    /// constructed DFA one state short of minimal (nth_last: 2^(n+1) + 1 states, and
+    /// minimization rebuilt its whole diagram through a unique table to merge the two).
+    twin: Option<u32>,
     max: usize,
 }
 
 impl States {
     /// The leaf of the state whose function is `e`, added if new.
     fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
+        if self.twin == Some(node_id(e)) {
+            return Ok(Ref::leaf(0));
+        }
         if let Some(id) = self.index.get(node_id(e)) {
             return Ok(Ref::leaf(id));
         }
@@ -1117,12 +1127,22 @@ impl Run<'_> {
 
         // State 0 is the initial state, kept apart from every other state because it alone
         // decides the empty trace (a later state with the same obligations may accept where it
-        // must not).
-        let root_obligation = p.obligation(self.root, Kind::Plain)?;
+        // must not), unless its acceptance is that of its function (`States::twin`). Without
+        // past, a formula's value at the end is a constant, so "the root holds here" is the
+        // strong or weak obligation of the root by that value — the very variable that a later
+        // state holding the root again has (`F φ` re-entering `F φ`), which makes the two
+        // states one function; with past, end values read the memory, and the root is plain.
+        let root_kind = match (self.has_past, p.at_end(self.root)) {
+            (true, _) => Kind::Plain,
+            (false, true) => Kind::Weak,
+            (false, false) => Kind::Strong,
+        };
+        let root_obligation = p.obligation(self.root, root_kind)?;
         p.discover(self.root)?;
+        let accepts_at_end = p.accepting(&root_obligation, &mut NodeMap::default());
         let initial_accepting = match self.config.empty_trace {
             EmptyTrace::Exclude => false,
-            EmptyTrace::Include => p.accepting(&root_obligation, &mut NodeMap::default()),
+            EmptyTrace::Include => accepts_at_end,
         };
         let mut initial_state = root_obligation;
         if self.has_past {
@@ -1132,9 +1152,12 @@ impl Run<'_> {
             }
         }
 
+        let twin = (accepts_at_end == initial_accepting)
+            .then(|| initial_state.with_manager_shared(|_, e| node_id(e)));
         let mut states = States {
             function: vec![initial_state],
             index: NodeIndex::default(),
+            twin,
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();
@@ -1342,6 +1365,9 @@ fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<usize> {
                     let id = f.with_manager_shared(|_, e| node_id(e));
                     states.index.insert(id, i as u32);
                 }
+                if states.twin.is_some() {
+                    states.twin = Some(functions[0].with_manager_shared(|_, e| node_id(e)));
+                }
                 states.function = functions;
                 return Ok(before);
             }
@@ -1404,11 +1430,54 @@ mod tests {
             tight.nodes > 16,
             "the first table was too small and had to grow"
         );
-        // The initial state is kept apart from the equal state {F(p ∧ X^7 last)} reached later.
-        assert_eq!(retried.num_states(), (1 << 8) + 1);
+        // The state {F(p ∧ X^7 last)} reached later is the initial state itself.
+        assert_eq!(retried.num_states(), 1 << 8);
         assert_eq!(retried.roots, roomy.roots);
         assert_eq!(retried.accepting, roomy.accepting);
         assert_eq!(retried.diagram.nodes(), roomy.diagram.nodes());
+    }
+
+    /// A later state with the initial state's function is the initial state itself exactly
+    /// when their acceptance agrees; the constructed DFAs here are then minimal as built (state
+    /// counts: 2^(n+1) for `F(p ∧ X^n last)`; `G a` keeps its initial state apart only when
+    /// the empty trace is excluded, since the state reached on `a` accepts it).
+    #[test]
+    fn the_initial_state_is_kept_apart_only_when_its_acceptance_differs() {
+        let cases = [
+            ("F(p & X[!] X[!] last)", EmptyTrace::Exclude, 8),
+            ("F(p & X[!] X[!] last)", EmptyTrace::Include, 8),
+            ("G a", EmptyTrace::Exclude, 3),
+            ("G a", EmptyTrace::Include, 2),
+            // Initial o_U (again on a ∧ ¬b), o_c, o_U ∨ o_c, and the two sinks.
+            ("a U (b & X[!] c)", EmptyTrace::Include, 5),
+        ];
+        for (text, empty_trace, states) in cases {
+            let mut arena = Arena::new();
+            let f = crate::syntax::parse_formula(&mut arena, text, crate::syntax::Dialect::Default)
+                .unwrap();
+            let names: Vec<String> = arena
+                .atoms(f)
+                .into_iter()
+                .map(|a| arena.atom_name(a).to_owned())
+                .collect();
+            let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+            let config = TranslateConfig {
+                empty_trace,
+                ..TranslateConfig::default()
+            };
+            let (raw, _) = translate_direct(
+                &mut Workspace::new(&alphabet),
+                &mut arena,
+                f,
+                &alphabet,
+                &config,
+                false,
+            )
+            .unwrap();
+            assert_eq!(raw.num_states(), states, "{text} {empty_trace:?}");
+            let minimal = minimize_shared(raw, Algorithm::Moore);
+            assert_eq!(minimal.num_states(), states, "{text} {empty_trace:?}");
+        }
     }
 
     /// Tables big enough to start a run but not to finish it make progression move its states
