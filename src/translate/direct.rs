@@ -1414,6 +1414,20 @@ mod tests {
         (arena, f, alphabet)
     }
 
+    /// A formula's arena, root, alphabet (its atoms in order of appearance) and atom names.
+    fn parsed(text: &str) -> (Arena, Formula, Arc<Alphabet>, Vec<String>) {
+        let mut arena = Arena::new();
+        let f = crate::syntax::parse_formula(&mut arena, text, crate::syntax::Dialect::Default)
+            .unwrap();
+        let names: Vec<String> = arena
+            .atoms(f)
+            .into_iter()
+            .map(|a| arena.atom_name(a).to_owned())
+            .collect();
+        let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+        (arena, f, alphabet, names)
+    }
+
     fn run(ws: &mut Workspace, n: usize) -> Result<SharedDfa, TranslateError> {
         let (mut arena, f, alphabet) = nth_last(n);
         let config = TranslateConfig::default();
@@ -1452,15 +1466,7 @@ mod tests {
             ("a U (b & X[!] c)", EmptyTrace::Include, 5),
         ];
         for (text, empty_trace, states) in cases {
-            let mut arena = Arena::new();
-            let f = crate::syntax::parse_formula(&mut arena, text, crate::syntax::Dialect::Default)
-                .unwrap();
-            let names: Vec<String> = arena
-                .atoms(f)
-                .into_iter()
-                .map(|a| arena.atom_name(a).to_owned())
-                .collect();
-            let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+            let (mut arena, f, alphabet, _) = parsed(text);
             let config = TranslateConfig {
                 empty_trace,
                 ..TranslateConfig::default()
@@ -1494,15 +1500,7 @@ mod tests {
         ];
         let mut moves = 0;
         for text in formulas {
-            let mut arena = Arena::new();
-            let f = crate::syntax::parse_formula(&mut arena, text, crate::syntax::Dialect::Default)
-                .unwrap();
-            let names: Vec<String> = arena
-                .atoms(f)
-                .into_iter()
-                .map(|a| arena.atom_name(a).to_owned())
-                .collect();
-            let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+            let (mut arena, f, alphabet, names) = parsed(text);
             let config = TranslateConfig::default();
             let (roomy, _) = translate_direct(
                 &mut Workspace::new(&alphabet),
