@@ -1428,6 +1428,24 @@ mod tests {
         (arena, f, alphabet, names)
     }
 
+    /// A direct translation in a workspace of its own (the result before minimization).
+    fn fresh(
+        arena: &mut Arena,
+        f: Formula,
+        alphabet: &Arc<Alphabet>,
+        config: &TranslateConfig,
+    ) -> (SharedDfa, Construction) {
+        translate_direct(
+            &mut Workspace::new(alphabet),
+            arena,
+            f,
+            alphabet,
+            config,
+            false,
+        )
+        .unwrap()
+    }
+
     fn run(ws: &mut Workspace, n: usize) -> Result<SharedDfa, TranslateError> {
         let (mut arena, f, alphabet) = nth_last(n);
         let config = TranslateConfig::default();
@@ -1471,15 +1489,7 @@ mod tests {
                 empty_trace,
                 ..TranslateConfig::default()
             };
-            let (raw, _) = translate_direct(
-                &mut Workspace::new(&alphabet),
-                &mut arena,
-                f,
-                &alphabet,
-                &config,
-                false,
-            )
-            .unwrap();
+            let (raw, _) = fresh(&mut arena, f, &alphabet, &config);
             assert_eq!(raw.num_states(), states, "{text} {empty_trace:?}");
             let minimal = minimize_shared(raw, Algorithm::Moore);
             assert_eq!(minimal.num_states(), states, "{text} {empty_trace:?}");
@@ -1502,15 +1512,7 @@ mod tests {
         for text in formulas {
             let (mut arena, f, alphabet, names) = parsed(text);
             let config = TranslateConfig::default();
-            let (roomy, _) = translate_direct(
-                &mut Workspace::new(&alphabet),
-                &mut arena.clone(),
-                f,
-                &alphabet,
-                &config,
-                false,
-            )
-            .unwrap();
+            let (roomy, _) = fresh(&mut arena.clone(), f, &alphabet, &config);
             // A run before it in the same workspace (as in the compositional strategy) puts its
             // variables after that run's block, and a move puts them right after the fluents.
             let earlier = arena.atom_formula(&names[0]);
@@ -1554,15 +1556,7 @@ mod tests {
         let f = arena.eventually(all);
         let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
         let config = TranslateConfig::default();
-        let (d, c) = translate_direct(
-            &mut Workspace::new(&alphabet),
-            &mut arena,
-            f,
-            &alphabet,
-            &config,
-            false,
-        )
-        .unwrap();
+        let (d, c) = fresh(&mut arena, f, &alphabet, &config);
         assert_eq!(minimize_shared(d, Algorithm::Moore).num_states(), 2);
         assert!(c.peak_bdd_nodes < 4 * k, "{} nodes", c.peak_bdd_nodes);
     }
