@@ -831,22 +831,19 @@ fn memory_of(arena: &Arena, f: Formula) -> Result<Vec<Formula>, TranslateError> 
 struct States {
     function: Vec<Dd>,
     index: NodeIndex,
-    /// The node of the initial state's function when a later state with that function is the
-    /// initial state itself: when the initial state's acceptance is that of its function (it
-    /// differs only when the empty trace is excluded and the function accepts at the end).
-    /// Kept apart otherwise, such a later state was a second copy of the initial state, and the
-    /// constructed DFA one state short of minimal (nth_last: 2^(n+1) + 1 states, and
-    /// minimization rebuilt its whole diagram through a unique table to merge the two).
-    twin: Option<u32>,
+    /// Whether `index` holds the initial state's function, so that a later state with that
+    /// function is the initial state itself: when the initial state's acceptance is that of its
+    /// function (it differs only when the empty trace is excluded and the function accepts at
+    /// the end). Kept apart otherwise, such a later state was a second copy of the initial
+    /// state, and the constructed DFA one state short of minimal (nth_last: 2^(n+1) + 1 states,
+    /// and minimization rebuilt its whole diagram through a unique table to merge the two).
+    initial_indexed: bool,
     max: usize,
 }
 
 impl States {
     /// The leaf of the state whose function is `e`, added if new.
     fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
-        if self.twin == Some(node_id(e)) {
-            return Ok(Ref::leaf(0));
-        }
         if let Some(id) = self.index.get(node_id(e)) {
             return Ok(Ref::leaf(id));
         }
@@ -1127,7 +1124,7 @@ impl Run<'_> {
 
         // State 0 is the initial state, kept apart from every other state because it alone
         // decides the empty trace (a later state with the same obligations may accept where it
-        // must not), unless its acceptance is that of its function (`States::twin`). Without
+        // must not), unless its acceptance is that of its function (`States::initial_indexed`). Without
         // past, a formula's value at the end is a constant, so "the root holds here" is the
         // strong or weak obligation of the root by that value — the very variable that a later
         // state holding the root again has (`F φ` re-entering `F φ`), which makes the two
@@ -1152,12 +1149,15 @@ impl Run<'_> {
             }
         }
 
-        let twin = (accepts_at_end == initial_accepting)
-            .then(|| initial_state.with_manager_shared(|_, e| node_id(e)));
+        let initial_indexed = accepts_at_end == initial_accepting;
+        let mut index = NodeIndex::default();
+        if initial_indexed {
+            index.insert(initial_state.with_manager_shared(|_, e| node_id(e)), 0);
+        }
         let mut states = States {
             function: vec![initial_state],
-            index: NodeIndex::default(),
-            twin,
+            index,
+            initial_indexed,
             max: self.config.max_states,
         };
         let mut out = SharedDfa::default();
@@ -1361,12 +1361,10 @@ fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<usize> {
         }
         match rebuild(p, &portable, old_first) {
             Ok((functions, before)) => {
-                for (i, f) in functions.iter().enumerate().skip(1) {
+                let first = if states.initial_indexed { 0 } else { 1 };
+                for (i, f) in functions.iter().enumerate().skip(first) {
                     let id = f.with_manager_shared(|_, e| node_id(e));
                     states.index.insert(id, i as u32);
-                }
-                if states.twin.is_some() {
-                    states.twin = Some(functions[0].with_manager_shared(|_, e| node_id(e)));
                 }
                 states.function = functions;
                 return Ok(before);
