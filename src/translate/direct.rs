@@ -43,6 +43,7 @@ use oxidd::bdd::{BDDFunction as Dd, BDDManagerRef};
 use oxidd::util::Ref as DdRef;
 use oxidd::{BooleanFunction, Function, HasLevel, InnerNode, Manager, ManagerRef, Node as DdNode};
 use oxidd_core::LevelView;
+use oxidd_core::util::Own;
 use rustc_hash::FxHashMap;
 
 use super::node_map::{NodeIndex, NodeMap, TripleMap};
@@ -540,14 +541,14 @@ impl Progress<'_> {
 
     /// Read `first` and the memory off a state (they are fixed along its top chain) and return
     /// the rest: the function over obligations.
-    fn load_state(&mut self, s: &Dd) -> Dd {
+    fn load_state(&mut self, s: Dd) -> Dd {
         self.first = true;
         self.mem.iter_mut().for_each(|m| *m = false);
         if !self.has_past {
-            return s.clone();
+            return s;
         }
         let ob = self.obligation_base();
-        let mut p = s.clone();
+        let mut p = s;
         while let Some((var, hi, lo)) = split(&p) {
             if var >= ob {
                 break;
@@ -569,33 +570,41 @@ impl Progress<'_> {
     /// the compositions (across states when there is no past), so a new state usually costs one
     /// step down to a node answered before.
     fn accepting(&mut self, obligations: &Dd, memo: &mut NodeMap<bool>) -> bool {
+        obligations.with_manager_shared(|m, e| self.accepting_in(m, e, memo))
+    }
+
+    /// [`Progress::accepting`] under the manager's lock.
+    fn accepting_in<'id>(
+        &mut self,
+        m: &Mgr<'id>,
+        root: DdRef<'_, DdEdge<'id>>,
+        memo: &mut NodeMap<bool>,
+    ) -> bool {
         let ob = self.obligation_base();
         let tt = self.tt_id;
         let mut path = std::mem::take(&mut self.path);
-        let value = obligations.with_manager_shared(|m, root| {
-            // One lifetime for the root and the children met below it.
-            let mut e: DdRef<'_, DdEdge<'_>> = root;
-            loop {
-                let id = node_id(e);
-                if let Some(&a) = memo.get(id) {
-                    break a;
-                }
-                path.push(id);
-                match m.get_node(e) {
-                    DdNode::Terminal(_) => break id == tt,
-                    DdNode::Inner(node) => {
-                        let (f, kind) = self.obligations[node.level() as usize - ob];
-                        let value = match kind {
-                            Kind::Strong => false,
-                            Kind::Weak => true,
-                            Kind::Plain => self.at_end(f),
-                        };
-                        let (hi, lo) = Dd::cofactors_node((), node);
-                        e = if value { hi } else { lo };
-                    }
+        // One lifetime for the root and the children met below it.
+        let mut e = root;
+        let value = loop {
+            let id = node_id(e);
+            if let Some(&a) = memo.get(id) {
+                break a;
+            }
+            path.push(id);
+            match m.get_node(e) {
+                DdNode::Terminal(_) => break id == tt,
+                DdNode::Inner(node) => {
+                    let (f, kind) = self.obligations[node.level() as usize - ob];
+                    let value = match kind {
+                        Kind::Strong => false,
+                        Kind::Weak => true,
+                        Kind::Plain => self.at_end(f),
+                    };
+                    let (hi, lo) = Dd::cofactors_node((), node);
+                    e = if value { hi } else { lo };
                 }
             }
-        });
+        };
         for id in path.drain(..) {
             memo.insert(id, value);
         }
@@ -640,67 +649,55 @@ impl Progress<'_> {
         }
     }
 
-    /// Without past: the diagram of a loaded state's transition, into `out`. The obligations
-    /// below the root are composed by [`compose`], memoized for the whole run (progressions
-    /// are the same in every state; `memos.top` and `memos.cut_ite` are keyed by nodes that
-    /// memo keeps alive, so they are cleared with it); the root's own composition
-    /// `ite(δ(ψ), H, L)` is cut as it is made ([`cut_ite`]), so that its nodes above the fluents
-    /// — one or more per state, garbage as soon as the state is expanded — are never made.
-    fn cut_transition(
-        &mut self,
-        obligations: &Dd,
+    /// Without past: the diagram of a state's transition, into `out`, under the manager's lock;
+    /// `Ok(Err(i))` when the progression of obligation `i` is missing (the caller computes it
+    /// outside the lock and calls again). The obligations below the root are composed by
+    /// [`compose`], memoized for the whole run (progressions are the same in every state;
+    /// `memos.cuts` is keyed by nodes that memo keeps alive, so they are cleared with it); the
+    /// root's own composition `ite(δ(ψ), H, L)` is cut as it is made ([`cut_ite`]), so that its
+    /// nodes above the fluents — one or more per state, garbage as soon as the state is
+    /// expanded — are never made.
+    fn cut_transition_in<'id>(
+        &self,
+        m: &Mgr<'id>,
+        e: DdRef<'_, DdEdge<'id>>,
         memos: &mut Memos,
         out: &mut Diagram,
         states: &mut States,
-    ) -> Res<Ref> {
-        let k = self.ws.fluents;
-        loop {
-            self.refresh_if_implied(memos);
-            let (ob, tt) = (self.obligation_base(), self.tt_id);
-            let replacement = &self.replacement;
-            let step = obligations.with_manager_shared(|m, e| -> Res<Result<Ref, usize>> {
-                let composed = |memos: &mut Memos, e| match compose(
-                    m,
-                    e,
-                    &mut memos.composed,
-                    replacement,
-                    ob,
-                ) {
-                    Ok(()) => Ok(Ok(())),
-                    Err(Stop::Need(i)) => Ok(Err(i)),
-                    Err(Stop::Full) => Err(Fail::Full),
-                };
-                let node = match m.get_node(e) {
-                    DdNode::Inner(node) if !memos.composed.contains(node_id(e)) => node,
-                    _ => {
-                        // A constant, or the function of a node composed for an earlier state.
-                        if let Err(i) = composed(memos, e)? {
-                            return Ok(Err(i));
-                        }
-                        let t = memos.composed[node_id(e)].clone();
-                        return cut(m, t.as_edge(m), k, out, &mut memos.top, states).map(Ok);
-                    }
-                };
-                let i = node.level() as usize - ob;
-                let Some(r) = replacement.get(i).and_then(Option::as_ref) else {
+    ) -> Res<Result<Ref, usize>> {
+        let (k, ob, tt) = (self.ws.fluents, self.obligation_base(), self.tt_id);
+        let replacement = &self.replacement;
+        let composed =
+            |memos: &mut Memos, e| match compose(m, e, &mut memos.composed, replacement, ob) {
+                Ok(()) => Ok(Ok(())),
+                Err(Stop::Need(i)) => Ok(Err(i)),
+                Err(Stop::Full) => Err(Fail::Full),
+            };
+        let node = match m.get_node(e) {
+            DdNode::Inner(node) if !memos.composed.contains(node_id(e)) => node,
+            _ => {
+                // A constant, or the function of a node composed for an earlier state.
+                if let Err(i) = composed(memos, e)? {
                     return Ok(Err(i));
-                };
-                let (hi, lo) = Dd::cofactors_node((), node);
-                for child in [hi, lo] {
-                    if let Err(i) = composed(memos, child)? {
-                        return Ok(Err(i));
-                    }
                 }
-                let h = memos.composed[node_id(hi)].clone();
-                let l = memos.composed[node_id(lo)].clone();
-                let args = [r, &h, &l].map(|d| d.as_edge(m));
-                cut_ite(m, args, k, tt, out, memos, states).map(Ok)
-            })?;
-            match step {
-                Ok(root) => return Ok(root),
-                Err(i) => self.progress_obligation(i)?,
+                let t = memos.composed[node_id(e)].as_edge(m);
+                return cut(m, t, k, out, &mut memos.cuts.top, states).map(Ok);
+            }
+        };
+        let i = node.level() as usize - ob;
+        let Some(r) = replacement.get(i).and_then(Option::as_ref) else {
+            return Ok(Err(i));
+        };
+        let (hi, lo) = Dd::cofactors_node((), node);
+        for child in [hi, lo] {
+            if let Err(i) = composed(memos, child)? {
+                return Ok(Err(i));
             }
         }
+        // Borrowed from the memo, not cloned (a clone costs two atomic counts).
+        let composed = &memos.composed;
+        let args = [r, &composed[node_id(hi)], &composed[node_id(lo)]].map(|d| d.as_edge(m));
+        cut_ite(m, args, k, tt, out, &mut memos.cuts, states).map(Ok)
     }
 
     /// Compute the progression of obligation `i`, which a composition found missing (outside
@@ -855,6 +852,24 @@ impl States {
         self.index.insert(node_id(e), id);
         Ok(Ref::leaf(id))
     }
+
+    /// [`States::leaf`] for a function just made, owned: kept as the new state's function, or
+    /// given back to the manager (a borrowed edge would be counted again for a new state, and
+    /// the owned one released besides).
+    fn leaf_owned<'id>(&mut self, m: &Mgr<'id>, e: Own<DdEdge<'id>>) -> Res<Ref> {
+        let known = self.index.get(node_id(e.borrowed()));
+        if known.is_some() || self.function.len() >= self.max {
+            m.drop_edge(e);
+            return match known {
+                Some(id) => Ok(Ref::leaf(id)),
+                None => Err(Fail::Error(TranslateError::TooManyStates(self.max))),
+            };
+        }
+        let id = self.function.len() as u32;
+        self.index.insert(node_id(e.borrowed()), id);
+        self.function.push(Dd::from_edge(m, e));
+        Ok(Ref::leaf(id))
+    }
 }
 
 /// The diagram of `e` above the fluent variables (`var < k`), into `out`; each distinct
@@ -888,7 +903,7 @@ fn cut<'id>(
 /// making that function's nodes above the fluents (which are only ever cut: a state's
 /// transition is its last composition, `ite(δ(ψ), H, L)` for the obligation ψ at its root).
 /// Below the fluents each distinct `ite` of the cofactors is a successor, made and added to
-/// `states`. `memos.cut_ite` keys the triples met, by node ids that the compositions keep
+/// `states`. `cuts.triples` keys the triples met, by node ids that the compositions keep
 /// alive, the root's included: states that differ only in obligations that die at the next
 /// letter share their transition (in nth_last, half of the states: with or without `last`
 /// pending), and without the root in the memo nth_last n = 20 measured 2.5 → 3.2 s.
@@ -899,12 +914,12 @@ fn cut_ite<'a, 'id>(
     k: usize,
     tt: u32,
     out: &mut Diagram,
-    memos: &mut Memos,
+    cuts: &mut Cuts,
     states: &mut States,
 ) -> Res<Ref> {
     let id = node_id(f);
     if id == tt || g == h {
-        return cut(m, g, k, out, &mut memos.top, states);
+        return cut(m, g, k, out, &mut cuts.top, states);
     }
     let level = |e: DdRef<'_, DdEdge<'id>>| match m.get_node(e) {
         DdNode::Inner(node) => node.level() as usize,
@@ -912,16 +927,14 @@ fn cut_ite<'a, 'id>(
     };
     if level(f) == usize::MAX {
         // `f` is false.
-        return cut(m, h, k, out, &mut memos.top, states);
+        return cut(m, h, k, out, &mut cuts.top, states);
     }
     let v = level(f).min(level(g)).min(level(h));
     if v >= k {
-        let e = Dd::ite_edge(m, f, g, h)?;
-        let successor = Dd::from_edge(m, e);
-        return states.leaf(m, successor.as_edge(m));
+        return states.leaf_owned(m, Dd::ite_edge(m, f, g, h)?);
     }
     let key = (id, node_id(g), node_id(h));
-    if let Some(&r) = memos.cut_ite.get(key) {
+    if let Some(&r) = cuts.triples.get(key) {
         return Ok(r);
     }
     let split = |e: DdRef<'a, DdEdge<'id>>| -> (DdRef<'a, DdEdge<'id>>, DdRef<'a, DdEdge<'id>>) {
@@ -934,10 +947,10 @@ fn cut_ite<'a, 'id>(
         }
     };
     let ((f1, f0), (g1, g0), (h1, h0)) = (split(f), split(g), split(h));
-    let hi = cut_ite(m, [f1, g1, h1], k, tt, out, memos, states)?;
-    let lo = cut_ite(m, [f0, g0, h0], k, tt, out, memos, states)?;
+    let hi = cut_ite(m, [f1, g1, h1], k, tt, out, cuts, states)?;
+    let lo = cut_ite(m, [f0, g0, h0], k, tt, out, cuts, states)?;
     let r = out.mk(v as u16, lo, hi);
-    memos.cut_ite.insert_new(key, r);
+    cuts.triples.insert_new(key, r);
     Ok(r)
 }
 
@@ -1165,17 +1178,32 @@ impl Run<'_> {
         let mut nodes_before = nodes_before;
         let mut moves = 0;
         let mut next = 0;
+        let mut done = 0;
         while next < states.function.len() {
-            let done = out.diagram.len();
-            match expand(
-                &mut p,
-                &mut states,
-                &mut out,
-                &mut memos,
-                next,
-                initial_accepting,
-            ) {
-                Ok(()) => next += 1,
+            let step = if p.has_past {
+                done = out.diagram.len();
+                let step = expand(
+                    &mut p,
+                    &mut states,
+                    &mut out,
+                    &mut memos,
+                    next,
+                    initial_accepting,
+                );
+                step.map(|()| next += 1)
+            } else {
+                let at = (&mut next, &mut done);
+                expand_all(
+                    &mut p,
+                    &mut states,
+                    &mut out,
+                    &mut memos,
+                    at,
+                    initial_accepting,
+                )
+            };
+            match step {
+                Ok(()) => {}
                 Err(Fail::Full) => {
                     // The state is expanded again in the larger table, with the states found so
                     // far (those its partial cut found included: it finds them again, with the
@@ -1212,21 +1240,28 @@ impl Run<'_> {
 struct Memos {
     composed: NodeMap<Dd>,
     accepted: NodeMap<bool>,
+    cuts: Cuts,
+}
+
+/// The cut of transitions into diagram nodes: per node above the fluents ([`cut`]) and per
+/// triple of [`cut_ite`].
+#[derive(Default)]
+struct Cuts {
     top: NodeMap<Ref>,
-    cut_ite: TripleMap<Ref>,
+    triples: TripleMap<Ref>,
 }
 
 impl Memos {
     fn forget_compositions(&mut self) {
         self.composed.clear();
-        self.top.clear();
-        self.cut_ite.clear();
+        self.cuts.top.clear();
+        self.cuts.triples.clear();
     }
 }
 
-/// Expand state `next`: its acceptance, its transition and the transition's diagram, pushed
-/// to `out` only once all three are known (a full node table leaves `out` as it was, but for
-/// diagram nodes, which the caller truncates).
+/// With past: expand state `next`: its acceptance, its transition and the transition's
+/// diagram, pushed to `out` only once all three are known (a full node table leaves `out` as it
+/// was, but for diagram nodes, which the caller truncates).
 fn expand(
     p: &mut Progress<'_>,
     states: &mut States,
@@ -1235,27 +1270,67 @@ fn expand(
     next: usize,
     initial_accepting: bool,
 ) -> Res<()> {
-    let s = states.function[next].clone();
-    let obligations = p.load_state(&s);
-    if p.has_past {
-        // End-of-trace values of plain obligations read the memory.
-        memos.accepted.clear();
-    }
+    let obligations = p.load_state(states.function[next].clone());
+    // End-of-trace values of plain obligations read the memory.
+    memos.accepted.clear();
     let accepting = if next == 0 {
         initial_accepting
     } else {
         p.accepting(&obligations, &mut memos.accepted)
     };
-    let root = if p.has_past {
-        let t = p.transition(&obligations, memos)?;
-        let k = p.ws.fluents;
-        t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.top, states))?
-    } else {
-        p.cut_transition(&obligations, memos, &mut out.diagram, states)?
-    };
+    let t = p.transition(&obligations, memos)?;
+    let k = p.ws.fluents;
+    let root =
+        t.with_manager_shared(|m, e| cut(m, e, k, &mut out.diagram, &mut memos.cuts.top, states))?;
     out.accepting.push(accepting);
     out.roots.push(root);
     Ok(())
+}
+
+/// Without past: expand the states from `*next` on, as [`expand`] does, under one lock of the
+/// manager for as many states as it can (each lock, and each handle on a function cloned and
+/// dropped outside it, costs atomic counts: a tenth of nth_last's time, measured); it is left
+/// only to compute a missing progression. `*next` is the state being expanded and `*done` the
+/// diagram's length before it, for the caller to resume after a full node table.
+fn expand_all(
+    p: &mut Progress<'_>,
+    states: &mut States,
+    out: &mut SharedDfa,
+    memos: &mut Memos,
+    (next, done): (&mut usize, &mut usize),
+    initial_accepting: bool,
+) -> Res<()> {
+    loop {
+        p.refresh_if_implied(memos);
+        let handle = p.tt.clone();
+        let step = handle.with_manager_shared(|m, _| -> Res<Option<usize>> {
+            while *next < states.function.len() {
+                *done = out.diagram.len();
+                let own = m.clone_edge(states.function[*next].as_edge(m));
+                let e = own.borrowed();
+                let accepting = if *next == 0 {
+                    initial_accepting
+                } else {
+                    p.accepting_in(m, e, &mut memos.accepted)
+                };
+                let root = p.cut_transition_in(m, e, memos, &mut out.diagram, states);
+                m.drop_edge(own);
+                match root? {
+                    Ok(root) => {
+                        out.accepting.push(accepting);
+                        out.roots.push(root);
+                        *next += 1;
+                    }
+                    Err(i) => return Ok(Some(i)),
+                }
+            }
+            Ok(None)
+        })?;
+        match step {
+            None => return Ok(()),
+            Some(i) => p.progress_obligation(i)?,
+        }
+    }
 }
 
 /// State functions outside any manager: nodes children first, each `(level, then, else)` with
