@@ -615,17 +615,17 @@ impl Progress<'_> {
     /// With past: the transition BDD `T` of a loaded state, obligations composed with their
     /// progressions and conjoined with the memory update. Progressions read the memory, which
     /// differs from state to state, so nothing composed for another state is reused (without
-    /// past, [`Progress::cut_transition`] keeps compositions across states instead).
+    /// past, [`Progress::cut_transition_in`] keeps compositions across states instead).
     fn transition(&mut self, obligations: &Dd, memos: &mut Memos) -> Res<Dd> {
         self.forget_progressions();
         memos.forget_compositions();
         loop {
             self.refresh_if_implied(memos);
-            let ob = self.obligation_base();
+            let (ob, tt) = (self.obligation_base(), self.tt_id);
             let replacement = &self.replacement;
             let memo = &mut memos.composed;
             let composed = obligations.with_manager_shared(|m, e| {
-                compose(m, e, memo, replacement, ob)?;
+                compose(m, e, memo, replacement, (ob, tt))?;
                 Ok(memo[node_id(e)].clone())
             });
             let mut t = match composed {
@@ -667,12 +667,17 @@ impl Progress<'_> {
     ) -> Res<Result<Ref, usize>> {
         let (k, ob, tt) = (self.ws.fluents, self.obligation_base(), self.tt_id);
         let replacement = &self.replacement;
-        let composed =
-            |memos: &mut Memos, e| match compose(m, e, &mut memos.composed, replacement, ob) {
-                Ok(()) => Ok(Ok(())),
-                Err(Stop::Need(i)) => Ok(Err(i)),
-                Err(Stop::Full) => Err(Fail::Full),
-            };
+        let composed = |memos: &mut Memos, e| match compose(
+            m,
+            e,
+            &mut memos.composed,
+            replacement,
+            (ob, tt),
+        ) {
+            Ok(()) => Ok(Ok(())),
+            Err(Stop::Need(i)) => Ok(Err(i)),
+            Err(Stop::Full) => Err(Fail::Full),
+        };
         let node = match m.get_node(e) {
             DdNode::Inner(node) if !memos.composed.contains(node_id(e)) => node,
             _ => {
@@ -737,7 +742,7 @@ fn compose<'id>(
     e: DdRef<'_, DdEdge<'id>>,
     memo: &mut NodeMap<Dd>,
     replacement: &[Option<Dd>],
-    ob: usize,
+    (ob, tt): (usize, u32),
 ) -> Result<(), Stop> {
     let id = node_id(e);
     if memo.contains(id) {
@@ -752,12 +757,58 @@ fn compose<'id>(
         return Err(Stop::Need(i));
     };
     let (hi, lo) = Dd::cofactors_node((), node);
-    compose(m, hi, memo, replacement, ob)?;
-    compose(m, lo, memo, replacement, ob)?;
+    compose(m, hi, memo, replacement, (ob, tt))?;
+    compose(m, lo, memo, replacement, (ob, tt))?;
     let (h, l) = (&memo[node_id(hi)], &memo[node_id(lo)]);
-    let edge = Dd::ite_edge(m, r.as_edge(m), h.as_edge(m), l.as_edge(m)).map_err(|_| Stop::Full)?;
+    let edge = ite_above(m, [r, h, l].map(|d| d.as_edge(m)), tt, ITE_ABOVE_DEPTH)
+        .map_err(|_| Stop::Full)?;
     memo.insert(id, Dd::from_edge(m, edge));
     Ok(())
+}
+
+/// How deep [`ite_above`] follows `f` before it leaves the rest to oxidd's `ite`.
+const ITE_ABOVE_DEPTH: u32 = 4;
+
+/// `ite(f, g, h)`, made node by node while the top variable `x` of `f` lies above those of `g`
+/// and `h` (then it is `x ? ite(f₁, g, h) : ite(f₀, g, h)`: only `f` is followed, to
+/// `depth`), and by oxidd's `ite` below (`tt` is the id of the constant true). What
+/// progression meets most is of that kind — an obligation replaced by another one, the root of
+/// a successor above the composed rest — and then costs one lookup in the unique table per
+/// node, without the apply cache, whose entry locks and reference counts were a third of
+/// oxidd's own time on nth_last (perf).
+fn ite_above<'id>(
+    m: &Mgr<'id>,
+    [f, g, h]: [DdRef<'_, DdEdge<'id>>; 3],
+    tt: u32,
+    depth: u32,
+) -> oxidd::util::AllocResult<Own<DdEdge<'id>>> {
+    let level = |e: DdRef<'_, DdEdge<'id>>| match m.get_node(e) {
+        DdNode::Inner(node) => node.level(),
+        DdNode::Terminal(_) => u32::MAX,
+    };
+    let node = match m.get_node(f) {
+        DdNode::Inner(node) => node,
+        DdNode::Terminal(_) => return Ok(m.clone_edge(if node_id(f) == tt { g } else { h })),
+    };
+    let x = node.level();
+    if depth == 0 || g == h || x >= level(g) || x >= level(h) {
+        return Dd::ite_edge(m, f, g, h);
+    }
+    let (f1, f0) = Dd::cofactors_node((), node);
+    let hi = ite_above(m, [f1, g, h], tt, depth - 1)?;
+    let lo = match ite_above(m, [f0, g, h], tt, depth - 1) {
+        Ok(lo) => lo,
+        Err(e) => {
+            m.drop_edge(hi);
+            return Err(e);
+        }
+    };
+    if hi == lo {
+        m.drop_edge(lo);
+        return Ok(hi);
+    }
+    m.level(x)
+        .get_or_insert(<Mgr<'id> as Manager>::InnerNode::new(x, [hi, lo]))
 }
 
 const IMPLICATION_DEPTH: u32 = 8;
@@ -931,7 +982,7 @@ fn cut_ite<'a, 'id>(
     }
     let v = level(f).min(level(g)).min(level(h));
     if v >= k {
-        return states.leaf_owned(m, Dd::ite_edge(m, f, g, h)?);
+        return states.leaf_owned(m, ite_above(m, [f, g, h], tt, ITE_ABOVE_DEPTH)?);
     }
     let key = (id, node_id(g), node_id(h));
     if let Some(&r) = cuts.triples.get(key) {
