@@ -1,7 +1,7 @@
 //! Transparent huge pages are off where bolt says so: in this process after
-//! `disable_huge_pages`, in the processes it starts, and in the `bolt` command unless
-//! `BOLT_HUGE_PAGES=1`. The kernel's own view (`THP_enabled` in /proc/PID/status) is the
-//! independent witness.
+//! `disable_huge_pages`, in the processes it starts, and in the `bolt` command with
+//! `BOLT_HUGE_PAGES=0` (otherwise the command keeps what it inherited). The kernel's own view
+//! (`THP_enabled` in /proc/PID/status) is the independent witness.
 #![cfg(target_os = "linux")]
 
 use std::process::{Command, Stdio};
@@ -42,8 +42,8 @@ fn bolt_thp(huge_pages: Option<&str>) -> Option<bool> {
     seen
 }
 
-/// One test, in this order: the switch is the whole process's, so the command's case with
-/// huge pages kept must run before this process turns them off.
+/// One test, in this order: the switch is the whole process's, so the command's cases that
+/// keep what they inherit must run before this process turns huge pages off.
 #[test]
 fn huge_pages_are_off_where_bolt_says_so() {
     let Some(inherited) = thp_enabled("self") else {
@@ -51,7 +51,7 @@ fn huge_pages_are_off_where_bolt_says_so() {
         return;
     };
     assert_eq!(bolt_thp(Some("1")), Some(inherited));
-    assert_eq!(bolt_thp(None), Some(false));
+    assert_eq!(bolt_thp(None), Some(inherited));
     assert_eq!(bolt_thp(Some("0")), Some(false));
 
     assert!(bolt::translate::disable_huge_pages().unwrap());

@@ -1,14 +1,17 @@
 //! Whether this process backs large tables with transparent huge pages.
 //!
 //! The direct translation's BDD manager (oxidd) asks the kernel for transparent huge pages on
-//! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). On the virtual machines bolt is
-//! measured on (2 cores, Firecracker) the first touch of a huge page is far slower per byte
-//! than that of ordinary 4 KiB pages: a C program touching 2 GiB measured 0.09–0.11 GB/s with
-//! huge pages against 1.5–1.75 GB/s without (0.24 GB/s on memory the host had not backed yet),
-//! and perf gave page zeroing under oxidd's table growth 37 % of nth_last n = 22. Translations
-//! that make millions of nodes are bound by that first touch, so the `bolt` command turns huge
-//! pages off for itself (and the processes it starts) unless `BOLT_HUGE_PAGES=1`; a library
-//! user chooses by calling [`disable_huge_pages`] or not. The figures are in docs/scaling.md.
+//! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). Whether that pays depends on the
+//! machine. Huge pages cut the TLB misses of oxidd's unique-table probes, a third of a long
+//! progression; but on one of the virtual machines bolt was measured on (2 cores, Firecracker)
+//! the first touch of a huge page was far slower per byte than that of 4 KiB pages (a C program
+//! touching 2 GiB: 20.4–23.1 s against 1.2–1.5 s), and turning them off made nth_last
+//! n = 20–24 4–35 % faster there. On the next such machine huge pages faulted in faster than
+//! small ones (0.44–0.61 s against 1.11 s for the same 2 GiB) and keeping them made nth_last
+//! n = 24 7–12 % faster. So the `bolt` command leaves the choice to the system (the kernel's
+//! `transparent_hugepage` setting) unless `BOLT_HUGE_PAGES=0`, which turns them off for it and
+//! the processes it starts; a library user chooses by calling [`disable_huge_pages`] or not.
+//! The figures are in docs/scaling.md.
 //!
 //! The switch is the process's own (Linux `PR_SET_THP_DISABLE`): it does not change what bolt
 //! computes, only how fast, and it is inherited by child processes.
