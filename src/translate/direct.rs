@@ -1685,6 +1685,70 @@ mod tests {
         assert!(c.peak_bdd_nodes < 4 * k, "{} nodes", c.peak_bdd_nodes);
     }
 
+    /// A random function of depth at most `depth` over `vars`.
+    fn random_function(vars: &[Dd], rng: &mut rand_pcg::Pcg64, depth: u32) -> Dd {
+        use rand::Rng;
+        if depth == 0 || rng.random_range(0..4) == 0 {
+            let v = &vars[rng.random_range(0..vars.len())];
+            return if rng.random_range(0..2) == 0 {
+                v.clone()
+            } else {
+                v.not().unwrap()
+            };
+        }
+        let a = random_function(vars, rng, depth - 1);
+        let b = random_function(vars, rng, depth - 1);
+        match rng.random_range(0..3) {
+            0 => a.and(&b).unwrap(),
+            1 => a.or(&b).unwrap(),
+            _ => a.xor(&b).unwrap(),
+        }
+    }
+
+    /// `ite_above` against oxidd's own `ite` on random functions: with `f` over the upper
+    /// variables and `g`, `h` over the lower ones (the case it makes node by node, down to its
+    /// depth and past it) and with all three over all variables (where it hands over to
+    /// oxidd's `ite` after zero or more nodes), constants included.
+    #[test]
+    fn ite_above_agrees_with_oxidds_ite() {
+        use rand::SeedableRng;
+        let manager = oxidd::bdd::new_manager(1 << 16, 1 << 10, 1);
+        let (vars, tt, ff) = manager.with_manager_exclusive(|m| {
+            let vars: Vec<Dd> = m.add_vars(10).map(|v| Dd::var(m, v).unwrap()).collect();
+            (vars, Dd::t(m), Dd::f(m))
+        });
+        let tt_id = tt.with_manager_shared(|_, e| node_id(e));
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(11);
+        let mut made_above = 0;
+        for round in 0..600 {
+            let (upper, lower) = if round % 2 == 0 {
+                (&vars[..5], &vars[5..])
+            } else {
+                (&vars[..], &vars[..])
+            };
+            let f = random_function(upper, &mut rng, 5);
+            let pick = |rng: &mut rand_pcg::Pcg64| match round % 7 {
+                0 => tt.clone(),
+                1 => ff.clone(),
+                _ => random_function(lower, rng, 4),
+            };
+            let (g, h) = (pick(&mut rng), random_function(lower, &mut rng, 4));
+            let expected = f.ite(&g, &h).unwrap();
+            let got = f.with_manager_shared(|m, fe| {
+                let e = ite_above(m, [fe, g.as_edge(m), h.as_edge(m)], tt_id, ITE_ABOVE_DEPTH);
+                Dd::from_edge(m, e.unwrap())
+            });
+            assert!(got == expected, "round {round}");
+            if round % 2 == 0 && top_level(&f) < top_level(&g).min(top_level(&h)) {
+                made_above += 1;
+            }
+        }
+        assert!(
+            made_above > 200,
+            "the node-by-node case was met {made_above} times"
+        );
+    }
+
     #[test]
     fn a_node_table_that_cannot_grow_enough_is_a_typed_error() {
         let (_, _, alphabet) = nth_last(0);
