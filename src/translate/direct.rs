@@ -110,10 +110,15 @@ const MAX_NODES: usize = 1 << 31;
 
 /// The level of the top variable of `f` (`u32::MAX` for a constant).
 fn top_level(f: &Dd) -> u32 {
-    f.with_manager_shared(|m, e| match m.get_node(e) {
+    f.with_manager_shared(|m, e| level(m, e))
+}
+
+/// The level of the node of `e` under the manager's lock (`u32::MAX` for a constant).
+fn level<'id>(m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> u32 {
+    match m.get_node(e) {
         DdNode::Inner(node) => node.level(),
         DdNode::Terminal(_) => u32::MAX,
-    })
+    }
 }
 
 /// The top variable of `f` and its cofactors (then, else), or `None` for a constant.
@@ -539,14 +544,11 @@ impl Progress<'_> {
         }
     }
 
-    /// Read `first` and the memory off a state (they are fixed along its top chain) and return
-    /// the rest: the function over obligations.
+    /// With past: read `first` and the memory off a state (they are fixed along its top chain)
+    /// and return the rest: the function over obligations.
     fn load_state(&mut self, s: Dd) -> Dd {
         self.first = true;
         self.mem.iter_mut().for_each(|m| *m = false);
-        if !self.has_past {
-            return s;
-        }
         let ob = self.obligation_base();
         let mut p = s;
         while let Some((var, hi, lo)) = split(&p) {
@@ -782,16 +784,12 @@ fn ite_above<'id>(
     tt: u32,
     depth: u32,
 ) -> oxidd::util::AllocResult<Own<DdEdge<'id>>> {
-    let level = |e: DdRef<'_, DdEdge<'id>>| match m.get_node(e) {
-        DdNode::Inner(node) => node.level(),
-        DdNode::Terminal(_) => u32::MAX,
-    };
     let node = match m.get_node(f) {
         DdNode::Inner(node) => node,
         DdNode::Terminal(_) => return Ok(m.clone_edge(if node_id(f) == tt { g } else { h })),
     };
     let x = node.level();
-    if depth == 0 || g == h || x >= level(g) || x >= level(h) {
+    if depth == 0 || g == h || x >= level(m, g) || x >= level(m, h) {
         return Dd::ite_edge(m, f, g, h);
     }
     let (f1, f0) = Dd::cofactors_node((), node);
@@ -972,16 +970,12 @@ fn cut_ite<'a, 'id>(
     if id == tt || g == h {
         return cut(m, g, k, out, &mut cuts.top, states);
     }
-    let level = |e: DdRef<'_, DdEdge<'id>>| match m.get_node(e) {
-        DdNode::Inner(node) => node.level() as usize,
-        DdNode::Terminal(_) => usize::MAX,
-    };
-    if level(f) == usize::MAX {
+    if level(m, f) == u32::MAX {
         // `f` is false.
         return cut(m, h, k, out, &mut cuts.top, states);
     }
-    let v = level(f).min(level(g)).min(level(h));
-    if v >= k {
+    let v = level(m, f).min(level(m, g)).min(level(m, h));
+    if v as usize >= k {
         return states.leaf_owned(m, ite_above(m, [f, g, h], tt, ITE_ABOVE_DEPTH)?);
     }
     let key = (id, node_id(g), node_id(h));
@@ -990,7 +984,7 @@ fn cut_ite<'a, 'id>(
     }
     let split = |e: DdRef<'a, DdEdge<'id>>| -> (DdRef<'a, DdEdge<'id>>, DdRef<'a, DdEdge<'id>>) {
         match m.get_node(e) {
-            DdNode::Inner(node) if node.level() as usize == v => {
+            DdNode::Inner(node) if node.level() == v => {
                 let (hi, lo) = Dd::cofactors_node((), node);
                 (hi, lo)
             }
