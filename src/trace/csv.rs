@@ -2,9 +2,10 @@
 //!
 //! Values are `0`, `1`, `true`, `false`, the words in any letter case, with spaces or tabs
 //! around them allowed; a field may be double-quoted (`""` is a quote inside one) but may not
-//! span lines. The column named `trace` (exactly) holds a trace id: consecutive rows with the same
-//! id form one trace, and a change of id starts the next one (ids need not be unique; a
-//! reappearing id starts a new trace). Without that column the file is one trace. Blank lines are
+//! span lines. The column named `trace` (exactly) holds a trace id, unless `trace` is one of the
+//! reader's fluents, in which case it is that fluent's column like any other: consecutive rows
+//! with the same id form one trace, and a change of id starts the next one (ids need not be
+//! unique; a reappearing id starts a new trace). Without an id column the file is one trace. Blank lines are
 //! skipped; an empty file or a header alone is one empty trace. Read line by line in constant
 //! memory; a row allocates nothing.
 
@@ -18,7 +19,7 @@ use super::json::{Failure, Scan, describe_char};
 use super::lines::{Line, Lines};
 use super::valuation::Slot;
 
-/// The reserved name of the trace-id column.
+/// The name of the trace-id column (when no fluent has that name).
 const TRACE_COLUMN: &str = "trace";
 
 enum Column {
@@ -228,14 +229,12 @@ fn header(line: &Line<'_>, cx: &Context) -> Result<(Vec<Column>, Vec<String>), T
         if !seen.insert(name.clone()) {
             return fail(TraceErrorKind::DuplicateColumn(name));
         }
-        let column = if name == TRACE_COLUMN {
-            Column::TraceId
-        } else {
-            match cx.valuation.slot(&name) {
-                Ok(Slot::Known(i)) => Column::Fluent(i),
-                Ok(Slot::Ignored) => Column::Ignored,
-                Err(kind) => return fail(kind),
-            }
+        // A fluent named `trace` keeps its name: the id column is `trace` only otherwise.
+        let column = match cx.valuation.slot(&name) {
+            Ok(Slot::Known(i)) => Column::Fluent(i),
+            _ if name == TRACE_COLUMN => Column::TraceId,
+            Ok(Slot::Ignored) => Column::Ignored,
+            Err(kind) => return fail(kind),
         };
         columns.push(column);
         names.push(name);
@@ -328,5 +327,26 @@ fn split<'a>(line: &'a str, mut visit: impl FnMut(usize, Field<'a>) -> Scan<()>)
             return Ok(count);
         }
         pos += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::trace::{TraceFormat, UnknownFluents, read_all};
+
+    fn read(text: &str, fluents: &[&str], unknown: UnknownFluents) -> Vec<Vec<Vec<bool>>> {
+        read_all(text.as_bytes(), "t.csv", TraceFormat::Csv, fluents, unknown).unwrap()
+    }
+
+    #[test]
+    fn the_trace_column_is_a_fluent_when_the_reader_has_one_of_that_name() {
+        let text = "trace,a\n1,1\n0,0\n";
+        let as_fluent = read(text, &["trace", "a"], UnknownFluents::Error);
+        assert_eq!(as_fluent, [vec![vec![true, true], vec![false, false]]]);
+        // Otherwise it holds ids: `1` then `0` are two traces, ignoring unknown names or not.
+        for unknown in [UnknownFluents::Error, UnknownFluents::Ignore] {
+            let as_ids = read(text, &["a"], unknown);
+            assert_eq!(as_ids, [vec![vec![true]], vec![vec![false]]]);
+        }
     }
 }
