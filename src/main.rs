@@ -5,10 +5,15 @@ mod cli;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use cli::interrupt::Interrupt;
 
 /// bolt: LTLf/LDLf/PLTLf to minimal symbolic DFAs, trace checking, restraining bolts.
 ///
 /// Without a command, runs a short demonstration of the whole pipeline on built-in data.
+///
+/// Exit codes: 0 success (for `check` and `eval`: every formula satisfied), 1 some formula not
+/// satisfied (`check`, `eval`), 2 usage or input error, 130 interrupted by Ctrl-C (`train` and
+/// `scale` first write what they finished).
 #[derive(Parser)]
 #[command(name = "bolt", version, about)]
 struct Cli {
@@ -42,31 +47,41 @@ fn main() -> ExitCode {
         let _ = bolt::translate::disable_huge_pages();
     }
     let cli = Cli::parse();
+    // Without the watcher, Ctrl-C still stops bolt, but may leave a temporary file or a child.
+    let interrupt = Interrupt::install().unwrap_or_else(|e| {
+        eprintln!("warning: cannot watch for Ctrl-C ({e})");
+        Interrupt::default()
+    });
     let outcome = match cli.command {
         None => cli::demo::run(),
         Some(Command::Parse(args)) => cli::parse::run(&args),
         Some(Command::Eval(args)) => cli::eval::run(&args),
-        Some(Command::Translate(args)) => cli::translate::run(&args),
+        Some(Command::Translate(args)) => cli::translate::run(&args, &interrupt),
         Some(Command::Check(args)) => cli::check::run(&args),
-        Some(Command::Train(args)) => cli::train::run(&args),
+        Some(Command::Train(args)) => cli::train::run(&args, &interrupt),
         Some(Command::Run(args)) => cli::run::run(&args),
-        Some(Command::Scale(args)) => cli::scale::run(&args),
+        Some(Command::Scale(args)) => cli::scale::run(&args, &interrupt),
     };
     // Every command renders its own located errors; what reaches here is a usage or I/O error.
-    // A closed stdout (`bolt … | head`) is the reader's choice, not a failure: end quietly.
     outcome.unwrap_or_else(|e| {
-        if closed_pipe(&e) {
-            return ExitCode::SUCCESS;
-        }
-        eprintln!("error: {e:#}");
+        eprintln!("error: {}", message(&e));
         ExitCode::from(2)
     })
 }
 
-fn closed_pipe(e: &anyhow::Error) -> bool {
-    e.chain().any(|cause| {
-        cause
-            .downcast_ref::<std::io::Error>()
-            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-    })
+/// The error and its causes joined by `: `, leaving out a cause whose text the message already
+/// holds (errors that print their source themselves would otherwise show it twice).
+fn message(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if out.contains(&text) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&text);
+    }
+    out
 }

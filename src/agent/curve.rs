@@ -5,24 +5,28 @@
 //! against training environment steps: the moving average of the training return (window
 //! [`AVERAGE_WINDOW`] episodes) on top, and the best greedy score so far below. It is drawn
 //! without text, because the bitmap backend is built without fonts; the CSV has the numbers.
+//! Both are written into any [`Write`] (a file, a buffer); the PNG is drawn in memory first
+//! (3 bytes per pixel) and then encoded.
 
-use std::path::Path;
+use std::io::{self, Write};
 
 use plotters::prelude::*;
 
-use super::{AgentError, CurveRow};
+use super::CurveRow;
 
 /// Episodes averaged by the plotted training return.
 pub const AVERAGE_WINDOW: usize = 100;
 
-/// Write the curve as CSV.
-pub fn write_csv(rows: &[CurveRow], path: &Path) -> Result<(), AgentError> {
-    let name = path.display().to_string();
-    let csv_err = |source| AgentError::Csv {
-        path: name.clone(),
-        source,
-    };
-    let mut w = csv::Writer::from_path(path).map_err(csv_err)?;
+/// Write the curve as CSV into `out`.
+///
+/// ```
+/// let mut out = Vec::new();
+/// bolt::agent::curve::write_csv(&[], &mut out).unwrap();
+/// assert!(String::from_utf8(out).unwrap().starts_with("episode,kind,"));
+/// ```
+pub fn write_csv(rows: &[CurveRow], out: impl Write) -> io::Result<()> {
+    let csv_err = io::Error::from;
+    let mut w = csv::Writer::from_writer(out);
     w.write_record([
         "episode",
         "kind",
@@ -50,10 +54,7 @@ pub fn write_csv(rows: &[CurveRow], path: &Path) -> Result<(), AgentError> {
         ])
         .map_err(csv_err)?;
     }
-    w.flush().map_err(|source| AgentError::Io {
-        path: name.clone(),
-        source,
-    })
+    w.flush()
 }
 
 /// Points (x, y) of one plotted line.
@@ -83,20 +84,23 @@ pub fn series(rows: &[CurveRow]) -> (Series, Series) {
     (avg, best_line)
 }
 
-/// Draw the curve as a PNG of `width` × `height` pixels.
-pub fn write_png(
-    rows: &[CurveRow],
-    path: &Path,
-    width: u32,
-    height: u32,
-) -> Result<(), AgentError> {
-    let name = path.display().to_string();
-    let plot_err = |e: &dyn std::fmt::Display| AgentError::Plot {
-        path: name.clone(),
-        message: e.to_string(),
-    };
+/// Draw the curve as a PNG of `width` × `height` pixels into `out`.
+pub fn write_png(rows: &[CurveRow], out: impl Write, width: u32, height: u32) -> io::Result<()> {
+    let mut pixels = vec![0u8; width as usize * height as usize * 3];
+    draw(rows, &mut pixels, width, height)?;
+    let mut encoder = png::Encoder::new(out, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(&pixels)?;
+    Ok(writer.finish()?)
+}
+
+fn draw(rows: &[CurveRow], pixels: &mut [u8], width: u32, height: u32) -> io::Result<()> {
+    let plot_err =
+        |e: &dyn std::fmt::Display| io::Error::other(format!("cannot draw the plot: {e}"));
     let (avg, best) = series(rows);
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let root = BitMapBackend::with_buffer(pixels, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(&e))?;
     let (top, bottom) = root.split_vertically(height / 2);
     let max_x = rows.iter().map(|r| r.env_steps as f64).fold(1.0, f64::max);

@@ -197,14 +197,6 @@ pub enum AgentError {
         /// Why.
         source: std::io::Error,
     },
-    /// Writing the CSV failed.
-    #[error("{path}: {source}")]
-    Csv {
-        /// The file.
-        path: String,
-        /// Why.
-        source: csv::Error,
-    },
     /// A policy file is malformed.
     #[error("{path}: {source}")]
     Json {
@@ -212,13 +204,5 @@ pub enum AgentError {
         path: String,
         /// Why.
         source: serde_json::Error,
-    },
-    /// Drawing the plot failed.
-    #[error("{path}: cannot draw the plot: {message}")]
-    Plot {
-        /// The file.
-        path: String,
-        /// Why.
-        message: String,
     },
 }

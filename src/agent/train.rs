@@ -10,8 +10,10 @@
 //! column aside; a wall-clock budget can also stop two runs at different episodes).
 //!
 //! A run ends when its episode, step or time budget is spent, or, with
-//! [`RunConfig::stop_on_goal`], right after its first greedy evaluation episode at the goal.
+//! [`RunConfig::stop_on_goal`], right after its first greedy evaluation episode at the goal, or
+//! when the observer of [`train_with`] asks it to stop after an episode.
 
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 use rand::{Rng, SeedableRng};
@@ -127,16 +129,17 @@ pub fn train<E: Environment + ?Sized>(
     config: &LearnerConfig,
     run: &RunConfig,
 ) -> Result<TrainResult, AgentError> {
-    train_with(env, bolt, config, run, &mut |_| {})
+    train_with(env, bolt, config, run, &mut |_| ControlFlow::Continue(()))
 }
 
-/// [`train`], calling `on_row` after every episode (for progress bars).
+/// [`train`], calling `on_row` after every episode (for progress bars); when it returns
+/// [`ControlFlow::Break`] the run ends there, with that episode in the curve (for Ctrl-C).
 pub fn train_with<E: Environment + ?Sized>(
     env: &mut E,
     bolt: &mut Bolt,
     config: &LearnerConfig,
     run: &RunConfig,
-    on_row: &mut dyn FnMut(&CurveRow),
+    on_row: &mut dyn FnMut(&CurveRow) -> ControlFlow<()>,
 ) -> Result<TrainResult, AgentError> {
     if bolt.config().max_episode_steps.is_none() && !bolt.config().end_with_env {
         return Err(AgentError::BadConfig(
@@ -157,7 +160,8 @@ pub fn train_with<E: Environment + ?Sized>(
     let mut env_steps = 0u64;
     let mut episodes = 0u64;
     let mut reached = false;
-    while episodes < run.episodes && !reached {
+    let mut stopped = false;
+    while episodes < run.episodes && !reached && !stopped {
         if run
             .max_seconds
             .is_some_and(|s| start.elapsed().as_secs_f64() >= s)
@@ -208,19 +212,19 @@ pub fn train_with<E: Environment + ?Sized>(
             goal: summary.goal,
             dfa_states: summary.states.iter().map(|q| q.0).collect(),
         };
-        on_row(&row);
+        stopped = on_row(&row).is_break();
         curve.push(row);
-        if run.eval_every > 0 && episodes.is_multiple_of(run.eval_every) {
+        if !stopped && run.eval_every > 0 && episodes.is_multiple_of(run.eval_every) {
             for _ in 0..run.eval_episodes {
                 let seed = rng.random::<u64>();
                 let mut row = evaluate(env, bolt, &learner, seed);
                 row.episode = episodes;
                 row.env_steps = env_steps;
                 row.seconds = start.elapsed().as_secs_f64();
-                on_row(&row);
+                stopped = on_row(&row).is_break();
                 reached = run.stop_on_goal && row.goal;
                 curve.push(row);
-                if reached {
+                if reached || stopped {
                     break;
                 }
             }

@@ -31,7 +31,8 @@ use bolt::semantics::EmptyTrace;
 use bolt::trace::{TraceEvent, TraceFormat, TraceReader, UnknownFluents};
 use bolt::translate::{TranslateConfig, translate_with_alphabet};
 
-use super::input::SourceOptions;
+use super::input::{SourceOptions, StateLimit};
+use super::output;
 
 /// Output format of `bolt check`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -50,9 +51,11 @@ Verdicts (RV-LTL): permanently satisfied (every continuation is accepted), perma
 prefix of length k. Exit codes: 0 every formula satisfied on every trace, 1 some formula not \
 satisfied, 2 usage or input error.")]
 pub struct Args {
-    /// A spec document (`*.bolt`), a file holding one formula, or a formula text.
+    /// A spec document (`*.bolt`), a file holding one formula, or a formula text. An argument
+    /// that names no file is a formula, unless it is a single lowercase word or looks like a path
+    /// (has a `/` or ends in a file extension): write `(a)` for the formula `a`.
     pub spec: String,
-    /// Trace files (`.jsonl`/`.ndjson`, `.csv`, `.json` flloat-style); `-` reads stdin.
+    /// Trace files (`.jsonl`/`.ndjson`, `.csv`, `.json` flloat-style); `-` reads stdin (once).
     pub traces: Vec<PathBuf>,
     /// How the empty trace is decided: exclude (standard LTLf) or include.
     #[arg(long, default_value = "exclude")]
@@ -72,6 +75,8 @@ pub struct Args {
     pub trace_format: Option<TraceFormat>,
     #[command(flatten)]
     pub source: SourceOptions,
+    #[command(flatten)]
+    pub limit: StateLimit,
 }
 
 /// The result of one formula on one trace.
@@ -128,6 +133,9 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     if !args.watch && args.traces.is_empty() {
         bail!("no trace files (give `-` to read stdin, or use --watch)");
     }
+    if args.traces.iter().filter(|t| *t == Path::new("-")).count() > 1 {
+        bail!("`-` (standard input) is given more than once; it can be read only once");
+    }
     let Some((names, dfas)) = load(args)? else {
         return Ok(ExitCode::from(2));
     };
@@ -141,7 +149,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let mut checker = Checker {
         args,
         names: &names,
-        out: io::stdout().lock(),
+        out: output::stdout(),
         satisfied: 0,
         failed: 0,
     };
@@ -176,6 +184,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
 fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
     let config = TranslateConfig {
         empty_trace: args.empty_trace,
+        max_states: args.limit.max_states,
         ..TranslateConfig::default()
     };
     let input = match args.source.load(&args.spec) {

@@ -1,11 +1,11 @@
 //! `bolt eval`: the reference semantics on a trace file — the oracle, from the command line.
 //!
-//! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating
-//! `DESIGN.md` §2 directly (no automaton). Exit code 0 when every formula holds on every trace,
-//! 1 when one does not, 2 on a usage or input error.
+//! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating the
+//! semantics of `bolt::semantics` directly (no automaton, so no state limit). Exit code 0 when
+//! every formula holds on every trace, 1 when one does not, 2 on a usage or input error.
 
-use std::io::BufReader;
-use std::path::PathBuf;
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context;
@@ -18,9 +18,12 @@ use super::input::SourceOptions;
 /// Arguments of `bolt eval`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// A formula, a file holding one formula, or a spec document (`*.bolt`).
+    /// A formula, a file holding one formula, or a spec document (`*.bolt`). An argument that
+    /// names no file is a formula, unless it is a single lowercase word or looks like a path (has
+    /// a `/` or ends in a file extension): write `(a)` for the formula `a`.
     pub input: String,
-    /// The trace file: JSON Lines (`.jsonl`), CSV (`.csv`) or flloat JSON (`.json`).
+    /// The trace file: JSON Lines (`.jsonl`), CSV (`.csv`) or flloat JSON (`.json`); `-` reads
+    /// standard input (JSON Lines unless --trace-format says otherwise).
     pub trace: PathBuf,
     /// How the empty trace is decided.
     #[arg(long, default_value = "exclude")]
@@ -41,25 +44,34 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         Some(input) => input,
         None => return Ok(ExitCode::from(2)),
     };
-    let format = match args
-        .trace_format
-        .or_else(|| TraceFormat::from_path(&args.trace))
-    {
+    let stdin = args.trace == Path::new("-");
+    let format = match args.trace_format {
         Some(f) => f,
-        None => anyhow::bail!(
-            "{}: cannot tell the trace format from the extension; use --trace-format jsonl|csv|json",
-            args.trace.display()
-        ),
+        None if stdin => TraceFormat::JsonLines,
+        None => TraceFormat::from_path(&args.trace).with_context(|| {
+            format!(
+                "{}: cannot tell the trace format from the extension; give --trace-format \
+                 jsonl|csv|json",
+                args.trace.display()
+            )
+        })?,
     };
-    let file = std::fs::File::open(&args.trace)
-        .with_context(|| format!("opening {}", args.trace.display()))?;
+    let (name, reader): (String, Box<dyn BufRead>) = if stdin {
+        ("<stdin>".to_owned(), Box::new(std::io::stdin().lock()))
+    } else {
+        let file = std::fs::File::open(&args.trace)
+            .with_context(|| format!("opening {}", args.trace.display()))?;
+        (
+            args.trace.display().to_string(),
+            Box::new(BufReader::new(file)),
+        )
+    };
     let unknown = if args.ignore_unknown {
         UnknownFluents::Ignore
     } else {
         UnknownFluents::Error
     };
-    let name = args.trace.display().to_string();
-    let traces = match read_all(BufReader::new(file), &name, format, &input.fluents, unknown) {
+    let traces = match read_all(reader, &name, format, &input.fluents, unknown) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("error: {e}");

@@ -1,14 +1,15 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
 //!
-//! Output goes through [`outln!`], which returns a failed write (a closed pipe, a full disk) as
-//! an error instead of panicking as `println!` does; `main` ends quietly on a closed pipe.
+//! Output goes through [`outln!`] (or an [`output::Sink`]), which returns a failed write (a
+//! full disk) as an error instead of panicking as `println!` does, and takes a closed pipe as
+//! the end of reading, so that the exit code does not depend on the reader.
 
-/// `println!` that returns the write error to the caller (which must return a `Result` whose
-/// error converts from `std::io::Error`).
+/// `println!` into [`output::stdout`] that returns the write error to the caller (which must
+/// return a `Result` whose error converts from `std::io::Error`).
 macro_rules! outln {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        writeln!(std::io::stdout(), $($arg)*)?;
+        writeln!($crate::cli::output::stdout(), $($arg)*)?;
     }};
 }
 
@@ -17,6 +18,8 @@ pub mod demo;
 pub mod diagnostic;
 pub mod eval;
 pub mod input;
+pub mod interrupt;
+pub mod output;
 pub mod parse;
 pub mod run;
 pub mod scale;

@@ -20,7 +20,9 @@ the first line, followed by `atoms: a, b, …` and `size: N` (operators and leav
 as a tree). A spec document prints, for each named formula, `name (reward R): <formula>` \
 followed by indented `atoms:` and `size:` lines. Errors exit with code 2.")]
 pub struct Args {
-    /// A formula, or a file: `*.bolt` is a spec document, any other file holds one formula.
+    /// A formula, or a file: `*.bolt` is a spec document, any other file holds one formula. An
+    /// argument that names no file is a formula, unless it is a single lowercase word or looks
+    /// like a path (has a `/` or ends in a file extension): write `(a)` for the formula `a`.
     pub input: String,
     #[command(flatten)]
     pub source: SourceOptions,
@@ -39,9 +41,6 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             summary(&input.arena, nf.formula, "  ")?;
         }
     } else {
-        if !args.source.define.is_empty() {
-            eprintln!("note: -D only applies to spec documents (*.bolt) and is ignored here");
-        }
         for nf in &input.formulas {
             outln!(
                 "{}",

@@ -3,14 +3,17 @@
 //! The environment and bolt are rebuilt from the policy's metadata (environment name and
 //! options, the spec text and overrides, the bolt configuration). Each line shows the step,
 //! the action, the environment's state, the fluents that hold, the DFA states, and the reward;
-//! a state the training never wrote is marked `(unseen)` and gets action 0.
+//! a state the training never wrote is marked `(unseen)` and gets action 0. A policy whose
+//! embedded spec no longer gives the rules it was trained with (edited by hand) is refused.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use bolt::agent::policy::Policy;
 use bolt::env::{AgentView, FluentView};
+use bolt::translate::TranslateConfig;
 
+use super::input::StateLimit;
 use super::train::{Setup, setup};
 
 /// Arguments of `bolt run`.
@@ -21,6 +24,8 @@ pub struct Args {
     /// The reset seed of the episode.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    #[command(flatten)]
+    pub limit: StateLimit,
 }
 
 /// Run `bolt run`.
@@ -29,12 +34,49 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let m = &policy.meta;
     let src = &m.bolt_source;
     let spec = Some((src.path.clone(), src.text.clone()));
+    // The environment's options and the spec's overrides, each name once (a policy may list a
+    // spec parameter among its environment options too).
+    let defines: std::collections::BTreeMap<String, String> = m
+        .env_options
+        .iter()
+        .map(|(n, v)| (n.clone(), v.clone()))
+        .chain(
+            src.overrides
+                .iter()
+                .map(|(n, v)| (n.clone(), v.to_string())),
+        )
+        .collect();
+    let defines: Vec<(String, String)> = defines.into_iter().collect();
+    let translate = TranslateConfig {
+        max_states: args.limit.max_states,
+        ..TranslateConfig::default()
+    };
     let Some(Setup {
         mut env, mut bolt, ..
-    }) = setup(&m.env, &m.env_options, spec, &src.overrides, m.bolt.clone())?
+    }) = setup(&m.env, spec, &defines, m.bolt.clone(), &translate)?
     else {
         return Ok(ExitCode::from(2));
     };
+    let rebuilt: Vec<(String, usize)> = bolt
+        .rules()
+        .map(|r| (r.name.clone(), r.dfa.num_states()))
+        .collect();
+    if rebuilt != m.rules {
+        let show = |rules: &[(String, usize)]| {
+            rules
+                .iter()
+                .map(|(n, s)| format!("{n} ({s} states)"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        anyhow::bail!(
+            "{}: the policy's spec gives the rules {}, but the policy was trained with {}; \
+             the spec was changed after training",
+            args.policy.display(),
+            show(&rebuilt),
+            show(&m.rules)
+        );
+    }
     if env.info().num_observations != policy.num_observations
         || env.info().num_actions != policy.num_actions
     {

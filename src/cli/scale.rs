@@ -7,7 +7,9 @@
 //! at the timeout, and `peak_rss_kib` is that member's own peak. `--in-process` measures on
 //! worker threads instead (peak memory is then the process's running maximum, and a timed-out
 //! worker keeps a core busy until the study ends). The CSV columns are documented in
-//! `docs/scaling.md` and `bolt::scale::CSV_COLUMNS`.
+//! `docs/scaling.md` and `bolt::scale::CSV_COLUMNS`. The first Ctrl-C lets the member in
+//! progress finish, measures no further one and writes the members done (exit code 130); a
+//! second one kills the child and stops.
 
 use std::io::{BufRead, IsTerminal, Read};
 use std::path::PathBuf;
@@ -22,6 +24,9 @@ use bolt::scale::{
 use bolt::syntax::Dialect;
 use bolt::translate::{Strategy, TranslateConfig};
 use indicatif::{ProgressBar, ProgressStyle};
+
+use super::interrupt::{INTERRUPTED, Interrupt};
+use super::output::Target;
 
 /// Arguments of `bolt scale`.
 #[derive(clap::Args)]
@@ -49,7 +54,8 @@ pub struct Args {
     #[arg(long, default_value_t = 60.0)]
     pub timeout: f64,
     /// Runs per member; times are medians.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3,
+          value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
     pub repeat: usize,
     /// Output directory.
     #[arg(long, default_value = "bolt-scale")]
@@ -113,7 +119,7 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
             max_states: args.max_states,
             ..TranslateConfig::default()
         },
-        repeat: args.repeat.max(1),
+        repeat: args.repeat,
         timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
         seed: args.seed,
         guards: !args.no_guards,
@@ -121,7 +127,7 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
 }
 
 /// Run `bolt scale`.
-pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     if args.list {
         for f in Family::ALL {
             let sizes: Vec<String> = (1..=5)
@@ -171,7 +177,11 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         ProgressBar::hidden()
     };
+    if args.out.exists() && !args.out.is_dir() {
+        bail!("--out {}: not a directory", args.out.display());
+    }
     let exe = std::env::current_exe().context("cannot find the bolt executable")?;
+    interrupt.finish_work_on_first();
     let mut done = 0u64;
     // A closed stdout does not stop the study: the files are its result.
     let mut print_error = None;
@@ -179,6 +189,9 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &subjects,
         &sizes,
         |s, n| {
+            if interrupt.requested() {
+                return Vec::new();
+            }
             bar.set_message(format!("{} n={n}", s.name()));
             if args.in_process {
                 measure(s, n, &config)
@@ -189,7 +202,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                     .position(|x| x == s)
                     .and_then(|i| args.subjects.get(i))
                     .map_or("", String::as_str);
-                measure_in_child(&exe, args, arg, s, n, &config)
+                measure_in_child(&exe, args, arg, s, n, &config, interrupt)
             }
         },
         |rows| {
@@ -207,8 +220,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let csv = args.out.join("scale.csv");
     let png = args.out.join("scale.png");
-    write_csv(&rows, &csv)?;
-    write_png(&rows, &png, 1800, 600)?;
+    Target::new(&csv)?.write(interrupt, |w| Ok(write_csv(&rows, w)?))?;
+    Target::new(&png)?.write(interrupt, |w| Ok(write_png(&rows, w, 1800, 600)?))?;
     if let Some(e) = print_error {
         return Err(e.into());
     }
@@ -222,6 +235,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         png.display(),
         colours.join(", ")
     );
+    if interrupt.requested() {
+        eprintln!("interrupted: the files hold the members measured before Ctrl-C");
+        return Ok(ExitCode::from(INTERRUPTED));
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -278,6 +295,7 @@ fn measure_in_child(
     subject: &Subject,
     n: usize,
     config: &StudyConfig,
+    interrupt: &Interrupt,
 ) -> Vec<StudyRow> {
     let fail = |m: String| failed(subject, n, config, Status::Error(m));
     let mut cmd = Command::new(exe);
@@ -304,12 +322,11 @@ fn measure_in_child(
             cmd.arg(arg).arg("--param").arg(&s.param);
         }
     }
-    let mut child = match cmd
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-    {
+    let mut child = match interrupt.spawn(
+        cmd.stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped()),
+    ) {
         Ok(c) => c,
         Err(e) => return fail(format!("cannot start a child process: {e}")),
     };
@@ -342,9 +359,8 @@ fn measure_in_child(
             Err(e) => return fail(format!("cannot wait for the child process: {e}")),
         }
         if deadline.is_some_and(|d| Instant::now() >= d) {
-            // Killing an already exited child fails harmlessly; the wait reaps it either way.
+            // Killing an already exited child fails harmlessly; it is reaped either way.
             let _ = child.kill();
-            let _ = child.wait();
             return failed(subject, n, config, Status::Timeout);
         }
         std::thread::sleep(POLL);

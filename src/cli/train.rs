@@ -1,12 +1,15 @@
 //! `bolt train ENV`: train a tabular learner restrained by a bolt and write its curve and policy.
 //!
 //! The bolt is the spec document of `--spec` (every named formula with its reward) or the
-//! environment's default spec. `-D name=value` sets spec parameters the document declares and
-//! environment options (each takes the names it knows). Output in `--out DIR`: `curve.csv`,
-//! `curve.png` and `policy.json` (replay it with `bolt run DIR/policy.json`); a summary on
-//! stdout; a progress bar on stderr when it is a terminal.
+//! environment's default spec. `-D name=value` sets environment options and spec parameters the
+//! document declares (a name may be both, e.g. Breakout's `rows`; a name that is neither, or
+//! given twice, is an error). Output in `--out DIR`: `curve.csv`, `curve.png` and `policy.json`
+//! (replay it with `bolt run DIR/policy.json`), each written whole or not at all; a summary on
+//! stdout; a progress bar on stderr when it is a terminal. The first Ctrl-C ends training after
+//! the current episode and writes the files of the episodes done (exit code 130).
 
 use std::io::IsTerminal;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -20,6 +23,9 @@ use bolt::translate::TranslateConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::diagnostic::render;
+use super::input::{StateLimit, unique_defines};
+use super::interrupt::{INTERRUPTED, Interrupt};
+use super::output::Target;
 
 /// When the bolt pays, as a command-line value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -100,10 +106,15 @@ pub struct Args {
     /// When rewards are paid.
     #[arg(long, value_enum, default_value = "on-entry")]
     pub reward_mode: RewardModeArg,
-    /// Spec parameters and environment options, `name=value`.
+    /// Environment options and spec parameters, `name=value` (repeatable, each name once).
     #[arg(short = 'D', value_parser = parse_define)]
     pub define: Vec<(String, i64)>,
+    #[command(flatten)]
+    pub limit: StateLimit,
 }
+
+/// The name of an environment's own spec in messages and policies.
+const DEFAULT_SPEC: &str = "<env default>";
 
 /// An environment and its bolt, built from names and a spec.
 pub struct Setup {
@@ -113,23 +124,36 @@ pub struct Setup {
     pub bolt: Bolt,
     /// Where the bolt came from.
     pub source: BoltSource,
+    /// The environment's options among the definitions.
+    pub env_options: EnvOptions,
 }
 
-/// Build the environment `name` with `options` and the bolt of `spec_path` (or the
-/// environment's default spec), keeping only the overrides the spec declares. Spec errors are
-/// rendered at their place and reported as `Ok(None)`.
+/// Build the environment `name` and the bolt of `spec` (path and text; default: the
+/// environment's own). Each of `defines` must be an option of the environment or a parameter
+/// the spec declares, and goes to each that has it. Spec errors are rendered at their place and
+/// reported as `Ok(None)`.
 pub fn setup(
     name: &str,
-    options: &EnvOptions,
     spec: Option<(String, String)>,
-    defines: &[(String, i64)],
+    defines: &[(String, String)],
     config: BoltConfig,
+    translate: &TranslateConfig,
 ) -> anyhow::Result<Option<Setup>> {
-    let env = make_env(name, options)?;
+    unique_defines(defines).map_err(anyhow::Error::msg)?;
+    let known: &[&str] = registry()
+        .iter()
+        .find(|e| e.name == name)
+        .map_or(&[], |e| e.options);
+    let env_options: EnvOptions = defines
+        .iter()
+        .filter(|(n, _)| known.contains(&n.as_str()))
+        .cloned()
+        .collect();
+    let env = make_env(name, &env_options)?;
     let (path, text) = match spec {
         Some(s) => s,
         None => match env.default_spec() {
-            Some(t) => ("<env default>".to_owned(), t),
+            Some(t) => (DEFAULT_SPEC.to_owned(), t),
             None => bail!("environment `{name}` has no default spec: give one with --spec"),
         },
     };
@@ -140,11 +164,39 @@ pub fn setup(
             return Ok(None);
         }
     };
-    let overrides: Vec<(String, i64)> = defines
+    if let Some((n, _)) = defines
+        .iter()
+        .find(|(n, _)| !known.contains(&n.as_str()) && !declared.contains(n))
+    {
+        let list = |names: Vec<&str>| {
+            if names.is_empty() {
+                "none".to_owned()
+            } else {
+                names.join(", ")
+            }
+        };
+        let spec = if path == DEFAULT_SPEC {
+            "its default spec"
+        } else {
+            path.as_str()
+        };
+        bail!(
+            "-D {n}: not an option of `{name}` (its options: {}) nor a parameter of {spec} \
+             (its parameters: {})",
+            list(known.to_vec()),
+            list(declared.iter().map(String::as_str).collect())
+        );
+    }
+    let overrides = defines
         .iter()
         .filter(|(n, _)| declared.contains(n))
-        .cloned()
-        .collect();
+        .map(|(n, v)| match v.parse::<i64>() {
+            Ok(v) => Ok((n.clone(), v)),
+            Err(_) => Err(anyhow::anyhow!(
+                "-D {n}={v}: the spec parameter `{n}` takes an integer"
+            )),
+        })
+        .collect::<anyhow::Result<Vec<(String, i64)>>>()?;
     let spec = match Spec::parse(&text, &overrides) {
         Ok(s) => s,
         Err(e) => {
@@ -155,13 +207,8 @@ pub fn setup(
     if spec.formulas.is_empty() {
         bail!("{path}: the document has no `formula` statement");
     }
-    let bolt = Bolt::from_spec(
-        &spec,
-        &TranslateConfig::default(),
-        config,
-        &env.info().fluents,
-    )
-    .with_context(|| path.clone())?;
+    let bolt = Bolt::from_spec(&spec, translate, config, &env.info().fluents)
+        .with_context(|| path.clone())?;
     Ok(Some(Setup {
         env,
         bolt,
@@ -170,19 +217,12 @@ pub fn setup(
             text,
             overrides,
         },
+        env_options,
     }))
 }
 
-/// Environment options from `-D` definitions (every one; environments ignore unknown names).
-pub fn env_options(defines: &[(String, i64)]) -> EnvOptions {
-    defines
-        .iter()
-        .map(|(n, v)| (n.clone(), v.to_string()))
-        .collect()
-}
-
 /// Run `bolt train`.
-pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     if args.list {
         for e in registry() {
             outln!("{:<12} {}", e.name, e.about);
@@ -229,12 +269,24 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         )),
         None => None,
     };
-    let options = env_options(&args.define);
+    if args.out.exists() && !args.out.is_dir() {
+        bail!("--out {}: not a directory", args.out.display());
+    }
+    let defines: Vec<(String, String)> = args
+        .define
+        .iter()
+        .map(|(n, v)| (n.clone(), v.to_string()))
+        .collect();
+    let translate = TranslateConfig {
+        max_states: args.limit.max_states,
+        ..TranslateConfig::default()
+    };
     let Some(Setup {
         mut env,
         mut bolt,
         source,
-    }) = setup(name, &options, spec, &args.define, bolt_config)?
+        env_options,
+    }) = setup(name, spec, &defines, bolt_config, &translate)?
     else {
         return Ok(ExitCode::from(2));
     };
@@ -246,7 +298,6 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         stop_on_goal: args.stop_on_goal,
         ..RunConfig::default()
     };
-    std::fs::create_dir_all(&args.out).with_context(|| args.out.display().to_string())?;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(args.episodes);
         b.set_style(
@@ -258,6 +309,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         ProgressBar::hidden()
     };
     let mut best: Option<u32> = None;
+    interrupt.finish_work_on_first();
     let result = train_with(env.as_mut(), &mut bolt, &learner, &run, &mut |row| {
         if row.greedy {
             best = Some(best.map_or(row.score, |b| b.max(row.score)));
@@ -265,14 +317,24 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         } else {
             bar.set_position(row.episode);
         }
+        if interrupt.requested() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     })?;
     bar.finish_and_clear();
-    let out = |f: &str| args.out.join(f);
-    curve::write_csv(&result.curve, &out("curve.csv"))?;
-    curve::write_png(&result.curve, &out("curve.png"), 960, 720)?;
+    std::fs::create_dir_all(&args.out).with_context(|| args.out.display().to_string())?;
+    let write = |file: &str, body: &dyn Fn(&mut dyn std::io::Write) -> anyhow::Result<()>| {
+        Target::new(&args.out.join(file))?.write(interrupt, body)
+    };
+    write("curve.csv", &|w| Ok(curve::write_csv(&result.curve, w)?))?;
+    write("curve.png", &|w| {
+        Ok(curve::write_png(&result.curve, w, 960, 720)?)
+    })?;
     let meta = PolicyMeta {
         env: name.clone(),
-        env_options: options,
+        env_options,
         bolt_source: source,
         bolt: bolt.config().clone(),
         learner,
@@ -284,8 +346,18 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         trained: (result.episodes, result.env_steps),
     };
     let n_obs = env.info().num_observations;
-    Policy::from_learner(&result.learner, meta, n_obs).save(&out("policy.json"))?;
+    let policy = Policy::from_learner(&result.learner, meta, n_obs);
+    write("policy.json", &|w| {
+        Ok(serde_json::to_writer_pretty(w, &policy)?)
+    })?;
     print_summary(&result, &args.out)?;
+    if interrupt.requested() {
+        eprintln!(
+            "interrupted after {} of {} episodes; the files hold those episodes",
+            result.episodes, args.episodes
+        );
+        return Ok(ExitCode::from(INTERRUPTED));
+    }
     Ok(ExitCode::SUCCESS)
 }
 

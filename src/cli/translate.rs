@@ -2,17 +2,17 @@
 //!
 //! A spec document translates each named formula over all the fluents it declares; `--batch`
 //! reads one formula per line and writes one result per line (`stats`) or one document per
-//! formula separated by blank lines (other formats). `-o FILE` writes atomically: to a
-//! temporary file beside FILE, renamed when everything succeeded, so a failure leaves nothing
-//! half-written.
+//! formula separated by blank lines (other formats). `-o FILE` goes through
+//! [`super::output::Sink`]: a regular file is replaced only when everything was written, a FIFO
+//! or device is written into, and a failure leaves nothing half-written.
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::Context;
+use anyhow::{Context, bail};
 use bolt::alphabet::Alphabet;
 use bolt::export;
 use bolt::minimize::Algorithm;
@@ -20,7 +20,9 @@ use bolt::semantics::EmptyTrace;
 use bolt::syntax::{Arena, Formula, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
 
-use super::input::SourceOptions;
+use super::input::{OrderList, SourceOptions, StateLimit};
+use super::interrupt::Interrupt;
+use super::output::Sink;
 
 /// Output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -49,8 +51,11 @@ pub enum Order {
 /// Arguments of `bolt translate`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// A formula, a file holding one formula, or a spec document (`*.bolt`). Not used with --batch.
-    #[arg(required_unless_present = "batch")]
+    /// A formula, a file holding one formula, or a spec document (`*.bolt`); not with --batch.
+    /// An argument that names no file is a formula, unless it is a single lowercase word or
+    /// looks like a path (has a `/` or ends in a file extension): write `(a)` for the formula
+    /// `a`.
+    #[arg(required_unless_present = "batch", conflicts_with = "batch")]
     pub input: Option<String>,
     /// Translation strategy.
     #[arg(long, default_value = "compositional")]
@@ -65,8 +70,8 @@ pub struct Args {
     #[arg(long, value_enum, default_value = "first")]
     pub order: Order,
     /// Variable order given explicitly, comma-separated (must list every fluent).
-    #[arg(long, value_delimiter = ',', conflicts_with = "order")]
-    pub order_list: Option<Vec<String>>,
+    #[arg(long, value_parser = OrderList::parse, conflicts_with = "order")]
+    pub order_list: Option<OrderList>,
     #[command(flatten)]
     pub source: SourceOptions,
     /// Output format.
@@ -78,25 +83,27 @@ pub struct Args {
     /// Read one formula per line from this file (`-` for standard input); `#` lines are skipped.
     #[arg(long)]
     pub batch: Option<PathBuf>,
-    /// Stop with an error past this many states (before minimization).
-    #[arg(long, default_value_t = 4_000_000)]
-    pub max_states: usize,
+    #[command(flatten)]
+    pub limit: StateLimit,
 }
 
 /// Run `bolt translate`.
-pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
+    if args.batch.is_some() && !args.source.define.is_empty() {
+        bail!("-D sets parameters of a spec document; --batch reads formulas, which have none");
+    }
+    let sink = Sink::new(args.output.as_deref())?;
     let config = TranslateConfig {
         strategy: args.strategy,
         empty_trace: args.empty_trace,
         minimization: args.minimize,
         order: match (&args.order_list, args.order) {
-            (Some(list), _) => VariableOrder::Given(list.clone()),
+            (Some(list), _) => VariableOrder::Given(list.0.clone()),
             (None, Order::First) => VariableOrder::FirstAppearance,
             (None, Order::Clustered) => VariableOrder::Clustered,
         },
-        max_states: args.max_states,
+        max_states: args.limit.max_states,
     };
-    let mut out = String::new();
     let mut failed = false;
     if let Some(batch) = &args.batch {
         let text = if batch.as_os_str() == "-" {
@@ -105,82 +112,129 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             std::fs::read_to_string(batch)
                 .with_context(|| format!("reading {}", batch.display()))?
         };
-        for (i, line) in text.lines().enumerate() {
-            let line = line.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let mut arena = Arena::new();
-            match parse_formula(&mut arena, line, args.source.dialect) {
-                Ok(f) => {
-                    let fluents = atoms_of(&arena, f);
-                    match one(
-                        &arena,
-                        f,
-                        &format!("line {}", i + 1),
-                        &fluents,
-                        &config,
-                        args.format,
-                    ) {
-                        Ok(s) => push(&mut out, &s, args.format),
-                        Err(e) => {
-                            eprintln!("{}:{}: {e}", batch.display(), i + 1);
-                            failed = true;
-                        }
-                    }
-                }
-                Err(e) => {
-                    eprintln!(
-                        "{}:{}:{}: {}",
-                        batch.display(),
-                        i + 1,
-                        e.span.start + 1,
-                        e.message
-                    );
-                    failed = true;
-                }
-            }
-        }
+        let written = sink.write(interrupt, |out| {
+            batch_lines(args, batch, &text, &config, out, &mut failed)?;
+            refuse_incomplete(failed)
+        });
+        finish(written, failed, args.output.as_deref())?;
     } else {
         let input = args.input.as_deref().unwrap_or_default();
-        let loaded = match args.source.load(input) {
-            Some(input) => input,
-            None => return Ok(ExitCode::from(2)),
+        let Some(loaded) = args.source.load(input) else {
+            return Ok(ExitCode::from(2));
         };
-        let is_spec = loaded.is_spec;
-        for nf in &loaded.formulas {
-            let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
-                loaded.fluents.clone()
-            } else {
-                config.order.arrange(&loaded.arena, nf.formula)?
-            };
-            match one(
-                &loaded.arena,
-                nf.formula,
-                &nf.name,
-                &fluents,
-                &config,
-                args.format,
-            ) {
-                Ok(s) => {
-                    if is_spec && args.format != Format::Stats {
-                        out.push_str(&format!("// {} (reward {})\n", nf.name, nf.reward));
+        let written = sink.write(interrupt, |out| {
+            let is_spec = loaded.is_spec;
+            for nf in &loaded.formulas {
+                let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
+                    loaded.fluents.clone()
+                } else {
+                    config.order.arrange(&loaded.arena, nf.formula)?
+                };
+                match one(
+                    &loaded.arena,
+                    nf.formula,
+                    &nf.name,
+                    &fluents,
+                    &config,
+                    args.format,
+                ) {
+                    Ok(s) => {
+                        if is_spec && args.format != Format::Stats {
+                            writeln!(out, "// {} (reward {})", nf.name, nf.reward)?;
+                        }
+                        push(out, &s, args.format)?;
                     }
-                    push(&mut out, &s, args.format);
-                }
-                Err(e) => {
-                    eprintln!("error: {}: {e}", nf.name);
-                    failed = true;
+                    Err(e) => {
+                        eprintln!("error: {}: {e}", nf.name);
+                        failed = true;
+                    }
                 }
             }
-        }
+            refuse_incomplete(failed)
+        });
+        finish(written, failed, args.output.as_deref())?;
     }
-    write_output(args.output.as_ref(), &out)?;
     Ok(if failed {
         ExitCode::from(2)
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// Make the sink's write fail when a formula failed, so that `-o FILE` is left as it was
+/// (standard output has shown the results that succeeded).
+fn refuse_incomplete(failed: bool) -> anyhow::Result<()> {
+    if failed {
+        bail!("some formulas failed");
+    }
+    Ok(())
+}
+
+/// The outcome of writing: an error of its own is returned; one caused by failed formulas
+/// (already reported) is only noted for a file.
+fn finish(written: anyhow::Result<()>, failed: bool, output: Option<&Path>) -> anyhow::Result<()> {
+    match written {
+        Err(e) if !failed => Err(e),
+        Err(_) => {
+            if let Some(p) = output {
+                eprintln!(
+                    "error: {} was not written, since some formulas failed",
+                    p.display()
+                );
+            }
+            Ok(())
+        }
+        Ok(()) => Ok(()),
+    }
+}
+
+/// Translate each formula line of a `--batch` file into `out`; bad lines are reported on
+/// stderr and set `failed`.
+fn batch_lines(
+    args: &Args,
+    batch: &Path,
+    text: &str,
+    config: &TranslateConfig,
+    out: &mut dyn Write,
+    failed: &mut bool,
+) -> anyhow::Result<()> {
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let mut arena = Arena::new();
+        match parse_formula(&mut arena, line, args.source.dialect) {
+            Ok(f) => {
+                let fluents = atoms_of(&arena, f);
+                match one(
+                    &arena,
+                    f,
+                    &format!("line {}", i + 1),
+                    &fluents,
+                    config,
+                    args.format,
+                ) {
+                    Ok(s) => push(out, &s, args.format)?,
+                    Err(e) => {
+                        eprintln!("{}:{}: {e}", batch.display(), i + 1);
+                        *failed = true;
+                    }
+                }
+            }
+            Err(e) => {
+                eprintln!(
+                    "{}:{}:{}: {}",
+                    batch.display(),
+                    i + 1,
+                    e.span.start + 1,
+                    e.message
+                );
+                *failed = true;
+            }
+        }
+    }
+    Ok(())
 }
 
 fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
@@ -191,14 +245,15 @@ fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
         .collect()
 }
 
-fn push(out: &mut String, s: &str, format: Format) {
-    out.push_str(s);
+fn push(out: &mut dyn Write, s: &str, format: Format) -> std::io::Result<()> {
+    out.write_all(s.as_bytes())?;
     if !s.ends_with('\n') {
-        out.push('\n');
+        out.write_all(b"\n")?;
     }
     if format != Format::Stats {
-        out.push('\n');
+        out.write_all(b"\n")?;
     }
+    Ok(())
 }
 
 fn one(
@@ -226,20 +281,4 @@ fn one(
             v.to_string()
         }
     })
-}
-
-fn write_output(path: Option<&PathBuf>, text: &str) -> anyhow::Result<()> {
-    match path {
-        None => {
-            let mut stdout = std::io::stdout().lock();
-            stdout.write_all(text.as_bytes())?;
-            stdout.flush()?;
-        }
-        Some(p) => {
-            let tmp = p.with_extension("bolt-tmp");
-            std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-            std::fs::rename(&tmp, p).with_context(|| format!("writing {}", p.display()))?;
-        }
-    }
-    Ok(())
 }

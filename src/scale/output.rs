@@ -28,12 +28,15 @@
 //! line, and `bolt scale` prints it. Light grey horizontal lines mark the powers of ten
 //! (1, 10, 100, … states or nodes; 10^-6 … 1, 10 seconds); the x axis runs from the smallest to
 //! the largest n of the study.
+//!
+//! Both are written into any [`Write`] (a file, a buffer); the PNG is drawn in memory first
+//! (3 bytes per pixel) and then encoded.
 
-use std::path::Path;
+use std::io::{self, Write};
 
 use plotters::prelude::*;
 
-use super::study::{Measurement, ScaleError, StudyRow};
+use super::study::{Measurement, StudyRow};
 
 /// The CSV header.
 pub const CSV_COLUMNS: [&str; 19] = [
@@ -72,14 +75,10 @@ pub const COLOURS: [(&str, (u8, u8, u8)); 10] = [
     ("cyan", (23, 190, 207)),
 ];
 
-/// Write the rows as CSV.
-pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
-    let name = path.display().to_string();
-    let csv_err = |source| ScaleError::Csv {
-        path: name.clone(),
-        source,
-    };
-    let mut w = csv::Writer::from_path(path).map_err(csv_err)?;
+/// Write the rows as CSV into `out`.
+pub fn write_csv(rows: &[StudyRow], out: impl Write) -> io::Result<()> {
+    let csv_err = io::Error::from;
+    let mut w = csv::Writer::from_writer(out);
     w.write_record(CSV_COLUMNS).map_err(csv_err)?;
     let opt = |v: Option<String>| v.unwrap_or_default();
     for r in rows {
@@ -114,7 +113,6 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
         .map_err(csv_err)?;
     }
     w.flush()
-        .map_err(|source| ScaleError::Io { path: name, source })
 }
 
 /// The plotted lines' labels (`subject` or `subject/formula`) in order of first appearance.
@@ -154,18 +152,21 @@ pub fn legend(rows: &[StudyRow]) -> Vec<(String, &'static str)> {
         .collect()
 }
 
-/// Draw the three panels as a PNG of `width` × `height` pixels.
-pub fn write_png(
-    rows: &[StudyRow],
-    path: &Path,
-    width: u32,
-    height: u32,
-) -> Result<(), ScaleError> {
-    let name = path.display().to_string();
-    let plot_err = |e: &dyn std::fmt::Display| ScaleError::Plot {
-        path: name.clone(),
-        message: e.to_string(),
-    };
+/// Draw the three panels as a PNG of `width` × `height` pixels into `out`.
+pub fn write_png(rows: &[StudyRow], out: impl Write, width: u32, height: u32) -> io::Result<()> {
+    let mut pixels = vec![0u8; width as usize * height as usize * 3];
+    draw(rows, &mut pixels, width, height)?;
+    let mut encoder = png::Encoder::new(out, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(&pixels)?;
+    Ok(writer.finish()?)
+}
+
+fn draw(rows: &[StudyRow], pixels: &mut [u8], width: u32, height: u32) -> io::Result<()> {
+    let plot_err =
+        |e: &dyn std::fmt::Display| io::Error::other(format!("cannot draw the plot: {e}"));
     let labels = labels(rows);
     let (n_lo, n_hi) = rows
         .iter()
@@ -175,7 +176,7 @@ pub fn write_png(
     } else {
         (n_lo as f64, (n_hi as f64).max(n_lo as f64 + 1.0))
     };
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let root = BitMapBackend::with_buffer(pixels, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(&e))?;
     let panels = root.split_evenly((1, 3));
     let picks: [fn(&Measurement) -> f64; 3] = [

@@ -31,7 +31,7 @@ use crate::translate::{Strategy, TranslateConfig, translate_with_stats};
 
 use super::Family;
 
-/// Why a study could not be set up or written.
+/// Why a study could not be set up.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ScaleError {
@@ -42,30 +42,6 @@ pub enum ScaleError {
         text: String,
         /// What is wrong.
         why: String,
-    },
-    /// A file could not be read or written.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The cause.
-        source: std::io::Error,
-    },
-    /// The CSV could not be written.
-    #[error("{path}: {source}")]
-    Csv {
-        /// The file.
-        path: String,
-        /// The cause.
-        source: csv::Error,
-    },
-    /// The plot could not be drawn.
-    #[error("{path}: cannot draw the plot: {message}")]
-    Plot {
-        /// The file.
-        path: String,
-        /// The cause.
-        message: String,
     },
 }
 
