@@ -9,9 +9,10 @@
 //!   everything succeeded; a replaced file keeps its permissions. On any failure — an error, a
 //!   panic, a signal (see [`super::interrupt`]) — the temporary file is removed and the target is
 //!   as it was;
-//! - anything else that opens for writing (a FIFO, a device such as `/dev/null` or `/dev/stdout`)
-//!   is written straight into, as a shell redirection does: renaming over it would replace the
-//!   node itself. What was written before a failure stays written there;
+//! - anything else that opens for writing (a FIFO, a device such as `/dev/null`), and any file
+//!   under `/dev` or `/proc` (`/dev/stdout` may be a file opened for appending), is written
+//!   straight into, as a shell redirection does: renaming over it would replace the node itself.
+//!   What was written before a failure stays written there;
 //! - a directory, or a name in a directory that does not exist, is an error.
 //!
 //! Standard output ([`stdout`]) takes a closed pipe as the reader's choice (`bolt … | head`):
@@ -90,15 +91,18 @@ impl Target {
     /// Check that `path` can be written and decide how (see the module documentation).
     pub fn new(path: &Path) -> anyhow::Result<Target> {
         let shown = path.to_owned();
-        let resolved = follow_links(path).with_context(|| path.display().to_string())?;
-        let kind = match std::fs::metadata(&resolved) {
+        let kind = match std::fs::metadata(path) {
             Ok(m) if m.is_dir() => bail!("{}: is a directory, not a file", path.display()),
-            Ok(m) if m.is_file() => Kind::Replace {
-                path: resolved,
+            // `/dev/stdout`, `/dev/fd/N`, `/proc/self/fd/N` name an open file of the process
+            // (perhaps one opened for appending): it is written into, never replaced.
+            Ok(m) if m.is_file() && !is_process_file(path) => Kind::Replace {
+                path: std::fs::canonicalize(path).with_context(|| path.display().to_string())?,
                 permissions: Some(m.permissions()),
             },
-            Ok(_) => Kind::Straight(resolved),
+            Ok(_) => Kind::Straight(path.to_owned()),
             Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                // A missing name, or a link to one: the file is created where the links lead.
+                let resolved = follow_links(path).with_context(|| path.display().to_string())?;
                 let dir = parent(&resolved);
                 if !dir.is_dir() {
                     bail!(
@@ -137,7 +141,8 @@ impl Target {
     ) -> anyhow::Result<()> {
         match &self.kind {
             Kind::Straight(path) => {
-                let file = OpenOptions::new().write(true).open(path)?;
+                // Appending: a file behind /dev/stdout may be one opened with `>>`.
+                let file = OpenOptions::new().append(true).open(path)?;
                 let mut out = BufWriter::new(file);
                 body(&mut out)?;
                 out.flush()?;
@@ -171,6 +176,12 @@ fn parent(path: &Path) -> &Path {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     }
+}
+
+/// Whether `path` is under `/dev` or `/proc` (devices and the process's own open files).
+fn is_process_file(path: &Path) -> bool {
+    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_owned());
+    absolute.starts_with("/dev") || absolute.starts_with("/proc")
 }
 
 /// `path` with every symbolic link at its end followed (the result may not exist: a link may
@@ -326,6 +337,15 @@ mod tests {
         let e = Sink::new(Some(&dir.path().join("no/x.dot"))).err().unwrap();
         assert!(e.to_string().contains("does not exist"), "{e}");
         assert!(names(dir.path()).is_empty());
+    }
+
+    #[test]
+    fn devices_and_the_process_files_are_written_into() {
+        // Only the decision is looked at: nothing is written to the machine's devices.
+        for path in ["/dev/null", "/dev/stdout", "/dev/stderr", "/proc/self/fd/2"] {
+            let target = Target::new(Path::new(path)).unwrap();
+            assert!(matches!(target.kind, Kind::Straight(_)), "{path}");
+        }
     }
 
     #[test]
