@@ -267,3 +267,22 @@ fn the_verdict_survives_a_closed_pipe() {
     let o = with_closed_stdout(dir.path(), &["translate", "--batch", "b.txt"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// `-o /dev/stdout` with standard output appended to a file (`>> log`) keeps the file's lines.
+#[test]
+fn o_dev_stdout_appends_to_what_stdout_is() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("log");
+    std::fs::write(&log, "first\n").unwrap();
+    let append = std::fs::OpenOptions::new().append(true).open(&log).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_bolt"))
+        .args(["translate", "F a", "-o", "/dev/stdout"])
+        .stdout(append)
+        .stderr(Stdio::piped())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&log).unwrap();
+    assert!(text.starts_with("first\n{"), "{text}");
+    assert_eq!(names(dir.path()), ["log"]);
+}
