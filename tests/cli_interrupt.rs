@@ -2,8 +2,10 @@
 //! written on the first, the second stops at once, no child process and no temporary file
 //! outlive bolt.
 
+use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 fn spawn_in(dir: &Path, args: &[&str]) -> Child {
@@ -26,6 +28,35 @@ fn interrupt(child: &Child) {
             .unwrap()
             .success()
     );
+}
+
+/// Ctrl-C, then a second one once bolt has said that it finishes its work (two signals sent
+/// at once could reach it as one).
+fn interrupt_twice(mut child: Child) -> Output {
+    let stderr = child.stderr.take().expect("piped stderr");
+    let (tx, rx) = mpsc::channel();
+    let reader = std::thread::spawn(move || {
+        let mut all = String::new();
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            let _ = tx.send(line.clone());
+            all.push_str(&line);
+            all.push('\n');
+        }
+        all
+    });
+    interrupt(&child);
+    loop {
+        let line = rx
+            .recv_timeout(Duration::from_secs(60))
+            .expect("bolt says that it finishes its work");
+        if line.contains("finishing") {
+            break;
+        }
+    }
+    interrupt(&child);
+    let mut o = child.wait_with_output().unwrap();
+    o.stderr = reader.join().unwrap().into_bytes();
+    o
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -127,13 +158,17 @@ fn a_second_ctrl_c_stops_at_once() {
             "run",
         ],
     );
-    std::thread::sleep(Duration::from_secs(1));
-    interrupt(&child);
-    interrupt(&child);
+    std::thread::sleep(Duration::from_secs(2));
     let started = Instant::now();
-    let o = child.wait_with_output().unwrap();
+    let o = interrupt_twice(child);
     assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("interrupted: stopped"),
+        "{}",
+        text(&o.stderr)
+    );
     assert!(started.elapsed() < Duration::from_secs(30));
+    assert!(!dir.path().join("run").exists(), "nothing is written");
 }
 
 /// A study interrupted while a child measures a member: the member finishes, is written with
@@ -181,9 +216,7 @@ fn sigint_to_a_parent_kills_its_child_when_it_stops_at_once() {
         ],
     );
     wait_for(|| !processes_with(&["--single", "--seed", &seed]).is_empty());
-    interrupt(&child);
-    interrupt(&child);
-    let o = child.wait_with_output().unwrap();
+    let o = interrupt_twice(child);
     assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
     wait_for(|| processes_with(&["--single", "--seed", &seed]).is_empty());
     assert!(!dir.path().join("bolt-scale").exists());
