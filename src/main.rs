@@ -63,9 +63,22 @@ fn main() -> ExitCode {
         Some(Command::Scale(args)) => cli::scale::run(&args, &interrupt),
     };
     // Every command renders its own located errors; what reaches here is a usage or I/O error.
+    // A closed stdout (`bolt translate … | head`) is the reader's choice: end quietly (`check`
+    // and `eval` do not stop for it, so their verdict is kept).
     outcome.unwrap_or_else(|e| {
+        if closed_pipe(&e) {
+            return ExitCode::SUCCESS;
+        }
         eprintln!("error: {}", message(&e));
         ExitCode::from(2)
+    })
+}
+
+fn closed_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|cause| {
+        cause
+            .downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
     })
 }
 

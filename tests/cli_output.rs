@@ -286,3 +286,37 @@ fn o_dev_stdout_appends_to_what_stdout_is() {
     assert!(text.starts_with("first\n{"), "{text}");
     assert_eq!(names(dir.path()), ["log"]);
 }
+
+/// Commands without a verdict stop at a closed pipe, quietly: `--emit` of 50,000 members
+/// ends at the first line.
+#[test]
+fn other_commands_stop_quietly_at_a_closed_pipe() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bolt"))
+        .args(["scale", "--emit", "xn", "--n", "1..50000"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("bolt went on writing into a closed pipe");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    };
+    assert_eq!(status.code(), Some(0));
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    assert!(err.is_empty(), "{err}");
+}

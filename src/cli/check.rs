@@ -149,7 +149,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let mut checker = Checker {
         args,
         names: &names,
-        out: output::stdout(),
+        out: output::stdout_to_the_end(),
         satisfied: 0,
         failed: 0,
     };

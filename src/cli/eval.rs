@@ -4,7 +4,7 @@
 //! semantics of `bolt::semantics` directly (no automaton, so no state limit). Exit code 0 when
 //! every formula holds on every trace, 1 when one does not, 2 on a usage or input error.
 
-use std::io::{BufRead, BufReader};
+use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -84,6 +84,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         .map(|n| input.arena.find_atom(n))
         .collect();
     let mut all = true;
+    // The exit code is the verdict: a reader that left does not stop the evaluation.
+    let mut out = super::output::stdout_to_the_end();
     for (t, trace) in traces.iter().enumerate() {
         let letters: Vec<Vec<Atom>> = trace
             .iter()
@@ -104,9 +106,9 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                 String::new()
             };
             if !input.is_spec {
-                outln!("{prefix}{value}");
+                writeln!(out, "{prefix}{value}")?;
             } else {
-                outln!("{prefix}{}: {value}", nf.name);
+                writeln!(out, "{prefix}{}: {value}", nf.name)?;
             }
         }
     }

@@ -1,8 +1,9 @@
 //! The command-line interface: argument parsing and output only; the work is the library's.
 //!
 //! Output goes through [`outln!`] (or an [`output::Sink`]), which returns a failed write (a
-//! full disk) as an error instead of panicking as `println!` does, and takes a closed pipe as
-//! the end of reading, so that the exit code does not depend on the reader.
+//! closed pipe, a full disk) as an error instead of panicking as `println!` does; `main` ends
+//! quietly on a closed pipe. `check` and `eval`, whose exit code is a verdict, write through
+//! [`output::stdout_to_the_end`] instead, which lets them finish.
 
 /// `println!` into [`output::stdout`] that returns the write error to the caller (which must
 /// return a `Result` whose error converts from `std::io::Error`).

@@ -15,9 +15,11 @@
 //!   What was written before a failure stays written there;
 //! - a directory, or a name in a directory that does not exist, is an error.
 //!
-//! Standard output ([`stdout`]) takes a closed pipe as the reader's choice (`bolt … | head`):
-//! what is written after the reader left is dropped, so the command still finishes and its exit
-//! code — a verdict, or 2 for an input error — is the one it would have had.
+//! A closed standard output (`bolt … | head`) is the reader's choice. Where the exit code is a
+//! verdict (`check`, `eval`) the command writes through [`stdout_to_the_end`], which drops what
+//! is written after the reader left, so that it still finishes and its exit code is the one it
+//! would have had; the other commands write through [`stdout`] and stop at the first failed
+//! write, which `main` ends quietly (exit code 0).
 //!
 //! Every writer is buffered; the caller's closure writes into `&mut dyn Write` and returns its
 //! own errors, which become errors naming the file.
@@ -36,7 +38,7 @@ const MAX_LINKS: usize = 40;
 
 /// Where results go: standard output or a file.
 pub enum Sink {
-    /// Standard output, a closed pipe dropping the rest quietly.
+    /// Standard output ([`stdout`]).
     Stdout,
     /// A file, see [`Target`].
     File(Target),
@@ -204,8 +206,14 @@ fn follow_links(path: &Path) -> io::Result<PathBuf> {
     Err(io::Error::other("too many levels of symbolic links"))
 }
 
-/// Standard output, locked, with a closed pipe taken as the end of reading.
-pub fn stdout() -> ClosedPipeOk<StdoutLock<'static>> {
+/// Standard output, locked; a closed pipe is an error of kind `BrokenPipe`.
+pub fn stdout() -> StdoutLock<'static> {
+    io::stdout().lock()
+}
+
+/// Standard output, locked, whose writes succeed, dropped, once the reader has left: for a
+/// command whose exit code must not depend on the reader.
+pub fn stdout_to_the_end() -> ClosedPipeOk<StdoutLock<'static>> {
     ClosedPipeOk(io::stdout().lock())
 }
 
