@@ -144,33 +144,6 @@ fn train_writes_its_episodes_on_the_first_ctrl_c() {
     panic!("training never started before the Ctrl-C");
 }
 
-#[test]
-fn a_second_ctrl_c_stops_at_once() {
-    let dir = tempfile::tempdir().unwrap();
-    let child = spawn_in(
-        dir.path(),
-        &[
-            "train",
-            "breakout",
-            "--episodes",
-            "100000000",
-            "--out",
-            "run",
-        ],
-    );
-    std::thread::sleep(Duration::from_secs(2));
-    let started = Instant::now();
-    let o = interrupt_twice(child);
-    assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
-    assert!(
-        text(&o.stderr).contains("interrupted: stopped"),
-        "{}",
-        text(&o.stderr)
-    );
-    assert!(started.elapsed() < Duration::from_secs(30));
-    assert!(!dir.path().join("run").exists(), "nothing is written");
-}
-
 /// A study interrupted while a child measures a member: the member finishes, is written with
 /// those before it, and no child is left running.
 #[test]
@@ -205,8 +178,11 @@ fn scale_keeps_its_members_and_leaves_no_child() {
     assert!(members < 25, "the study stopped early");
 }
 
+/// The second Ctrl-C, while a child measures a member for seconds, stops at once: the child is
+/// killed and nothing is written. (Training finishes an episode within milliseconds, so its
+/// second Ctrl-C would race with the writing of the files.)
 #[test]
-fn sigint_to_a_parent_kills_its_child_when_it_stops_at_once() {
+fn a_second_ctrl_c_stops_at_once_and_kills_the_child() {
     let dir = tempfile::tempdir().unwrap();
     let seed = format!("{}", 800_000 + std::process::id());
     let child = spawn_in(
@@ -216,8 +192,15 @@ fn sigint_to_a_parent_kills_its_child_when_it_stops_at_once() {
         ],
     );
     wait_for(|| !processes_with(&["--single", "--seed", &seed]).is_empty());
+    let started = Instant::now();
     let o = interrupt_twice(child);
     assert_eq!(o.status.code(), Some(130), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("interrupted: stopped"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(started.elapsed() < Duration::from_secs(30));
     wait_for(|| processes_with(&["--single", "--seed", &seed]).is_empty());
     assert!(!dir.path().join("bolt-scale").exists());
 }
