@@ -21,6 +21,7 @@ fn train(out: &Path, seed: &str) {
             "25",
             "--seed",
             seed,
+            "--no-stop",
         ])
         .args(["-D", "size=4", "--out"])
         .arg(out)

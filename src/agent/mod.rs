@@ -6,7 +6,8 @@
 //! states, actions, rewards and an opaque [`crate::bolt::Replay`]). [`train`] runs episodes
 //! of an [`crate::env::Environment`] under a [`crate::bolt::Bolt`], with greedy evaluation
 //! episodes every so often, and returns the learning curve and the learner; [`curve`] writes
-//! it as CSV and PNG; [`policy`] saves and replays greedy policies.
+//! it as CSV and PNG; [`policy`] saves and replays greedy policies. An environment's
+//! [`Recipe`] is how `bolt train` trains on it by default.
 //!
 //! All randomness comes from one `Pcg64` seeded by [`RunConfig::seed`], so a run is a
 //! function of its seed and configuration (wall-clock budgets aside).
@@ -15,10 +16,12 @@ pub mod curve;
 mod learner;
 pub mod policy;
 mod qtable;
+mod recipe;
 mod train;
 
 pub use learner::{Learner, Transition};
 pub use qtable::QTable;
+pub use recipe::Recipe;
 pub use train::{CurveRow, RunConfig, TrainResult, evaluate, train, train_with};
 
 /// Which learning rule.
@@ -37,6 +40,24 @@ pub enum Algorithm {
     NStepQ,
     /// Q-learning with counterfactual experiences over DFA states (Icarte et al., JAIR 2022).
     Crm,
+}
+
+impl Algorithm {
+    /// The name `--algo` takes: `q`, `sarsa`, `nsarsa`, `nq` or `crm`.
+    ///
+    /// ```
+    /// use bolt::agent::Algorithm;
+    /// assert_eq!(Algorithm::Crm.name().parse::<Algorithm>().unwrap(), Algorithm::Crm);
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::QLearning => "q",
+            Algorithm::Sarsa => "sarsa",
+            Algorithm::NStepSarsa => "nsarsa",
+            Algorithm::NStepQ => "nq",
+            Algorithm::Crm => "crm",
+        }
+    }
 }
 
 impl std::str::FromStr for Algorithm {

@@ -1,5 +1,10 @@
 //! `bolt train ENV`: train a tabular learner restrained by a bolt and write its curve and policy.
 //!
+//! The learner, shaping, budget and evaluation are the environment's [`Recipe`] (one that
+//! reaches the goal on seed 0 within a minute), each flag overriding its part; the line printed
+//! first says what was chosen. A run stops at its first greedy evaluation at the goal unless
+//! `--no-stop`. `--seconds` without `--episodes` trains until the goal or the time.
+//!
 //! The bolt is the spec document of `--spec` (every named formula with its reward) or the
 //! environment's default spec. `-D name=value` sets spec parameters the document declares and
 //! environment options (each takes the names it knows). Output in `--out DIR`: `curve.csv`,
@@ -12,7 +17,9 @@ use std::process::ExitCode;
 
 use anyhow::{Context, bail};
 use bolt::agent::policy::{BoltSource, Policy, PolicyMeta};
-use bolt::agent::{Algorithm, Epsilon, LearnerConfig, RunConfig, StepSize, curve, train_with};
+use bolt::agent::{
+    Epsilon, LearnerConfig, Recipe, RunConfig, StepSize, TrainResult, curve, train_with,
+};
 use bolt::bolt::{Bolt, BoltConfig, RewardMode};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
 use bolt::spec::{Spec, parse_define};
@@ -35,8 +42,10 @@ pub enum RewardModeArg {
 /// Arguments of `bolt train`.
 #[derive(clap::Args)]
 #[command(
-    after_help = "Environments: see `bolt train --list`. Defaults are the paper's: n-step \
-SARSA, gamma 0.999, epsilon 0.2, n 100, step size 1/N."
+    after_help = "Environments: see `bolt train --list`. Every environment has its own \
+defaults (learner, shaping, episodes, evaluation), chosen to reach its goal on seed 0 within a \
+minute; the first line printed says what they are, and every flag below overrides its part. \
+The paper's learner is `--algo nsarsa --alpha 1/N --shaping` (gamma 0.999, epsilon 0.2, n 100)."
 )]
 pub struct Args {
     /// The environment (`gridworld`, …).
@@ -48,36 +57,44 @@ pub struct Args {
     /// A spec document (`*.bolt`); default: the environment's own.
     #[arg(long)]
     pub spec: Option<PathBuf>,
-    /// The learner: q, sarsa, nsarsa, nq (n-step Q-learning), crm.
-    #[arg(long, default_value = "nsarsa")]
-    pub algo: String,
-    /// Training episodes.
-    #[arg(long, default_value_t = 1000)]
-    pub episodes: u64,
-    /// Stop after this many seconds.
+    /// The learner: q, sarsa, nsarsa, nq (n-step Q-learning), crm [default: the environment's].
+    #[arg(long)]
+    pub algo: Option<String>,
+    /// Training episodes [default: the environment's; unlimited with --seconds].
+    #[arg(long)]
+    pub episodes: Option<u64>,
+    /// Stop after this many seconds (alone: train until the goal or the time).
     #[arg(long)]
     pub seconds: Option<f64>,
     /// The seed of every random choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// A greedy evaluation episode after every E training episodes (0: none).
-    #[arg(long, default_value_t = 100)]
-    pub eval_every: u64,
-    /// End training at the first greedy evaluation that reaches the goal.
+    /// A greedy evaluation episode after every E training episodes (0: none) [default: the
+    /// environment's].
     #[arg(long)]
+    pub eval_every: Option<u64>,
+    /// Spend the whole budget instead of stopping at the first greedy evaluation at the goal.
+    #[arg(long)]
+    pub no_stop: bool,
+    /// Stop at the first greedy evaluation at the goal (the default).
+    #[arg(long, hide = true, conflicts_with = "no_stop")]
     pub stop_on_goal: bool,
     /// Output directory.
     #[arg(long, default_value = "bolt-run")]
     pub out: PathBuf,
+    /// Turn potential-based shaping on.
+    #[arg(long, conflicts_with = "no_shaping")]
+    pub shaping: bool,
     /// Turn potential-based shaping off.
     #[arg(long)]
     pub no_shaping: bool,
-    /// Discount γ.
-    #[arg(long, default_value_t = 0.999)]
-    pub gamma: f64,
-    /// Exploration ε (constant; with --epsilon-half-visits, that of an unseen state).
-    #[arg(long, default_value_t = 0.2)]
-    pub epsilon: f64,
+    /// Discount γ [default: 0.999].
+    #[arg(long)]
+    pub gamma: Option<f64>,
+    /// Exploration ε (constant; with --epsilon-half-visits, that of an unseen state)
+    /// [default: 0.2].
+    #[arg(long)]
+    pub epsilon: Option<f64>,
     /// Per-state ε: falls from --epsilon to --epsilon-end with the updates of each state,
     /// halfway after this many.
     #[arg(long)]
@@ -85,15 +102,15 @@ pub struct Args {
     /// The limit of per-state ε.
     #[arg(long, default_value_t = 0.01, requires = "epsilon_half_visits")]
     pub epsilon_end: f64,
-    /// Constant step size α (default: 1/N visits).
+    /// Step size α: a constant in (0, 1], or `1/N` (N the updates of the pair so far).
+    #[arg(long, value_parser = parse_step_size)]
+    pub alpha: Option<StepSize>,
+    /// n of the n-step learners [default: 100].
     #[arg(long)]
-    pub alpha: Option<f64>,
-    /// n of n-step SARSA.
-    #[arg(long, default_value_t = 100)]
-    pub nstep: usize,
-    /// Initial Q value (optimistic when large).
-    #[arg(long, default_value_t = 0.0)]
-    pub q_init: f64,
+    pub nstep: Option<usize>,
+    /// Initial Q value (optimistic when large) [default: 0].
+    #[arg(long)]
+    pub q_init: Option<f64>,
     /// Episode step cap.
     #[arg(long, default_value_t = 1000)]
     pub max_steps: u64,
@@ -103,6 +120,16 @@ pub struct Args {
     /// Spec parameters and environment options, `name=value`.
     #[arg(short = 'D', value_parser = parse_define)]
     pub define: Vec<(String, i64)>,
+}
+
+/// `--alpha`: a number or `1/N`.
+fn parse_step_size(text: &str) -> Result<StepSize, String> {
+    if text.eq_ignore_ascii_case("1/n") {
+        return Ok(StepSize::InverseVisits);
+    }
+    text.parse::<f64>()
+        .map(StepSize::Constant)
+        .map_err(|_| format!("`{text}` is neither a number nor 1/N"))
 }
 
 /// An environment and its bolt, built from names and a spec.
@@ -181,6 +208,138 @@ pub fn env_options(defines: &[(String, i64)]) -> EnvOptions {
         .collect()
 }
 
+/// Everything one run needs but its seed: what to build and how to train.
+pub struct Plan {
+    /// The environment's registry name.
+    pub name: String,
+    /// Its options (every `-D`).
+    pub options: EnvOptions,
+    /// The spec document given (path and text), if any.
+    pub spec: Option<(String, String)>,
+    /// The `-D` definitions (the spec takes those it declares).
+    pub defines: Vec<(String, i64)>,
+    /// The bolt's configuration.
+    pub bolt: BoltConfig,
+    /// The learner's configuration.
+    pub learner: LearnerConfig,
+    /// Budget and evaluation (its seed is replaced by each run's).
+    pub run: RunConfig,
+}
+
+impl Plan {
+    /// Build the environment and bolt (rendering spec errors: `Ok(None)`).
+    pub fn setup(&self) -> anyhow::Result<Option<Setup>> {
+        setup(
+            &self.name,
+            &self.options,
+            self.spec.clone(),
+            &self.defines,
+            self.bolt.clone(),
+        )
+    }
+
+    /// Train `setup` with `seed`, calling `on_row` after every episode.
+    pub fn train(
+        &self,
+        setup: &mut Setup,
+        seed: u64,
+        on_row: &mut dyn FnMut(&bolt::agent::CurveRow),
+    ) -> anyhow::Result<TrainResult> {
+        let run = RunConfig {
+            seed,
+            ..self.run.clone()
+        };
+        Ok(train_with(
+            setup.env.as_mut(),
+            &mut setup.bolt,
+            &self.learner,
+            &run,
+            on_row,
+        )?)
+    }
+
+    /// Write `curve.csv`, `curve.png` and `policy.json` of a run into `dir`.
+    pub fn write(
+        &self,
+        setup: &Setup,
+        result: &TrainResult,
+        seed: u64,
+        dir: &Path,
+    ) -> anyhow::Result<()> {
+        std::fs::create_dir_all(dir).with_context(|| dir.display().to_string())?;
+        curve::write_csv(&result.curve, &dir.join("curve.csv"))?;
+        curve::write_png(&result.curve, &dir.join("curve.png"), 960, 720)?;
+        let meta = PolicyMeta {
+            env: self.name.clone(),
+            env_options: self.options.clone(),
+            bolt_source: setup.source.clone(),
+            bolt: setup.bolt.config().clone(),
+            learner: self.learner.clone(),
+            run: RunConfig {
+                seed,
+                ..self.run.clone()
+            },
+            rules: setup
+                .bolt
+                .rules()
+                .map(|r| (r.name.clone(), r.dfa.num_states()))
+                .collect(),
+            trained: (result.episodes, result.env_steps),
+        };
+        let n_obs = setup.env.info().num_observations;
+        Policy::from_learner(&result.learner, meta, n_obs).save(&dir.join("policy.json"))?;
+        Ok(())
+    }
+}
+
+/// The environment's recipe with every flag the user gave in its place.
+fn chosen(args: &Args, recipe: &Recipe) -> anyhow::Result<Recipe> {
+    let mut r = recipe.clone();
+    let l = &mut r.learner;
+    if let Some(a) = &args.algo {
+        l.algorithm = a.parse()?;
+    }
+    if let Some(g) = args.gamma {
+        l.gamma = g;
+    }
+    let start = args.epsilon.unwrap_or(match l.epsilon {
+        Epsilon::Constant(e) => e,
+        Epsilon::Linear { start, .. } | Epsilon::PerState { start, .. } => start,
+    });
+    if let Some(half_visits) = args.epsilon_half_visits {
+        l.epsilon = Epsilon::PerState {
+            start,
+            end: args.epsilon_end,
+            half_visits,
+        };
+    } else if let Some(e) = args.epsilon {
+        l.epsilon = Epsilon::Constant(e);
+    }
+    if let Some(a) = args.alpha {
+        l.step_size = a;
+    }
+    if let Some(n) = args.nstep {
+        l.n = n;
+    }
+    if let Some(q) = args.q_init {
+        l.q_init = q;
+    }
+    if args.shaping || args.no_shaping {
+        r.shaping = args.shaping;
+    }
+    r.run.episodes = match (args.episodes, args.seconds) {
+        (Some(e), _) => e,
+        (None, Some(_)) => u64::MAX,
+        (None, None) => recipe.run.episodes,
+    };
+    r.run.max_seconds = args.seconds;
+    if let Some(e) = args.eval_every {
+        r.run.eval_every = e;
+    }
+    r.run.stop_on_goal = !args.no_stop;
+    Ok(r)
+}
+
 /// Run `bolt train`.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     if args.list {
@@ -192,33 +351,17 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let Some(name) = &args.env else {
         bail!("give an environment (see --list)")
     };
-    let algorithm: Algorithm = args.algo.parse()?;
-    let learner = LearnerConfig {
-        algorithm,
-        gamma: args.gamma,
-        epsilon: match args.epsilon_half_visits {
-            Some(half_visits) => Epsilon::PerState {
-                start: args.epsilon,
-                end: args.epsilon_end,
-                half_visits,
-            },
-            None => Epsilon::Constant(args.epsilon),
-        },
-        step_size: args
-            .alpha
-            .map_or(StepSize::InverseVisits, StepSize::Constant),
-        n: args.nstep,
-        q_init: args.q_init,
-        ..LearnerConfig::default()
-    };
-    let bolt_config = BoltConfig {
+    let options = env_options(&args.define);
+    let recipe = make_env(name, &options)?.recipe();
+    let choice = chosen(args, &recipe)?;
+    let bolt = BoltConfig {
         reward_mode: match args.reward_mode {
             RewardModeArg::OnEntry => RewardMode::OnEntry,
             RewardModeArg::WhileAccepting => RewardMode::WhileAccepting,
             RewardModeArg::AtEnd => RewardMode::AtEnd,
         },
-        shaping: !args.no_shaping,
-        gamma: args.gamma,
+        shaping: choice.shaping,
+        gamma: choice.learner.gamma,
         max_episode_steps: Some(args.max_steps),
         ..BoltConfig::default()
     };
@@ -229,67 +372,69 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         )),
         None => None,
     };
-    let options = env_options(&args.define);
-    let Some(Setup {
-        mut env,
-        mut bolt,
-        source,
-    }) = setup(name, &options, spec, &args.define, bolt_config)?
-    else {
+    let plan = Plan {
+        name: name.clone(),
+        options,
+        spec,
+        defines: args.define.clone(),
+        bolt,
+        learner: choice.learner.clone(),
+        run: choice.run.clone(),
+    };
+    let Some(mut setup) = plan.setup()? else {
         return Ok(ExitCode::from(2));
     };
-    let run = RunConfig {
-        episodes: args.episodes,
-        max_seconds: args.seconds,
-        seed: args.seed,
-        eval_every: args.eval_every,
-        stop_on_goal: args.stop_on_goal,
-        ..RunConfig::default()
-    };
-    std::fs::create_dir_all(&args.out).with_context(|| args.out.display().to_string())?;
-    let bar = if std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(args.episodes);
-        b.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} episodes {msg} [{elapsed_precise}]")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    outln!("{name}: {}", choice.describe());
+    if choice == recipe {
+        outln!(
+            "  the defaults of {name} ({}); flags override each part",
+            recipe.reason
         );
-        b
     } else {
-        ProgressBar::hidden()
-    };
+        outln!("  the defaults of {name} with your flags");
+    }
+    let bar = progress_bar(&plan.run);
     let mut best: Option<u32> = None;
-    let result = train_with(env.as_mut(), &mut bolt, &learner, &run, &mut |row| {
+    let result = plan.train(&mut setup, args.seed, &mut |row| {
         if row.greedy {
             best = Some(best.map_or(row.score, |b| b.max(row.score)));
-            bar.set_message(format!("best greedy score {}", best.unwrap_or(0)));
+        } else if plan.run.episodes == u64::MAX {
+            bar.set_position((row.seconds * 1000.0) as u64);
         } else {
             bar.set_position(row.episode);
         }
+        bar.set_message(format!(
+            "episode {}, best greedy score {}",
+            row.episode,
+            best.map_or("-".into(), |b| b.to_string())
+        ));
     })?;
     bar.finish_and_clear();
-    let out = |f: &str| args.out.join(f);
-    curve::write_csv(&result.curve, &out("curve.csv"))?;
-    curve::write_png(&result.curve, &out("curve.png"), 960, 720)?;
-    let meta = PolicyMeta {
-        env: name.clone(),
-        env_options: options,
-        bolt_source: source,
-        bolt: bolt.config().clone(),
-        learner,
-        run,
-        rules: bolt
-            .rules()
-            .map(|r| (r.name.clone(), r.dfa.num_states()))
-            .collect(),
-        trained: (result.episodes, result.env_steps),
-    };
-    let n_obs = env.info().num_observations;
-    Policy::from_learner(&result.learner, meta, n_obs).save(&out("policy.json"))?;
+    plan.write(&setup, &result, args.seed, &args.out)?;
     print_summary(&result, &args.out)?;
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_summary(r: &bolt::agent::TrainResult, out: &Path) -> std::io::Result<()> {
+/// A bar over the episode budget, or over the seconds when episodes are unlimited; hidden
+/// when stderr is not a terminal.
+fn progress_bar(run: &RunConfig) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let by_time = run.episodes == u64::MAX;
+    let len = match run.max_seconds {
+        Some(s) if by_time => (s * 1000.0) as u64,
+        _ => run.episodes,
+    };
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} [{elapsed_precise}]")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
+}
+
+fn print_summary(r: &TrainResult, out: &Path) -> std::io::Result<()> {
     let first_goal = r.curve.iter().find(|row| row.greedy && row.goal);
     outln!(
         "{} episodes, {} env steps, {:.2} s ({:.0} steps/s), {} updates; Q-table {} ({} bytes)",

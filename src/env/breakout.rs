@@ -125,12 +125,12 @@ impl Breakout {
     }
 
     /// From `-D` options: `rows` (1..=8, default 4), `cols` (2..=12, default 6), `fire` (0/1,
-    /// default 0).
+    /// default 1: the paper's 4 × 6 game is MOVE+FIRE).
     pub fn from_options(options: &EnvOptions) -> Result<Self, EnvError> {
         Ok(Breakout::new(
             int_option(options, "rows", 4, 1..=8)? as u32,
             int_option(options, "cols", 6, 2..=12)? as u32,
-            int_option(options, "fire", 0, 0..=1)? == 1,
+            int_option(options, "fire", 1, 0..=1)? == 1,
         ))
     }
 
@@ -369,5 +369,22 @@ impl Environment for Breakout {
 
     fn default_spec(&self) -> Option<String> {
         Some(self.spec())
+    }
+
+    /// n-step SARSA with a constant step size 0.1 and no shaping: α = 1/N averages in the
+    /// returns of every old policy from the opening states every episode passes through, so
+    /// better routes found late barely move them; shaping pays nothing here, since one letter
+    /// can show every brick removed. CRM would replay 2^C · (C + 2) DFA-state combinations per
+    /// step.
+    fn recipe(&self) -> crate::agent::Recipe {
+        let mut recipe = crate::agent::Recipe {
+            shaping: false,
+            reason: "a constant step size forgets the returns of old policies",
+            ..crate::agent::Recipe::default()
+        };
+        recipe.learner.step_size = crate::agent::StepSize::Constant(0.1);
+        recipe.run.episodes = 100_000;
+        recipe.run.eval_every = 500;
+        recipe
     }
 }

@@ -193,4 +193,8 @@ impl Environment for CocktailParty {
     fn default_spec(&self) -> Option<String> {
         Some(SPEC.to_owned())
     }
+
+    fn recipe(&self) -> crate::agent::Recipe {
+        crate::agent::Recipe::crm(20_000, 20)
+    }
 }

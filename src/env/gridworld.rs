@@ -135,6 +135,10 @@ impl Environment for GridWorld {
     fn default_spec(&self) -> Option<String> {
         Some(DEFAULT_SPEC.to_owned())
     }
+
+    fn recipe(&self) -> crate::agent::Recipe {
+        crate::agent::Recipe::crm(1000, 20)
+    }
 }
 
 /// The grid world's default bolt: visit red, then green, then blue.

@@ -170,4 +170,17 @@ impl Environment for Minecraft {
     fn default_spec(&self) -> Option<String> {
         Some(SPEC.to_owned())
     }
+
+    /// n-step SARSA without shaping: CRM cannot replay the 1,215,000 combinations of the ten
+    /// tasks' DFA states, and the ten summed potentials lead n-step SARSA to partial progress.
+    fn recipe(&self) -> crate::agent::Recipe {
+        let mut recipe = crate::agent::Recipe {
+            shaping: false,
+            reason: "too many DFA-state combinations for counterfactual replay",
+            ..crate::agent::Recipe::default()
+        };
+        recipe.run.episodes = 100_000;
+        recipe.run.eval_every = 50;
+        recipe
+    }
 }

@@ -124,6 +124,13 @@ pub trait Environment {
     fn default_spec(&self) -> Option<String> {
         None
     }
+    /// How `bolt train` trains here when the user says nothing else: a learner, shaping,
+    /// budget and evaluation that reach the goal of [`Environment::default_spec`] on seed 0
+    /// within a minute on one core (see [`crate::agent::Recipe`]). The default is the paper's
+    /// learner.
+    fn recipe(&self) -> crate::agent::Recipe {
+        crate::agent::Recipe::default()
+    }
 }
 
 /// The agent's side of an environment: reset, step and sizes. It holds no way to the sensor.
@@ -233,7 +240,7 @@ pub fn registry() -> Vec<EnvEntry> {
         },
         EnvEntry {
             name: "breakout",
-            about: "Breakout with rows × cols bricks (options: rows, cols, fire 0 / 1); fluents brick_r_c (removed)",
+            about: "Breakout, 4 × 6 bricks and MOVE+FIRE by default (options: rows, cols, fire 1 / 0); fluents brick_r_c (removed)",
             make: |o| Ok(Box::new(breakout::Breakout::from_options(o)?)),
         },
         EnvEntry {

@@ -283,4 +283,10 @@ impl Environment for Sapientino {
     fn default_spec(&self) -> Option<String> {
         Some(if self.level == 2 { SPEC_S2 } else { SPEC_S3 }.to_owned())
     }
+
+    /// CRM with shaping: n-step SARSA with ε = 0.2 ends nearly every episode at a wrong bip,
+    /// and without shaping S3's only reward is the goal's, 21 bips away.
+    fn recipe(&self) -> crate::agent::Recipe {
+        crate::agent::Recipe::crm(50_000, 20)
+    }
 }
