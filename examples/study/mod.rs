@@ -2,14 +2,19 @@
 //! each trained with [`bolt::agent::train`]; per run, the first greedy evaluation that reaches
 //! the goal (every DFA accepting), with the training env steps and seconds to it; then, per
 //! learner, the median and range over the seeds. Budgets come from the command line:
-//! `--episodes N --seeds K --seconds S --eval-every E --learners nsarsa,crm`
+//! `--episodes N --seeds K --seconds S --eval-every E --jobs J --learners nsarsa,crm`
 //! (`--learners` picks among `nsarsa`, `nsarsa+shaping`, `nq`, `nq+shaping`, `crm`,
 //! `crm+shaping`, and the tuned n-step SARSA variants `nsarsa-a0.1` (constant step size 0.1
 //! instead of 1/N) and `nsarsa-a0.1-eps-state` (also per-state ε from 0.2 to 0.01, halfway at
 //! 1000 updates of the state)). Each run stops at its first greedy success
-//! ([`RunConfig::stop_on_goal`]).
+//! ([`RunConfig::stop_on_goal`]). The seeds of a learner run `--jobs` at a time (default: every
+//! core; [`run_seeds`]): the results are those of one run after another, the seconds are
+//! measured with that many runs sharing the machine, and the header says how many.
 
-use bolt::agent::{Algorithm, Epsilon, LearnerConfig, RunConfig, StepSize, train};
+use bolt::agent::{
+    Algorithm, Epsilon, LearnerConfig, RunConfig, SeedOutcome, Spread, StepSize, all_cores,
+    run_seeds, train,
+};
 use bolt::bolt::{Bolt, BoltConfig};
 use bolt::env::Environment;
 use bolt::spec::Spec;
@@ -21,6 +26,7 @@ pub struct Budget {
     pub seeds: u64,
     pub seconds: Option<f64>,
     pub eval_every: u64,
+    pub jobs: usize,
     pub learners: Vec<String>,
 }
 
@@ -49,6 +55,7 @@ impl Budget {
             seeds,
             seconds: None,
             eval_every,
+            jobs: all_cores(),
             learners: learners.iter().map(|s| s.to_string()).collect(),
         };
         let args: Vec<String> = std::env::args().skip(1).collect();
@@ -61,6 +68,7 @@ impl Budget {
                 "--seeds" => b.seeds = value.parse().map_err(|_| bad())?,
                 "--seconds" => b.seconds = Some(value.parse().map_err(|_| bad())?),
                 "--eval-every" => b.eval_every = value.parse().map_err(|_| bad())?,
+                "--jobs" => b.jobs = value.parse().map_err(|_| bad())?,
                 "--learners" => b.learners = value.split(',').map(String::from).collect(),
                 _ => return Err(format!("unknown argument {flag}")),
             }
@@ -96,44 +104,28 @@ fn learner(name: &str, gamma: f64) -> Result<(LearnerConfig, bool), String> {
     Ok((config, shaping))
 }
 
-fn median_range(mut xs: Vec<f64>, digits: usize) -> String {
-    if xs.is_empty() {
-        return "-".into();
-    }
-    xs.sort_by(f64::total_cmp);
-    let n = xs.len();
-    let med = if n % 2 == 1 {
-        xs[n / 2]
-    } else {
-        (xs[n / 2 - 1] + xs[n / 2]) / 2.0
-    };
-    format!(
-        "{med:.digits$} [{:.digits$}, {:.digits$}]",
-        xs[0],
-        xs[n - 1]
-    )
-}
-
 /// Run the study: `make` builds a fresh environment, `spec` is the bolt's document with
 /// `defs` overrides, `gamma` the discount.
 pub fn run(
     title: &str,
-    make: &dyn Fn() -> Box<dyn Environment>,
+    make: &(dyn Fn() -> Box<dyn Environment> + Sync),
     spec: &str,
     defs: &[(String, i64)],
     gamma: f64,
     budget: &Budget,
 ) -> Result<(), String> {
     let spec = Spec::parse(spec, defs).map_err(|e| format!("{e:?}"))?;
+    let seeds: Vec<u64> = (0..budget.seeds).collect();
+    let jobs = budget.jobs.clamp(1, seeds.len().max(1));
     println!(
-        "# {title}: {} episodes max, {} seeds, seconds {:?}, greedy evaluation every {}",
+        "# {title}: {} episodes max, {} seeds, seconds {:?}, greedy evaluation every {}, \
+         {jobs} job(s) at once",
         budget.episodes, budget.seeds, budget.seconds, budget.eval_every
     );
     println!("learner\tseed\tgoal\tbest_score\tepisodes\tenv_steps\tseconds");
     for name in &budget.learners {
         let (config, shaping) = learner(name, gamma)?;
-        let (mut steps, mut secs, mut reached) = (Vec::new(), Vec::new(), 0);
-        for seed in 0..budget.seeds {
+        let one = |seed: u64| -> Result<SeedOutcome, String> {
             let mut env = make();
             let bolt_config = BoltConfig {
                 shaping,
@@ -156,28 +148,30 @@ pub fn run(
                 ..RunConfig::default()
             };
             let result = train(&mut *env, &mut bolt, &config, &run).map_err(|e| e.to_string())?;
-            let best = result.best_greedy_score().unwrap_or(0);
-            match result.curve.iter().find(|r| r.greedy && r.goal) {
-                Some(r) => {
-                    reached += 1;
-                    steps.push(r.env_steps as f64);
-                    secs.push(r.seconds);
-                    println!(
-                        "{name}\t{seed}\tyes\t{best}\t{}\t{}\t{:.3}",
-                        r.episode, r.env_steps, r.seconds
-                    );
-                }
-                None => println!(
-                    "{name}\t{seed}\tno\t{best}\t{}\t{}\t{:.3}",
-                    result.episodes, result.env_steps, result.seconds
-                ),
-            }
+            Ok(SeedOutcome::of(seed, &result))
+        };
+        let outcomes = run_seeds(&seeds, jobs, one, |_| {})
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
+        for o in &outcomes {
+            let best = o.best_score.unwrap_or(0);
+            let (goal, episodes, steps, seconds) = match o.goal {
+                Some(g) => ("yes", g.episode, g.env_steps, g.seconds),
+                None => ("no", o.episodes, o.env_steps, o.seconds),
+            };
+            println!(
+                "{name}\t{}\t{goal}\t{best}\t{episodes}\t{steps}\t{seconds:.3}",
+                o.seed
+            );
         }
+        let reached: Vec<_> = outcomes.iter().filter_map(|o| o.goal).collect();
+        let show = |xs: Vec<f64>, digits| Spread::of(xs).map_or("-".into(), |s| s.show(digits));
         println!(
-            "## {name}: goal in {reached}/{} seeds; env steps to goal median [range] {}; seconds {}",
+            "## {name}: goal in {}/{} seeds; env steps to goal median [range] {}; seconds {}",
+            reached.len(),
             budget.seeds,
-            median_range(steps, 0),
-            median_range(secs, 3)
+            show(reached.iter().map(|g| g.env_steps as f64).collect(), 0),
+            show(reached.iter().map(|g| g.seconds).collect(), 3)
         );
     }
     Ok(())

@@ -7,7 +7,8 @@
 //! of an [`crate::env::Environment`] under a [`crate::bolt::Bolt`], with greedy evaluation
 //! episodes every so often, and returns the learning curve and the learner; [`curve`] writes
 //! it as CSV and PNG; [`policy`] saves and replays greedy policies. An environment's
-//! [`Recipe`] is how `bolt train` trains on it by default.
+//! [`Recipe`] is how `bolt train` trains on it by default; [`run_seeds`] runs a study over
+//! seeds on several cores.
 //!
 //! All randomness comes from one `Pcg64` seeded by [`RunConfig::seed`], so a run is a
 //! function of its seed and configuration (wall-clock budgets aside).
@@ -17,11 +18,13 @@ mod learner;
 pub mod policy;
 mod qtable;
 mod recipe;
+mod seeds;
 mod train;
 
 pub use learner::{Learner, Transition};
 pub use qtable::QTable;
 pub use recipe::Recipe;
+pub use seeds::{GoalReached, SeedOutcome, Spread, all_cores, run_seeds};
 pub use train::{CurveRow, RunConfig, TrainResult, evaluate, train, train_with};
 
 /// Which learning rule.

@@ -21,4 +21,5 @@ pub mod parse;
 pub mod run;
 pub mod scale;
 pub mod train;
+pub mod train_seeds;
 pub mod translate;

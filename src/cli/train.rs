@@ -9,7 +9,8 @@
 //! environment's default spec. `-D name=value` sets spec parameters the document declares and
 //! environment options (each takes the names it knows). Output in `--out DIR`: `curve.csv`,
 //! `curve.png` and `policy.json` (replay it with `bolt run DIR/policy.json`); a summary on
-//! stdout; a progress bar on stderr when it is a terminal.
+//! stdout; a progress bar on stderr when it is a terminal. With `--seeds K` the K runs go to
+//! `DIR/seed-S/`, up to `--jobs` at once (see [`super::train_seeds`]).
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -66,9 +67,15 @@ pub struct Args {
     /// Stop after this many seconds (alone: train until the goal or the time).
     #[arg(long)]
     pub seconds: Option<f64>,
-    /// The seed of every random choice.
+    /// The seed of every random choice (with --seeds, the first seed).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Train K runs, on seeds SEED..SEED+K, and print a table of them.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub seeds: u64,
+    /// Runs trained at once with --seeds [default: every core].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub jobs: Option<u64>,
     /// A greedy evaluation episode after every E training episodes (0: none) [default: the
     /// environment's].
     #[arg(long)]
@@ -392,6 +399,12 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         );
     } else {
         outln!("  the defaults of {name} with your flags");
+    }
+    if args.seeds > 1 {
+        let jobs = args
+            .jobs
+            .map_or_else(bolt::agent::all_cores, |j| j as usize);
+        return super::train_seeds::run(&plan, args.seed, args.seeds, jobs, &args.out);
     }
     let bar = progress_bar(&plan.run);
     let mut best: Option<u32> = None;
