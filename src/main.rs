@@ -32,6 +32,14 @@ enum Command {
     Run(cli::run::Args),
     /// Scaling studies of formula families or spec documents: scale.csv, scale.png; --emit.
     Scale(cli::scale::Args),
+    /// Is a formula satisfiable? A shortest satisfying trace, or "unsatisfiable".
+    Sat(cli::verify::OneArgs),
+    /// Is a formula valid? A shortest counterexample, or "valid".
+    Valid(cli::verify::OneArgs),
+    /// Are two formulas equivalent? A shortest trace on which exactly one holds, or "equivalent".
+    Equiv(cli::verify::TwoArgs),
+    /// Does the first formula imply the second? A shortest trace on which it does not.
+    Implies(cli::verify::TwoArgs),
 }
 
 fn main() -> ExitCode {
@@ -51,6 +59,10 @@ fn main() -> ExitCode {
         Some(Command::Train(args)) => cli::train::run(&args),
         Some(Command::Run(args)) => cli::run::run(&args),
         Some(Command::Scale(args)) => cli::scale::run(&args),
+        Some(Command::Sat(args)) => cli::verify::sat(&args),
+        Some(Command::Valid(args)) => cli::verify::valid(&args),
+        Some(Command::Equiv(args)) => cli::verify::equiv(&args),
+        Some(Command::Implies(args)) => cli::verify::implies(&args),
     };
     // Every command renders its own located errors; what reaches here is a usage or I/O error.
     // A closed stdout (`bolt … | head`) is the reader's choice, not a failure: end quietly.

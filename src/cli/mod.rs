@@ -23,3 +23,4 @@ pub mod scale;
 pub mod train;
 pub mod train_seeds;
 pub mod translate;
+pub mod verify;

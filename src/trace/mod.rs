@@ -19,6 +19,8 @@
 //! longer than [`DEFAULT_MAX_LINE_BYTES`] (adjustable) are rejected so a file without newlines
 //! cannot exhaust memory. flloat JSON is a single JSON value and is read whole (memory O(file
 //! size)), then parsed lazily step by step. A step costs one hash lookup per fluent name.
+//!
+//! [`write_trace`] writes one trace in any of the three formats, read back as written.
 
 mod context;
 mod csv;
@@ -28,6 +30,7 @@ mod json;
 mod jsonl;
 mod lines;
 mod valuation;
+mod write;
 
 use std::fmt;
 use std::io::BufRead;
@@ -35,6 +38,7 @@ use std::path::Path;
 use std::str::FromStr;
 
 pub use error::{ParseTraceFormatError, TraceError, TraceErrorKind};
+pub use write::write_trace;
 
 use context::{Context, Event};
 use lines::Lines;
