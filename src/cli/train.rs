@@ -410,17 +410,18 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let mut best: Option<u32> = None;
     let result = plan.train(&mut setup, args.seed, &mut |row| {
         if row.greedy {
+            // Only here, so that training episodes cost no formatting.
             best = Some(best.map_or(row.score, |b| b.max(row.score)));
+            bar.set_message(format!(
+                "best greedy score {} after {} episodes",
+                best.unwrap_or(0),
+                row.episode
+            ));
         } else if plan.run.episodes == u64::MAX {
             bar.set_position((row.seconds * 1000.0) as u64);
         } else {
             bar.set_position(row.episode);
         }
-        bar.set_message(format!(
-            "episode {}, best greedy score {}",
-            row.episode,
-            best.map_or("-".into(), |b| b.to_string())
-        ));
     })?;
     bar.finish_and_clear();
     plan.write(&setup, &result, args.seed, &args.out)?;
@@ -439,11 +440,16 @@ fn progress_bar(run: &RunConfig) -> ProgressBar {
         Some(s) if by_time => (s * 1000.0) as u64,
         _ => run.episodes,
     };
+    let template = if by_time {
+        "{bar:40} {percent:>3}% of the time, {msg} [{elapsed_precise}]"
+    } else {
+        "{bar:40} {pos}/{len} episodes, {msg} [{elapsed_precise}]"
+    };
     let bar = ProgressBar::new(len);
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} [{elapsed_precise}]")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        ProgressStyle::with_template(template).unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    bar.set_message("no greedy evaluation yet");
     bar
 }
 

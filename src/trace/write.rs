@@ -129,7 +129,7 @@ mod tests {
                     });
                 assert_eq!(
                     back,
-                    [trace.clone()],
+                    [trace],
                     "{format}:\n{}",
                     String::from_utf8_lossy(&text)
                 );
