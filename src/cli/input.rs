@@ -4,11 +4,11 @@
 //! Which one an argument is follows one rule, the same in every command:
 //! - an argument that names an existing file is that file (`*.bolt` a spec document, any other
 //!   file one formula); one that names a directory is an error;
-//! - an argument that names nothing is formula text, except a single lowercase word (`spec_v2`:
-//!   letters, digits and `_`, starting with a lowercase letter or `_`) and anything that looks
-//!   like a path (no white space and a `/`, or a file extension such as `.bolt`): those are
-//!   reported as missing files, since a mistyped file name would otherwise be translated as an
-//!   atom. The formula of one word is written `(a)`.
+//! - an argument that names nothing is formula text, except a lone atom (`spec_v2`: one word that
+//!   the grammar reads as an atom; the constants `tt`, `true`, `last`, … are formulas) and
+//!   anything that looks like a path (no white space and a `/`, or a file extension such as
+//!   `.bolt`): those are reported as missing files, since a mistyped file name would otherwise be
+//!   translated as an atom. The formula of one atom is written `(a)`.
 //!
 //! `-D name=value` sets parameters of a spec document: a name given twice, or `-D` with a formula,
 //! is an error (the spec layer rejects names the document does not declare).
@@ -145,20 +145,23 @@ fn classify(arg: &str) -> Result<Source, String> {
     if looks_like_path(arg) {
         return Err(format!("no such file `{arg}`"));
     }
-    if is_lone_word(arg) {
+    if is_lone_atom(arg) {
         return Err(format!(
-            "no such file `{arg}` (a single word is taken for a file name; to mean the formula, \
+            "no such file `{arg}` (a lone atom is taken for a file name; to mean the formula, \
              write `({arg})`)"
         ));
     }
     Ok(Source::Text)
 }
 
-/// One word of letters, digits and `_`, starting with a lowercase letter or `_`.
-fn is_lone_word(arg: &str) -> bool {
+/// One word of letters, digits and `_` that the grammar reads as an atom (not a constant).
+fn is_lone_atom(arg: &str) -> bool {
     let mut chars = arg.chars();
-    matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    let word = matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let mut arena = Arena::new();
+    word && parse_formula(&mut arena, arg, Dialect::Default)
+        .is_ok_and(|f| matches!(arena.node(f), bolt::syntax::Node::Atom(_)))
 }
 
 /// No white space nor quotes, and a `/` (not a `//` comment) or a file extension.

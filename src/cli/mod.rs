@@ -25,4 +25,6 @@ pub mod parse;
 pub mod run;
 pub mod scale;
 pub mod train;
+pub mod train_seeds;
 pub mod translate;
+pub mod verify;
