@@ -206,6 +206,39 @@ fn shaping_matches_hand_computed_potentials() {
 }
 
 #[test]
+fn potential_is_the_hand_computed_phi_and_gives_the_shaping_term() {
+    // The potentials of the test above: a-then-b 0, 5, 10; never-c 0, −1.
+    let fluents: Vec<String> = ABC.iter().map(|s| s.to_string()).collect();
+    let config = BoltConfig {
+        gamma: 0.9,
+        end_when_all_accept: false,
+        end_on_rejecting_sink: false,
+        ..BoltConfig::default()
+    };
+    let mut bolt = Bolt::new(rules(), config, &fluents).unwrap();
+    let phi = |a: u32, c: u32| bolt.potential(&[StateId(a), StateId(c)]).unwrap();
+    assert_eq!((phi(0, 0), phi(1, 0), phi(2, 0)), (0.0, 5.0, 10.0));
+    assert_eq!((phi(0, 1), phi(2, 1)), (-1.0, 9.0));
+    assert_eq!(bolt.potential(&[StateId(0)]), None);
+    assert_eq!(bolt.potential(&[StateId(3), StateId(0)]), None);
+    // On a run that never terminates, every shaping term is γΦ(q′) − Φ(q) of the states the
+    // bolt reports before and after the step.
+    let trace: [&[&str]; 4] = [&["a"], &["c"], &[], &["b"]];
+    let letters = trace.iter().map(|l| letter(&ABC, l)).collect();
+    let mut env = TraceEnv::new(&ABC, letters);
+    env.reset(0);
+    bolt.reset();
+    for _ in trace {
+        let before = bolt.potential(bolt.states()).unwrap();
+        let r = env.step(ActionId(0));
+        let s = bolt.step(&FluentView::new(&env), &r);
+        assert!(!s.terminated);
+        let after = bolt.potential(bolt.states()).unwrap();
+        assert!((s.shaping - (0.9 * after - before)).abs() < 1e-12, "{s:?}");
+    }
+}
+
+#[test]
 fn unknown_fluents_are_rejected() {
     let err = Bolt::new(
         rules(),

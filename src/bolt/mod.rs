@@ -371,6 +371,38 @@ impl Bolt {
         &self.current
     }
 
+    /// The shaping potential Φ(q) = Σ_i Φ_i(q_i) of a combination of DFA states (one per rule,
+    /// in rule order; see the module documentation for Φ_i), or `None` when `states` does not
+    /// name one state of each DFA. It does not depend on [`BoltConfig::shaping`]: with shaping
+    /// on, [`BoltStep::shaping`] is γΦ(q′) − Φ(q).
+    ///
+    /// ```
+    /// use std::sync::Arc;
+    /// use bolt::alphabet::Alphabet;
+    /// use bolt::automaton::StateId;
+    /// use bolt::bolt::{Bolt, BoltConfig, Rule, sequence_dfa};
+    /// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
+    /// let dfa = sequence_dfa(&ab, &["a", "b"]).unwrap(); // states 0 → 1 → 2 (accepting)
+    /// let rule = Rule { name: "ab".into(), dfa, reward: 10.0 };
+    /// let fluents = ["a".to_owned(), "b".to_owned()];
+    /// let bolt = Bolt::new(vec![rule], BoltConfig::default(), &fluents).unwrap();
+    /// // Φ = r · (L(q0) − L(q)) / L(q0) with L the distance to acceptance (2, 1, 0).
+    /// let phi: Vec<_> = (0..3).map(|q| bolt.potential(&[StateId(q)])).collect();
+    /// assert_eq!(phi, [Some(0.0), Some(5.0), Some(10.0)]);
+    /// assert_eq!(bolt.potential(&[StateId(3)]), None);
+    /// assert_eq!(bolt.potential(&[]), None);
+    /// ```
+    pub fn potential(&self, states: &[StateId]) -> Option<f64> {
+        if states.len() != self.machines.len() {
+            return None;
+        }
+        self.machines
+            .iter()
+            .zip(states)
+            .map(|(m, q)| m.potential.get(q.index()).copied())
+            .sum()
+    }
+
     /// Put every DFA in its initial state and start a new episode.
     pub fn reset(&mut self) {
         // Stamping visited states with the episode number avoids clearing them every episode.
