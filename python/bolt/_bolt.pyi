@@ -229,6 +229,7 @@ class Bolt:
         terminate_on_violation: bool = True,
         terminate_on_acceptance: bool = False,
         max_episode_steps: int | None = None,
+        violation_reward: float = 0.0,
         ignore_unknown: bool = False,
     ) -> None: ...
     def reset(self) -> tuple[int, ...]: ...

@@ -34,7 +34,7 @@ fluents that are true, a dict of fluent name to truth value, or booleans in flue
 __all__ = ["RestrainingBoltWrapper"]
 
 
-class RestrainingBoltWrapper(gymnasium.Wrapper):
+class RestrainingBoltWrapper(gymnasium.Wrapper, gymnasium.utils.RecordConstructorArgs):
     """A Gymnasium environment restrained by a bolt.
 
     Args:
@@ -48,8 +48,11 @@ class RestrainingBoltWrapper(gymnasium.Wrapper):
             longer be satisfied.
         terminate_on_acceptance: end the episode when every rule is satisfied.
         gamma: the learner's discount, used by the shaping term.
-        **bolt_options: further keywords of ``bolt.Bolt`` (``reward_mode``, ``shaping_scale``,
-            ``fluents``, ``ignore_unknown``, ``dialect``, ``empty_trace``).
+        **bolt_options: further keywords of ``bolt.Bolt``: ``violation_reward`` (added on the
+            step a rule becomes impossible to satisfy; a penalty there keeps an agent from
+            ending episodes on purpose when the environment charges for every step),
+            ``reward_mode``, ``shaping_scale``, ``fluents``, ``ignore_unknown``, ``dialect``,
+            ``empty_trace``, ``max_episode_steps``.
     """
 
     def __init__(
@@ -64,7 +67,17 @@ class RestrainingBoltWrapper(gymnasium.Wrapper):
         gamma: float = 0.99,
         **bolt_options: Any,
     ) -> None:
-        super().__init__(env)
+        gymnasium.utils.RecordConstructorArgs.__init__(
+            self,
+            spec=spec,
+            labeling_fn=labeling_fn,
+            shaping=shaping,
+            terminate_on_violation=terminate_on_violation,
+            terminate_on_acceptance=terminate_on_acceptance,
+            gamma=gamma,
+            **bolt_options,
+        )
+        gymnasium.Wrapper.__init__(self, env)
         if isinstance(spec, Bolt):
             self.bolt = spec
         else:

@@ -1,8 +1,8 @@
 """Taxi-v3 restrained by a bolt: pick the passenger up, then drop them off, and never drive
-through the forbidden cell (row 2, column 2), learned by tabular Q-learning (and CRM) over
+through the forbidden cell (row 2, column 3), learned by tabular Q-learning (and CRM) over
 (taxi state, DFA states), with the learning curve plotted.
 
-    python examples/taxi_restrained.py [--episodes 3000] [--seed 0] [--out taxi_curve.png]
+    python examples/taxi_restrained.py [--episodes 2000] [--seed 0] [--out taxi_curve.png]
 
 Needs gymnasium and matplotlib (`pip install gymnasium matplotlib`). The bolt's fluents come
 from the observation only (the labelling function decodes it), the agent never sees them.
@@ -22,10 +22,10 @@ from bolt.gym import RestrainingBoltWrapper
 SPEC = """\
 // Taxi-v3's passenger: in the taxi, then delivered at the destination; one cell is forbidden.
 fluent in_taxi, delivered, forbidden;
-formula deliver reward 10: F(in_taxi & F delivered);
+formula deliver reward 10: F(in_taxi & X[!] F delivered);
 formula avoid reward 0: G !forbidden;
 """
-FORBIDDEN = (2, 2)
+FORBIDDEN = (2, 3)
 # Gymnasium >= 1.3 registers Taxi-v3's task as Taxi-v4 (v4 only fixes the optional stochastic
 # variants) and refuses v3.
 TAXI_ID = "Taxi-v4" if "Taxi-v4" in gymnasium.registry else "Taxi-v3"
@@ -44,7 +44,11 @@ def label(obs, info):
 
 
 def make_env(gamma: float) -> RestrainingBoltWrapper:
-    return RestrainingBoltWrapper(gymnasium.make(TAXI_ID), bolt.Spec(SPEC), label, gamma=gamma)
+    # Taxi charges 1 per step, so without a penalty on violation an agent first learns to end
+    # its episodes in the forbidden cell; -20 outweighs that.
+    return RestrainingBoltWrapper(
+        gymnasium.make(TAXI_ID), bolt.Spec(SPEC), label, gamma=gamma, violation_reward=-20.0
+    )
 
 
 def smooth(values, width):
@@ -56,7 +60,7 @@ def smooth(values, width):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--episodes", type=int, default=3000)
+    parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", default="taxi_curve.png")
     args = parser.parse_args()
@@ -92,7 +96,7 @@ def main() -> None:
         )
     ax.set_xlabel("training episode")
     ax.set_ylabel("episode return (Taxi reward + bolt reward + shaping)")
-    ax.set_title("Taxi-v3 restrained: pick up, then drop off; never cell (2, 2)")
+    ax.set_title("Taxi-v3 restrained: pick up, then drop off; never cell (2, 3)")
     ax.legend()
     ax.grid(alpha=0.3)
     fig.tight_layout()

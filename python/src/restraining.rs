@@ -63,6 +63,9 @@ pub struct PyBolt {
     last: BoltStep,
     tuple: Option<(Vec<u32>, Py<PyTuple>)>,
     reward_mode: String,
+    violation_reward: f64,
+    /// Whether some DFA is in its rejecting region now.
+    in_violation: bool,
 }
 
 fn reward_mode(text: &str) -> PyResult<RewardMode> {
@@ -115,13 +118,14 @@ impl PyBolt {
     /// spec's, or every fluent the DFAs read). Rewards are paid on entering acceptance
     /// (`reward_mode`), shaped by potentials from the distance to acceptance (`shaping`, with
     /// the learner's discount `gamma`); an episode ends when a DFA can no longer accept
-    /// (`terminate_on_violation`), when every DFA accepts (`terminate_on_acceptance`), when the
-    /// environment ends it, or after `max_episode_steps`.
+    /// (`terminate_on_violation`; `violation_reward` is added on that step), when every DFA
+    /// accepts (`terminate_on_acceptance`), when the environment ends it, or after
+    /// `max_episode_steps`.
     #[new]
     #[pyo3(signature = (spec, *, fluents = None, dialect = "default", empty_trace = "exclude",
         reward_mode = "on-entry", shaping = true, shaping_scale = 1.0, gamma = 0.99,
         terminate_on_violation = true, terminate_on_acceptance = false,
-        max_episode_steps = None, ignore_unknown = false))]
+        max_episode_steps = None, violation_reward = 0.0, ignore_unknown = false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -136,6 +140,7 @@ impl PyBolt {
         terminate_on_violation: bool,
         terminate_on_acceptance: bool,
         max_episode_steps: Option<u64>,
+        violation_reward: f64,
         ignore_unknown: bool,
     ) -> PyResult<Self> {
         let rules = rules_of(py, spec, dialect, empty_trace)?;
@@ -210,12 +215,15 @@ impl PyBolt {
             },
             tuple: None,
             reward_mode: reward_mode.to_owned(),
+            violation_reward,
+            in_violation: false,
         })
     }
 
     /// Start an episode: every DFA in its initial state. Returns the DFA states.
     fn reset<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         self.bolt.reset();
+        self.in_violation = self.violated();
         self.last = BoltStep {
             reward: 0.0,
             shaping: 0.0,
@@ -244,7 +252,12 @@ impl PyBolt {
             terminated,
             truncated,
         };
-        let s = self.bolt.step(&FluentView::new(&self.sensor), &env);
+        let mut s = self.bolt.step(&FluentView::new(&self.sensor), &env);
+        let violated = self.violated();
+        if violated && !self.in_violation {
+            s.reward += self.violation_reward;
+        }
+        self.in_violation = violated;
         self.last = s;
         let states = self.states_tuple(py)?;
         Ok((reward + s.reward + s.shaping, s.terminated, s.truncated, states))
@@ -304,11 +317,12 @@ impl PyBolt {
         d.set_item("terminate_on_violation", c.end_on_rejecting_sink)?;
         d.set_item("terminate_on_acceptance", c.end_when_all_accept)?;
         d.set_item("max_episode_steps", c.max_episode_steps)?;
+        d.set_item("violation_reward", self.violation_reward)?;
         d.set_item("ignore_unknown", self.fluents.ignores_unknown())?;
         Ok(d)
     }
 
-    /// The bolt's own reward on the last step (without shaping).
+    /// The bolt's own reward on the last step (without shaping; `violation_reward` included).
     #[getter]
     fn last_reward(&self) -> f64 {
         self.last.reward
