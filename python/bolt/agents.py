@@ -115,19 +115,19 @@ class TabularAgent:
         if self.algorithm == "crm":
             self.bolt.prepare_counterfactuals()
 
-    def state(self, observation: tuple[Any, tuple[int, ...]]) -> int:
+    def state(self, observation: tuple[Any, Any]) -> int:
         """The learner state of a restrained observation (original observation, DFA states)."""
         obs, dfa_states = observation
         s = self.encode(obs)
-        for q, r in zip(dfa_states, self._radix):
+        for q, r in zip(dfa_states.tolist(), self._radix):
             s += q * r
         return s
 
-    def act(self, observation: tuple[Any, tuple[int, ...]]) -> int:
+    def act(self, observation: tuple[Any, Any]) -> int:
         """An ε-greedy action."""
         return self.learner.act(self.state(observation))
 
-    def greedy(self, observation: tuple[Any, tuple[int, ...]]) -> int:
+    def greedy(self, observation: tuple[Any, Any]) -> int:
         """The greedy action."""
         return self.learner.greedy(self.state(observation))
 

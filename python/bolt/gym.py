@@ -6,8 +6,8 @@ to see them), adds the bolt's rewards (and, with ``shaping``, a potential-based 
 leaves optimal policies unchanged) to the environment's, and ends the episode when a rule can no
 longer be satisfied (``terminate_on_violation``). The observation becomes the pair
 ``(original observation, DFA states)`` in the space
-``Tuple((env.observation_space, MultiDiscrete(bolt.num_states)))``; the DFA states are a tuple
-of ints, one per rule. The bolt reads one letter per step, the fluents of the state the step
+``Tuple((env.observation_space, MultiDiscrete(bolt.num_states)))``; the DFA states are a
+NumPy int64 vector, one entry per rule. The bolt reads one letter per step, the fluents of the state the step
 reached (not those of the state ``reset`` returns), so an episode of T steps is a trace of T
 letters.
 
@@ -23,6 +23,7 @@ from __future__ import annotations
 from typing import Any, Callable, SupportsFloat
 
 import gymnasium
+import numpy as np
 from gymnasium import spaces
 
 from . import Bolt
@@ -97,13 +98,13 @@ class RestrainingBoltWrapper(gymnasium.Wrapper, gymnasium.utils.RecordConstructo
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
-    ) -> tuple[tuple[Any, tuple[int, ...]], dict[str, Any]]:
+    ) -> tuple[tuple[Any, np.ndarray], dict[str, Any]]:
         obs, info = self.env.reset(seed=seed, options=options)
         return (obs, self.bolt.reset()), info
 
     def step(
         self, action: Any
-    ) -> tuple[tuple[Any, tuple[int, ...]], SupportsFloat, bool, bool, dict[str, Any]]:
+    ) -> tuple[tuple[Any, np.ndarray], SupportsFloat, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
         reward, terminated, truncated, states = self._bolt_step(
             self.labeling_fn(obs, info), reward, terminated, truncated

@@ -5,9 +5,11 @@
 //! Python environment can be restrained. One `step` reads the letter, steps every DFA (a table
 //! lookup each for DFAs testing at most 12 fluents), and returns the reward to add, whether
 //! the episode ends, and the DFA states, as one tuple, so that a Gymnasium wrapper costs one
-//! call into Rust per environment step. The state tuple is reused while the states do not
-//! change.
+//! call into Rust per environment step. The DFA states are a new NumPy int64 vector every
+//! step (an element of the `MultiDiscrete` space of the wrapper's observations; Gymnasium
+//! requires fresh observation data per step).
 
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
@@ -61,7 +63,6 @@ pub struct PyBolt {
     sizes: Vec<usize>,
     rejecting: Vec<Vec<bool>>,
     last: BoltStep,
-    tuple: Option<(Vec<u32>, Py<PyTuple>)>,
     reward_mode: String,
     violation_reward: f64,
     /// Whether some DFA is in its rejecting region now.
@@ -96,18 +97,8 @@ fn rules_of(
 }
 
 impl PyBolt {
-    fn states_tuple<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let states = self.bolt.states();
-        if let Some((cached, tuple)) = &self.tuple
-            && cached.len() == states.len()
-            && cached.iter().zip(states).all(|(a, b)| *a == b.0)
-        {
-            return Ok(tuple.bind(py).clone());
-        }
-        let now: Vec<u32> = states.iter().map(|s| s.0).collect();
-        let tuple = PyTuple::new(py, &now)?;
-        self.tuple = Some((now, tuple.clone().unbind()));
-        Ok(tuple)
+    fn states_array<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        PyArray1::from_iter(py, self.bolt.states().iter().map(|q| i64::from(q.0)))
     }
 }
 
@@ -213,7 +204,6 @@ impl PyBolt {
                 terminated: false,
                 truncated: false,
             },
-            tuple: None,
             reward_mode: reward_mode.to_owned(),
             violation_reward,
             in_violation: false,
@@ -221,7 +211,7 @@ impl PyBolt {
     }
 
     /// Start an episode: every DFA in its initial state. Returns the DFA states.
-    fn reset<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+    fn reset<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<i64>>> {
         self.bolt.reset();
         self.in_violation = self.violated();
         self.last = BoltStep {
@@ -230,12 +220,12 @@ impl PyBolt {
             terminated: false,
             truncated: false,
         };
-        self.states_tuple(py)
+        Ok(self.states_array(py))
     }
 
     /// Read the letter of the state an environment step reached, with that step's `reward`,
     /// `terminated` and `truncated`; returns (reward + the bolt's reward + shaping, terminated,
-    /// truncated, DFA states).
+    /// truncated, DFA states as an int64 vector).
     #[pyo3(signature = (letter, reward = 0.0, terminated = false, truncated = false))]
     fn step<'py>(
         &mut self,
@@ -244,7 +234,7 @@ impl PyBolt {
         reward: f64,
         terminated: bool,
         truncated: bool,
-    ) -> PyResult<(f64, bool, bool, Bound<'py, PyTuple>)> {
+    ) -> PyResult<(f64, bool, bool, Bound<'py, PyArray1<i64>>)> {
         self.fluents.read(letter, &mut self.sensor.letter)?;
         let env = StepResult {
             observation: Observation(0),
@@ -259,14 +249,14 @@ impl PyBolt {
         }
         self.in_violation = violated;
         self.last = s;
-        let states = self.states_tuple(py)?;
+        let states = self.states_array(py);
         Ok((reward + s.reward + s.shaping, s.terminated, s.truncated, states))
     }
 
     /// The DFA states now, one per rule.
     #[getter]
-    fn states<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        self.states_tuple(py)
+    fn states<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        self.states_array(py)
     }
 
     /// Number of states of each rule's DFA (the `nvec` of the DFA part of an observation).

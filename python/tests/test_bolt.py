@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-import itertools
-
+import numpy as np
 import pytest
 
 import bolt
@@ -115,4 +114,11 @@ def test_while_accepting_and_at_end_modes():
     b = make(shaping=False, reward_mode="at-end", max_episode_steps=3)
     b.reset()
     assert [b.step(x)[0] for x in trace] == [0.0, 0.0, 11.0]
-    assert list(itertools.islice(iter(b.states), 2)) == list(b.states)
+
+
+def test_state_vectors_are_fresh_int64_arrays():
+    b = make()
+    first = b.reset()
+    assert first.dtype == np.int64 and list(first) == [0, 0]
+    *_, second = b.step(set())
+    assert second is not first and not np.shares_memory(first, second)

@@ -3,6 +3,8 @@ hand, and a restrained Taxi learned by tabular Q-learning whose greedy policy re
 
 from __future__ import annotations
 
+import warnings
+
 import gymnasium
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -43,7 +45,12 @@ def taxi(**options):
 
 def test_the_wrapper_passes_gymnasiums_checker():
     env = taxi()
-    check_env(env, skip_render_check=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        check_env(env, skip_render_check=True)
+    # The only remark is that the checked environment is a wrapper (of course it is).
+    remarks = [str(w.message) for w in caught if "different from the unwrapped" not in str(w.message)]
+    assert remarks == []
     lake = RestrainingBoltWrapper(
         gymnasium.make("FrozenLake-v1"), "F goal", lambda obs, info: {"goal": obs == 15}
     )
@@ -74,8 +81,9 @@ def test_rewards_and_endings_are_the_bolts():
         action = env.action_space.sample()
         (o, states), reward, terminated, truncated, info = env.step(action)
         o2, r2, t2, u2, info2 = bare.step(action)
-        expected = reference.step(taxi_label(o2, info2), r2, t2, u2)
-        assert (o, reward, terminated, truncated, states) == (o2, *expected)
+        r3, t3, u3, states3 = reference.step(taxi_label(o2, info2), r2, t2, u2)
+        assert (o, reward, terminated, truncated) == (o2, r3, t3, u3)
+        assert list(states) == list(states3)
         if terminated or truncated:
             break
 

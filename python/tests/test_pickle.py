@@ -45,4 +45,6 @@ def test_bolt_pickles_its_rules_and_options():
     trace = [set(), {"a"}, {"b"}]
     b.reset()
     copy.reset()
-    assert [b.step(x) for x in trace] == [copy.step(x) for x in trace]
+    for x in trace:
+        (r1, t1, u1, q1), (r2, t2, u2, q2) = b.step(x), copy.step(x)
+        assert (r1, t1, u1, list(q1)) == (r2, t2, u2, list(q2))
