@@ -5,13 +5,16 @@ Taxi-v3, printed as a table.
 
 Rows (env steps per second and µs per step, medians of `--repeat` alternating runs of the same
 pre-drawn actions):
-- the bare environment (`gymnasium.make(TAXI_ID)`);
+- a null environment (its step returns constants) bare and wrapped with a constant label: the
+  wrapper's own cost, free of the environment's;
+- the bare Taxi (`gymnasium.make(TAXI_ID)`);
 - bolt's wrapper with a labelling function that returns a constant letter (the wrapper's own
   cost) and with the Taxi labelling function of examples/taxi_restrained.py (what a user runs);
 - a temprl-style wrapper: the same formulas translated by flloat into pythomata automata,
   stepped in Python on the same labels (reward on entering acceptance, termination when an
   automaton can no longer accept), when flloat is installed.
-The overhead is (wrapped − bare) µs per step.
+The overhead is (wrapped − bare) µs per step, against the null environment for its rows and
+against the bare Taxi for the others.
 """
 
 from __future__ import annotations
@@ -32,6 +35,20 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "examples"))
 from taxi_restrained import SPEC, TAXI_ID, label  # noqa: E402
 
 FORMULAS = {"deliver": ("F(in_taxi & F delivered)", 10.0), "avoid": ("G !forbidden", 0.0)}
+
+
+class NullEnv(gymnasium.Env):
+    """An environment whose step costs next to nothing, so that a wrapper's own cost shows."""
+
+    observation_space = gymnasium.spaces.Discrete(500)
+    action_space = gymnasium.spaces.Discrete(6)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return 0, {}
+
+    def step(self, action):
+        return 0, -1.0, False, False, {}
 
 
 class PythomataWrapper(gymnasium.Wrapper):
@@ -102,6 +119,8 @@ def main() -> None:
     constant = frozenset({"in_taxi"})
     spec = bolt.Spec(SPEC)
     envs = {
+        "bare null env": NullEnv(),
+        "bolt wrapper on null env": RestrainingBoltWrapper(NullEnv(), spec, lambda obs, info: constant),
         "bare Taxi-v3": gymnasium.make(TAXI_ID),
         "bolt wrapper, constant label": RestrainingBoltWrapper(
             gymnasium.make(TAXI_ID), spec, lambda obs, info: constant),
@@ -117,9 +136,9 @@ def main() -> None:
         for name, env in envs.items():
             k = pythomata_steps if name.startswith("pythomata") else args.steps
             times[name].append(run(env, actions[:k]) / k)
-    bare = statistics.median(times["bare Taxi-v3"])
     print(f"{'environment':32} {'steps/s':>10} {'µs/step':>8} {'overhead µs':>11}")
     for name, ts in times.items():
+        bare = statistics.median(times["bare null env" if "null" in name else "bare Taxi-v3"])
         t = statistics.median(ts)
         print(f"{name:32} {1 / t:10.0f} {t * 1e6:8.2f} {(t - bare) * 1e6:11.2f}")
     if pythomata_steps:

@@ -98,7 +98,18 @@ fn rules_of(
 
 impl PyBolt {
     fn states_array<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
-        PyArray1::from_iter(py, self.bolt.states().iter().map(|q| i64::from(q.0)))
+        // Copied into an array NumPy allocates (a Vec handed over would need a capsule
+        // object as its owner on every step).
+        let mut buf = [0i64; 8];
+        let states = self.bolt.states();
+        if states.len() <= buf.len() {
+            for (slot, q) in buf.iter_mut().zip(states) {
+                *slot = i64::from(q.0);
+            }
+            return PyArray1::from_slice(py, &buf[..states.len()]);
+        }
+        let all: Vec<i64> = states.iter().map(|q| i64::from(q.0)).collect();
+        PyArray1::from_slice(py, &all)
     }
 }
 
