@@ -18,7 +18,7 @@ Example::
 
 from __future__ import annotations
 
-from typing import Any, Callable, TypedDict
+from typing import Any, Callable, ClassVar, Literal, TypedDict
 
 from gymnasium import spaces
 
@@ -63,7 +63,7 @@ class TabularAgent:
             to ``epsilon_end`` over ``epsilon_episodes`` episodes when both are given.
     """
 
-    algorithm = "q"
+    algorithm: ClassVar[Literal["q", "sarsa", "nsarsa", "nq", "crm"]] = "q"
 
     def __init__(
         self,
@@ -81,7 +81,7 @@ class TabularAgent:
         seed: int = 0,
     ) -> None:
         if num_observations is None:
-            inner = env.observation_space[0]
+            inner = env.env.observation_space
             if not isinstance(inner, spaces.Discrete):
                 raise TypeError(
                     "a tabular agent needs a Discrete observation space, or num_observations "
@@ -89,7 +89,10 @@ class TabularAgent:
                 )
             num_observations = int(inner.n)
             offset = int(inner.start)
-            encode = lambda obs, _offset=offset: int(obs) - _offset  # noqa: E731
+
+            def encode(obs: Any) -> int:
+                return int(obs) - offset
+
         self.env = env
         self.bolt = env.bolt
         self.num_observations = num_observations
@@ -102,7 +105,7 @@ class TabularAgent:
         self.learner = Learner(
             self.algorithm,
             self.bolt.num_agent_states(num_observations),
-            int(env.action_space.n),
+            _num_actions(env),
             gamma=gamma,
             epsilon=epsilon,
             epsilon_end=epsilon_end,
@@ -130,6 +133,12 @@ class TabularAgent:
     def greedy(self, observation: tuple[Any, Any]) -> int:
         """The greedy action."""
         return self.learner.greedy(self.state(observation))
+
+
+def _num_actions(env: RestrainingBoltWrapper) -> int:
+    if not isinstance(env.action_space, spaces.Discrete):
+        raise TypeError(f"a tabular agent needs a Discrete action space, not {env.action_space}")
+    return int(env.action_space.n)
 
 
 class QLearning(TabularAgent):
@@ -190,6 +199,7 @@ def train(
         ret, steps = 0.0, 0
         while True:
             obs, r, terminated, truncated, _ = env.step(a)
+            r = float(r)
             s2 = agent.state(obs)
             a = learner.update(s, a, r, s2, terminated, truncated, crm)
             ret += r
@@ -224,7 +234,7 @@ def evaluate(
     ret, steps = 0.0, 0
     while steps < max_steps:
         obs, r, terminated, truncated, _ = env.step(agent.greedy(obs))
-        ret += r
+        ret += float(r)
         steps += 1
         if terminated or truncated:
             break

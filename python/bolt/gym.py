@@ -20,7 +20,7 @@ ending decided there); what ``labeling_fn`` costs is the user's.
 
 from __future__ import annotations
 
-from typing import Any, Callable, SupportsFloat
+from typing import Any, Callable
 
 import gymnasium
 import numpy as np
@@ -104,9 +104,9 @@ class RestrainingBoltWrapper(gymnasium.Wrapper, gymnasium.utils.RecordConstructo
 
     def step(
         self, action: Any
-    ) -> tuple[tuple[Any, np.ndarray], SupportsFloat, bool, bool, dict[str, Any]]:
+    ) -> tuple[tuple[Any, np.ndarray], float, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
         reward, terminated, truncated, states = self._bolt_step(
-            self.labeling_fn(obs, info), reward, terminated, truncated
+            self.labeling_fn(obs, info), float(reward), terminated, truncated
         )
         return (obs, states), reward, terminated, truncated, info

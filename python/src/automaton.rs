@@ -64,7 +64,11 @@ impl PyDfa {
         }
     }
 
-    fn word<'py>(&self, py: Python<'py>, word: &[Vec<bool>]) -> PyResult<Vec<Bound<'py, PyFrozenSet>>> {
+    fn word<'py>(
+        &self,
+        py: Python<'py>,
+        word: &[Vec<bool>],
+    ) -> PyResult<Vec<Bound<'py, PyFrozenSet>>> {
         word.iter().map(|l| self.fluents.to_py(py, l)).collect()
     }
 }
@@ -148,8 +152,9 @@ impl PyDfa {
         py: Python<'py>,
         other: &PyDfa,
     ) -> PyResult<Option<Vec<Bound<'py, PyFrozenSet>>>> {
-        let answer = product::equivalent(&self.dfa, &other.dfa)
-            .map_err(|e| AutomatonError::new_err(format!("{e} (translate both with the same fluents=[...])")))?;
+        let answer = product::equivalent(&self.dfa, &other.dfa).map_err(|e| {
+            AutomatonError::new_err(format!("{e} (translate both with the same fluents=[...])"))
+        })?;
         answer.map(|w| self.word(py, &w)).transpose()
     }
 

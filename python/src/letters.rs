@@ -198,7 +198,11 @@ impl Fluents {
     }
 
     /// A letter as the frozenset of its true fluents.
-    pub fn to_py<'py>(&self, py: Python<'py>, letter: &[bool]) -> PyResult<Bound<'py, PyFrozenSet>> {
+    pub fn to_py<'py>(
+        &self,
+        py: Python<'py>,
+        letter: &[bool],
+    ) -> PyResult<Bound<'py, PyFrozenSet>> {
         let names = self
             .names
             .iter()

@@ -84,7 +84,13 @@ pub fn named_dfas(
     let config = source::config(empty_trace, "compositional", "moore", 4_000_000)?;
     source::translate_all(py, &loaded, &config, None)?
         .into_iter()
-        .map(|t| Ok((t.name, Py::new(py, automaton::wrap(t.dfa, t.seconds))?, t.reward)))
+        .map(|t| {
+            Ok((
+                t.name,
+                Py::new(py, automaton::wrap(t.dfa, t.seconds))?,
+                t.reward,
+            ))
+        })
         .collect()
 }
 
@@ -229,7 +235,11 @@ impl PyMonitor {
     }
 
     /// Read one letter; returns the verdict of every formula, in order.
-    fn step<'py>(&mut self, py: Python<'py>, letter: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyString>>> {
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        letter: &Bound<'py, PyAny>,
+    ) -> PyResult<Vec<Bound<'py, PyString>>> {
         self.fluents.read(letter, &mut self.buf)?;
         self.monitor.step(&self.buf);
         Ok(self.verdict_list(py))
@@ -252,7 +262,11 @@ impl PyMonitor {
     }
 
     /// Reset, read `trace` (letters, or a 2-D NumPy bool array), and return the verdicts.
-    fn run<'py>(&mut self, py: Python<'py>, trace: &Bound<'py, PyAny>) -> PyResult<Vec<Bound<'py, PyString>>> {
+    fn run<'py>(
+        &mut self,
+        py: Python<'py>,
+        trace: &Bound<'py, PyAny>,
+    ) -> PyResult<Vec<Bound<'py, PyString>>> {
         self.run_trace(py, trace)?;
         Ok(self.verdict_list(py))
     }
@@ -333,9 +347,11 @@ impl PyMonitor {
                 "this monitor records no explanations: build it with explain=True",
             ));
         }
-        let i = self.names.iter().position(|n| n == name).ok_or_else(|| {
-            pyo3::exceptions::PyKeyError::new_err(name.to_owned())
-        })?;
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| pyo3::exceptions::PyKeyError::new_err(name.to_owned()))?;
         Ok(self.monitor.explain(i).map(|e| e.to_string()))
     }
 
@@ -373,7 +389,12 @@ pub fn check<'py>(
         borrowed = m.borrow_mut();
         &mut borrowed
     } else {
-        owned = PyMonitor::build(py, named_dfas(py, spec, dialect, empty_trace)?, ignore_unknown, false)?;
+        owned = PyMonitor::build(
+            py,
+            named_dfas(py, spec, dialect, empty_trace)?,
+            ignore_unknown,
+            false,
+        )?;
         &mut owned
     };
     let mut out = Vec::new();
@@ -399,7 +420,10 @@ pub fn check<'py>(
         let mut reader = TraceReader::new(BufReader::new(file), &shown, format, &names, unknown);
         monitor.monitor.reset();
         loop {
-            match reader.next_event().map_err(|e| errors::trace_file(py, &e))? {
+            match reader
+                .next_event()
+                .map_err(|e| errors::trace_file(py, &e))?
+            {
                 Some(TraceEvent::Step(letter)) => monitor.monitor.step(letter),
                 Some(TraceEvent::EndOfTrace) => {
                     out.push(monitor.verdict_dict(py)?);

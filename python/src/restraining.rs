@@ -89,7 +89,9 @@ fn rules_of(
 ) -> PyResult<Vec<(String, Py<PyDfa>, f64)>> {
     if let Ok(list) = spec.cast::<PyList>()
         && !list.is_empty()
-        && list.iter().all(|x| x.cast::<PyTuple>().is_ok_and(|t| t.len() == 3))
+        && list
+            .iter()
+            .all(|x| x.cast::<PyTuple>().is_ok_and(|t| t.len() == 3))
     {
         return list.iter().map(|x| x.extract()).collect();
     }
@@ -147,10 +149,14 @@ impl PyBolt {
     ) -> PyResult<Self> {
         let rules = rules_of(py, spec, dialect, empty_trace)?;
         if rules.is_empty() {
-            return Err(BoltError::new_err("a bolt needs at least one rule (formula)"));
+            return Err(BoltError::new_err(
+                "a bolt needs at least one rule (formula)",
+            ));
         }
         if !(0.0..=1.0).contains(&gamma) {
-            return Err(errors::bad_option(format!("gamma {gamma} is not in [0, 1]")));
+            return Err(errors::bad_option(format!(
+                "gamma {gamma} is not in [0, 1]"
+            )));
         }
         let sensed = match fluents {
             Some(f) => f,
@@ -186,7 +192,10 @@ impl PyBolt {
             .collect();
         let bolt = Bolt::new(engine_rules, config, &sensed)
             .map_err(|e| BoltError::new_err(e.to_string()))?;
-        let sizes = rules.iter().map(|(_, d, _)| automaton::num_states(&d.get().dfa)).collect();
+        let sizes = rules
+            .iter()
+            .map(|(_, d, _)| automaton::num_states(&d.get().dfa))
+            .collect();
         let rejecting = rules
             .iter()
             .map(|(_, d, _)| automaton::rejecting_region(&d.get().dfa))
@@ -261,7 +270,12 @@ impl PyBolt {
         self.in_violation = violated;
         self.last = s;
         let states = self.states_array(py);
-        Ok((reward + s.reward + s.shaping, s.terminated, s.truncated, states))
+        Ok((
+            reward + s.reward + s.shaping,
+            s.terminated,
+            s.truncated,
+            states,
+        ))
     }
 
     /// The DFA states now, one per rule.
@@ -386,7 +400,10 @@ impl PyBolt {
         self.bolt
             .num_agent_states(num_observations)
             .map_err(|e| BoltError::new_err(e.to_string()))?;
-        Ok(self.bolt.encode(Observation(observation), num_observations).0)
+        Ok(self
+            .bolt
+            .encode(Observation(observation), num_observations)
+            .0)
     }
 
     /// Number of learner states for `num_observations` observations (observations × Π |Q_i|).
@@ -406,6 +423,10 @@ impl PyBolt {
     }
 
     fn __repr__(&self) -> String {
-        format!("<bolt.Bolt: rules [{}], states {:?}>", self.names.join(", "), self.bolt.states().iter().map(|s| s.0).collect::<Vec<_>>())
+        format!(
+            "<bolt.Bolt: rules [{}], states {:?}>",
+            self.names.join(", "),
+            self.bolt.states().iter().map(|s| s.0).collect::<Vec<_>>()
+        )
     }
 }

@@ -84,7 +84,12 @@ pub struct PySpec {
 }
 
 impl PySpec {
-    fn parse(py: Python<'_>, text: String, name: String, overrides: Vec<(String, i64)>) -> PyResult<Self> {
+    fn parse(
+        py: Python<'_>,
+        text: String,
+        name: String,
+        overrides: Vec<(String, i64)>,
+    ) -> PyResult<Self> {
         let spec = Spec::parse(&text, &overrides).map_err(|e| {
             errors::located::<SpecError>(py, &name, &text, e.span, &e.message, &e.expected)
         })?;
@@ -113,7 +118,12 @@ impl PySpec {
     /// `-D name=value` does on the command line).
     #[new]
     #[pyo3(signature = (text, *, params = None, name = "<spec>"))]
-    fn new(py: Python<'_>, text: String, params: Option<&Bound<'_, PyDict>>, name: &str) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        text: String,
+        params: Option<&Bound<'_, PyDict>>,
+        name: &str,
+    ) -> PyResult<Self> {
         PySpec::parse(py, text, name.to_owned(), overrides(params)?)
     }
 
@@ -291,10 +301,17 @@ fn from_spec(spec: &Spec) -> Loaded {
 }
 
 /// Options of a translation from Python keywords.
-pub fn config(empty_trace: &str, strategy: &str, minimization: &str, max_states: usize) -> PyResult<TranslateConfig> {
+pub fn config(
+    empty_trace: &str,
+    strategy: &str,
+    minimization: &str,
+    max_states: usize,
+) -> PyResult<TranslateConfig> {
     Ok(TranslateConfig {
         strategy: strategy.parse::<Strategy>().map_err(errors::bad_option)?,
-        empty_trace: empty_trace.parse::<EmptyTrace>().map_err(errors::bad_option)?,
+        empty_trace: empty_trace
+            .parse::<EmptyTrace>()
+            .map_err(errors::bad_option)?,
         minimization: minimization.parse().map_err(errors::bad_option)?,
         order: VariableOrder::FirstAppearance,
         max_states,
@@ -320,9 +337,8 @@ pub fn translate_all(
     fluents: Option<Vec<String>>,
 ) -> PyResult<Vec<Translated>> {
     let names = fluents.unwrap_or_else(|| loaded.fluents.clone());
-    let alphabet = Arc::new(
-        Alphabet::new(&names).map_err(|e| TranslateError::new_err(e.to_string()))?,
-    );
+    let alphabet =
+        Arc::new(Alphabet::new(&names).map_err(|e| TranslateError::new_err(e.to_string()))?);
     let mut out = Vec::with_capacity(loaded.formulas.len());
     for (name, formula, reward) in &loaded.formulas {
         let (result, seconds) = py.detach(|| {
