@@ -1,23 +1,20 @@
 //! Minimal DFA sizes against figures that independent tools agree on
-//! (`shared/reference/known-sizes.tsv`: complete DFA, sinks counted, empty trace rejected), and
-//! the Breakout rule for every grid from 1×1 to 10×10.
+//! (`tests/data/known-sizes.tsv`, whose header names the tools: complete DFA, sinks counted,
+//! empty trace rejected), and the Breakout rule for every grid from 1×1 to 10×10.
 
 use std::path::Path;
 
 use bolt::syntax::{Arena, Dialect, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, translate};
 
-fn reference_file() -> Option<String> {
-    // The shared folder sits beside the checkout (as in CI); the test is meaningless without it.
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/known-sizes.tsv");
-    std::fs::read_to_string(path).ok()
+fn reference_file() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/known-sizes.tsv");
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 #[test]
 fn every_row_of_the_reference_table_has_its_size() {
-    let Some(text) = reference_file() else {
-        panic!("../shared/reference/known-sizes.tsv is missing: it is part of the CI checkout");
-    };
+    let text = reference_file();
     let mut rows = 0;
     for line in text
         .lines()
@@ -39,7 +36,7 @@ fn every_row_of_the_reference_table_has_its_size() {
 
 #[test]
 fn small_rows_agree_with_the_direct_strategy() {
-    let text = reference_file().expect("known-sizes.tsv");
+    let text = reference_file();
     let config = TranslateConfig {
         strategy: Strategy::Direct,
         ..TranslateConfig::default()
@@ -60,7 +57,7 @@ fn small_rows_agree_with_the_direct_strategy() {
     }
 }
 
-/// Breakout's rule with "brick removed" fluents, as `shared/peers/families.py` writes it:
+/// Breakout's rule with "brick removed" fluents, as the `breakout_r2` rows of the table write it:
 /// `G(any(c+1) -> all(c))` for consecutive columns and `F(all bricks)`. A letter shows every
 /// removed brick at once, so the DFA needs no column counter: waiting, done (accepting sink) and
 /// violated (rejecting sink) — 3 states for two or more columns; with one column the rule is
