@@ -39,6 +39,27 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<(String, String)>>) {
     (header, rows)
 }
 
+/// A PNG's width, height and RGB pixels.
+fn read_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+/// Distinct shades of grey in a rectangle of an RGB image `w` pixels wide.
+fn grey_levels(rgb: &[u8], w: u32, xs: std::ops::Range<u32>, ys: std::ops::Range<u32>) -> usize {
+    let shades: std::collections::BTreeSet<u8> = ys
+        .flat_map(|y| xs.clone().map(move |x| ((y * w + x) * 3) as usize))
+        .filter(|&i| rgb[i] == rgb[i + 1] && rgb[i] == rgb[i + 2])
+        .map(|i| rgb[i])
+        .collect();
+    shades.len()
+}
+
 fn cell<'a>(row: &'a [(String, String)], col: &str) -> &'a str {
     &row.iter().find(|(c, _)| c == col).unwrap().1
 }
@@ -90,11 +111,17 @@ fn csv_columns_units_and_plot() {
         let raw: u64 = cell(row, "raw_states").parse().unwrap();
         assert!(raw >= states);
     }
-    let png = std::fs::read(dir.join("scale.png")).unwrap();
-    assert!(png.len() > 1000);
-    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let (w, h, rgb) = read_png(&dir.join("scale.png"));
+    assert_eq!((w, h), (1800, 660));
+    // Text, told from lines by its anti-aliased edges (many shades of grey): the title in the
+    // top band, the legend in the bottom band.
+    assert!(grey_levels(&rgb, w, 600..1200, 0..36) > 20, "no title");
+    assert!(grey_levels(&rgb, w, 0..400, h - 30..h) > 20, "no legend");
+    // One colour per subject in the legend: conj_f blue, then xn orange.
+    let has = |c: [u8; 3]| rgb.chunks(3).skip(((h - 30) * w) as usize).any(|p| p == c);
+    assert!(has([31, 119, 180]) && has([255, 127, 14]));
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("conj_f=blue, xn=orange"), "{stdout}");
+    assert!(stdout.contains("scale.png"), "{stdout}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -16,8 +16,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use bolt::scale::{
-    Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, legend, measure,
-    parse_sizes, run_study_with, write_csv, write_png,
+    Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, measure, parse_sizes,
+    run_study_with, write_csv, write_png,
 };
 use bolt::syntax::Dialect;
 use bolt::translate::{Strategy, TranslateConfig};
@@ -208,20 +208,11 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let csv = args.out.join("scale.csv");
     let png = args.out.join("scale.png");
     write_csv(&rows, &csv)?;
-    write_png(&rows, &png, 1800, 600)?;
+    write_png(&rows, &png, 1800, 660)?;
     if let Some(e) = print_error {
         return Err(e.into());
     }
-    let colours: Vec<String> = legend(&rows)
-        .into_iter()
-        .map(|(l, c)| format!("{l}={c}"))
-        .collect();
-    outln!(
-        "wrote {} and {} (panels: states, peak BDD nodes, seconds; colours: {})",
-        csv.display(),
-        png.display(),
-        colours.join(", ")
-    );
+    outln!("wrote {} and {}", csv.display(), png.display());
     Ok(ExitCode::SUCCESS)
 }
 

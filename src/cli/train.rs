@@ -269,7 +269,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
     let out = |f: &str| args.out.join(f);
     curve::write_csv(&result.curve, &out("curve.csv"))?;
-    curve::write_png(&result.curve, &out("curve.png"), 960, 720)?;
+    let algo = serde_json::to_value(learner.algorithm)?;
+    let algo = algo.as_str().unwrap_or_default();
+    let title = format!("bolt train {name}: {algo} learner, seed {}", run.seed);
+    curve::write_png(&result.curve, &out("curve.png"), &title, 960, 720)?;
     let meta = PolicyMeta {
         env: name.clone(),
         env_options: options,

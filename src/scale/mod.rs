@@ -13,7 +13,7 @@ mod study;
 
 pub use emit::emit;
 pub use families::Family;
-pub use output::{COLOURS, CSV_COLUMNS, legend, write_csv, write_png};
+pub use output::{CSV_COLUMNS, write_csv, write_png};
 pub use range::{MAX_SIZES, parse_sizes};
 pub use study::{
     Measurement, ScaleError, SpecSubject, Status, StudyConfig, StudyRow, Subject, measure,

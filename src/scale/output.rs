@@ -21,19 +21,21 @@
 //! | `repeats` | runs combined into the medians |
 //! | `strategy` | `direct` or `compositional` |
 //!
-//! The PNG has three panels side by side, each with a logarithmic y axis against n: minimal
-//! states, peak BDD nodes of the construction, and total seconds. One line per subject (and
-//! formula), in the colours of [`COLOURS`] in order of first appearance in the CSV; the bitmap
-//! backend is built without fonts, so there is no text — [`legend`] gives the colour of each
-//! line, and `bolt scale` prints it. Light grey horizontal lines mark the powers of ten
-//! (1, 10, 100, … states or nodes; 10^-6 … 1, 10 seconds); the x axis runs from the smallest to
-//! the largest n of the study.
+//! The PNG has a title, three panels side by side against n, each with a logarithmic y axis,
+//! tick values and axis labels with units — minimal DFA states, peak BDD nodes of the
+//! construction, total seconds — and a legend below them: one colour per subject (and formula),
+//! in the order of [`crate::plot::PALETTE`] by first appearance in the CSV, with the member at
+//! which a subject stopped (timeout or error) when it did. Text is drawn in the font bundled
+//! with bolt ([`crate::plot`]).
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::study::{Measurement, ScaleError, StudyRow};
+use super::study::{Measurement, ScaleError, Status, StudyRow};
+use crate::plot::{
+    self, Canvas, LegendEntry, PlotError, colour, draw_legend, legend_height, number,
+};
 
 /// The CSV header.
 pub const CSV_COLUMNS: [&str; 19] = [
@@ -56,20 +58,6 @@ pub const CSV_COLUMNS: [&str; 19] = [
     "peak_rss_kib",
     "repeats",
     "strategy",
-];
-
-/// Line colours of the plot, by name, in the order lines get them (then repeating).
-pub const COLOURS: [(&str, (u8, u8, u8)); 10] = [
-    ("blue", (31, 119, 180)),
-    ("orange", (255, 127, 14)),
-    ("green", (44, 160, 44)),
-    ("red", (214, 39, 40)),
-    ("purple", (148, 103, 189)),
-    ("brown", (140, 86, 75)),
-    ("pink", (227, 119, 194)),
-    ("grey", (127, 127, 127)),
-    ("olive", (188, 189, 34)),
-    ("cyan", (23, 190, 207)),
 ];
 
 /// Write the rows as CSV.
@@ -118,12 +106,15 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
 }
 
 /// The plotted lines' labels (`subject` or `subject/formula`) in order of first appearance.
-fn labels(rows: &[StudyRow]) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
+/// A member that failed has one row without a formula name; it adds a line only for a subject
+/// that has none yet (one that failed at its first member).
+fn labels(rows: &[StudyRow]) -> Vec<(String, &str)> {
+    let mut out: Vec<(String, &str)> = Vec::new();
     for r in rows {
         let l = label(r);
-        if !out.contains(&l) {
-            out.push(l);
+        let new_subject = !out.iter().any(|(_, s)| *s == r.subject);
+        if (r.measurement.is_some() || new_subject) && !out.iter().any(|(x, _)| *x == l) {
+            out.push((l, &r.subject));
         }
     }
     out
@@ -137,22 +128,28 @@ fn label(r: &StudyRow) -> String {
     }
 }
 
-/// Each plotted line's label with the name of its colour in the PNG.
-///
-/// ```
-/// use bolt::scale::{legend, run_study, Family, StudyConfig, Subject};
-/// let config = StudyConfig { repeat: 1, ..StudyConfig::default() };
-/// let subjects = [Subject::Family(Family::Xn), Subject::Family(Family::ConjF)];
-/// let rows = run_study(&subjects, &[1, 2], &config);
-/// assert_eq!(legend(&rows), [("xn".to_owned(), "blue"), ("conj_f".to_owned(), "orange")]);
-/// ```
-pub fn legend(rows: &[StudyRow]) -> Vec<(String, &'static str)> {
-    labels(rows)
-        .into_iter()
+/// Each line's legend entry: its label, with where the subject stopped if it did.
+fn legend(rows: &[StudyRow], labels: &[(String, &str)]) -> Vec<LegendEntry> {
+    labels
+        .iter()
         .enumerate()
-        .map(|(i, l)| (l, COLOURS[i % COLOURS.len()].0))
+        .map(|(i, (l, subject))| {
+            let stop = rows
+                .iter()
+                .filter(|r| r.subject == *subject)
+                .find(|r| r.status != Status::Ok);
+            let text = match stop.map(|r| (&r.status, r.n)) {
+                Some((Status::Timeout, n)) => format!("{l} (timeout at n = {n})"),
+                Some((Status::Error(_), n)) => format!("{l} (error at n = {n})"),
+                _ => l.clone(),
+            };
+            LegendEntry::line(text, colour(i))
+        })
         .collect()
 }
+
+/// A panel: its caption, the quantity on its y axis, and how to read it from a measurement.
+type Panel = (&'static str, &'static str, fn(&Measurement) -> f64);
 
 /// Draw the three panels as a PNG of `width` × `height` pixels.
 pub fn write_png(
@@ -161,11 +158,14 @@ pub fn write_png(
     width: u32,
     height: u32,
 ) -> Result<(), ScaleError> {
-    let name = path.display().to_string();
-    let plot_err = |e: &dyn std::fmt::Display| ScaleError::Plot {
-        path: name.clone(),
+    draw(rows, path, (width, height)).map_err(|e| ScaleError::Plot {
+        path: path.display().to_string(),
         message: e.to_string(),
-    };
+    })
+}
+
+fn draw(rows: &[StudyRow], path: &Path, size: (u32, u32)) -> Result<(), PlotError> {
+    let font = plot::FONT;
     let labels = labels(rows);
     let (n_lo, n_hi) = rows
         .iter()
@@ -175,18 +175,36 @@ pub fn write_png(
     } else {
         (n_lo as f64, (n_hi as f64).max(n_lo as f64 + 1.0))
     };
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| plot_err(&e))?;
-    let panels = root.split_evenly((1, 3));
-    let picks: [fn(&Measurement) -> f64; 3] = [
-        |m| m.states as f64,
-        |m| m.peak_bdd_nodes as f64,
-        |m| m.total_seconds,
+    // Half a member of room on each side, so that end points are not cut by the frame.
+    let pad = ((x1 - x0) * 0.02).max(0.3);
+    let strategy = match rows.first().map(|r| r.strategy) {
+        Some(crate::translate::Strategy::Direct) => "direct",
+        _ => "compositional",
+    };
+    let repeats = rows.iter().map(|r| r.repeats).max().unwrap_or(0);
+    let title = format!(
+        "bolt scale: {strategy} translation, times are medians of {repeats} run{}",
+        if repeats == 1 { "" } else { "s" }
+    );
+    let root = Canvas::new(BitMapBackend::new(path, size))?.into_drawing_area();
+    root.fill(&WHITE).map_err(PlotError::draw)?;
+    let root = root.titled(&title, (font, 22)).map_err(PlotError::draw)?;
+    let entries = legend(rows, &labels);
+    let legend_h = legend_height(&root, &entries, 15)?;
+    let (h, _) = (root.dim_in_pixel().1, ());
+    let (charts, legend_area) = root.split_vertically(h.saturating_sub(legend_h + 8));
+    let panels = charts.split_evenly((1, 3));
+    let picks: [Panel; 3] = [
+        ("Minimal DFA states", "states", |m| m.states as f64),
+        ("Peak BDD nodes of the construction", "BDD nodes", |m| {
+            m.peak_bdd_nodes as f64
+        }),
+        ("Translation time", "seconds", |m| m.total_seconds),
     ];
-    for (area, pick) in panels.iter().zip(picks) {
+    for (area, (caption, y_desc, pick)) in panels.iter().zip(picks) {
         let lines: Vec<Vec<(f64, f64)>> = labels
             .iter()
-            .map(|l| {
+            .map(|(l, _)| {
                 rows.iter()
                     .filter(|r| &label(r) == l)
                     .filter_map(|r| r.measurement.as_ref().map(|m| (r.n as f64, pick(m))))
@@ -207,41 +225,93 @@ pub fn write_png(
             (lo / 2.0, hi * 2.0)
         };
         let mut chart = ChartBuilder::on(area)
-            .margin(14)
-            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
-            .map_err(|e| plot_err(&e))?;
+            .caption(caption, (font, 18))
+            .margin(12)
+            .margin_right(20)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0..y1).log_scale())
+            .map_err(PlotError::draw)?;
         chart
             .configure_mesh()
-            .x_labels(0)
-            .y_labels(0)
-            .light_line_style(WHITE)
+            .x_desc("n (member of the family)")
+            .y_desc(format!("{y_desc} (log scale)"))
+            .label_style((font, 13))
+            .axis_desc_style((font, 14))
+            .x_label_formatter(&|v| number(*v))
+            .y_label_formatter(&|v| number(*v))
+            // Grid lines at the labelled ticks only: a log axis has nine light lines a decade.
+            .light_line_style(TRANSPARENT)
+            .bold_line_style(RGBColor(220, 220, 220))
             .draw()
-            .map_err(|e| plot_err(&e))?;
-        // Without tick labels, grey lines at the powers of ten are how the axis is read.
-        let decades = (y0.log10().ceil() as i32)..=(y1.log10().floor() as i32);
-        for e in decades {
-            let y = 10f64.powi(e);
-            chart
-                .draw_series(LineSeries::new([(x0, y), (x1, y)], RGBColor(210, 210, 210)))
-                .map_err(|e| plot_err(&e))?;
-        }
+            .map_err(PlotError::draw)?;
         for (i, line) in lines.iter().enumerate() {
-            let (r, g, b) = COLOURS[i % COLOURS.len()].1;
-            let colour = RGBColor(r, g, b);
+            let c = colour(i);
             chart
-                .draw_series(LineSeries::new(
-                    line.iter().copied(),
-                    colour.stroke_width(2),
-                ))
-                .map_err(|e| plot_err(&e))?;
+                .draw_series(LineSeries::new(line.iter().copied(), c.stroke_width(2)))
+                .map_err(PlotError::draw)?;
             chart
-                .draw_series(line.iter().map(|&p| Circle::new(p, 3, colour.filled())))
-                .map_err(|e| plot_err(&e))?;
+                .draw_series(line.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                .map_err(PlotError::draw)?;
         }
-        let frame = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)];
-        chart
-            .draw_series(LineSeries::new(frame, &BLACK))
-            .map_err(|e| plot_err(&e))?;
     }
-    root.present().map_err(|e| plot_err(&e))
+    draw_legend(&legend_area, &entries, 15)?;
+    root.present().map_err(PlotError::draw)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::translate::Strategy;
+
+    fn row(subject: &str, formula: &str, n: usize, status: Status) -> StudyRow {
+        let measurement = (status == Status::Ok).then(|| Measurement {
+            states: n,
+            accepting: 1,
+            edges: None,
+            bdd_nodes: None,
+            raw_states: n,
+            peak_bdd_nodes: n,
+            obligations: 1,
+            construct_seconds: 0.0,
+            minimize_seconds: 0.0,
+            total_seconds: 0.0,
+            guards_seconds: None,
+        });
+        StudyRow {
+            subject: subject.into(),
+            formula: formula.into(),
+            n,
+            status,
+            measurement,
+            expected_states: None,
+            peak_rss_kib: None,
+            repeats: 1,
+            strategy: Strategy::Compositional,
+        }
+    }
+
+    #[test]
+    fn the_legend_has_one_entry_per_line_and_says_where_a_subject_stopped() {
+        let rows = [
+            row("doc.bolt", "a", 1, Status::Ok),
+            row("doc.bolt", "b", 1, Status::Ok),
+            row("doc.bolt", "", 2, Status::Timeout),
+            row("xn", "", 1, Status::Error("too many states".into())),
+            row("conj_f", "", 1, Status::Ok),
+        ];
+        let labels: Vec<String> = legend(&rows, &labels(&rows))
+            .into_iter()
+            .map(|e| e.label)
+            .collect();
+        assert_eq!(
+            labels,
+            [
+                "doc.bolt/a (timeout at n = 2)",
+                "doc.bolt/b (timeout at n = 2)",
+                "xn (error at n = 1)",
+                "conj_f",
+            ]
+        );
+    }
 }
