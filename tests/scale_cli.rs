@@ -269,9 +269,127 @@ fn argument_errors_exit_with_2() {
         &["scale", "Cargo.toml"],
         &["scale", "conj_f", "--timeout", "-1"],
         &["scale", "conj_f", "--strategy", "magic"],
+        &["scale", "conj_f", "--jobs", "0"],
+        // A member this large would only exhaust memory: refused before anything is built.
+        &["scale", "--emit", "xn", "--n", "4294967296"],
+        &["scale", "xn", "--n", "100001"],
     ] {
         let o = bolt(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(!o.stderr.is_empty());
     }
+}
+
+#[test]
+fn a_timeout_bounds_one_run_not_all_repeats() {
+    let dir = out_dir("timeout-repeat");
+    // nth_last 22 takes many seconds a run: the child is killed one second into its first
+    // run, not after twenty (one per repeat).
+    let start = std::time::Instant::now();
+    let o = bolt(&[
+        "scale",
+        "nth_last",
+        "--n",
+        "22",
+        "--timeout",
+        "1",
+        "--repeat",
+        "20",
+        "--no-guards",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let seconds = start.elapsed().as_secs_f64();
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    assert_eq!(cell(&rows[0], "status"), "timeout");
+    assert!(seconds < 10.0, "{seconds} s for a 1 s timeout");
+    // Every member failed: the files are written, and the exit status says so.
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn exit_status_is_1_when_no_member_was_measured() {
+    let dir = out_dir("all-failed");
+    let args = |subjects: &[&str]| {
+        let mut a = vec!["scale"];
+        a.extend_from_slice(subjects);
+        a.extend_from_slice(&["--n", "12", "--max-states", "100"]);
+        a.extend_from_slice(&["--out", dir.to_str().unwrap()]);
+        a.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    // conj_f 12 needs 4,096 states: over the limit, an error row.
+    let a = args(&["conj_f"]);
+    let o = bolt(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    assert!(cell(&rows[0], "status").starts_with("error"), "{rows:?}");
+    // One member measured is enough for success.
+    let a = args(&["conj_f", "xn"]);
+    let o = bolt(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn parallel_jobs_give_the_rows_of_a_sequential_run() {
+    let run = |jobs: &str| {
+        let dir = out_dir(&format!("jobs{jobs}"));
+        let o = bolt(&[
+            "scale",
+            "conj_f",
+            "xn",
+            "gf_resp",
+            "--n",
+            "1..10",
+            "--repeat",
+            "1",
+            "--jobs",
+            jobs,
+            "--timeout",
+            "0",
+            "--max-states",
+            "200",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let (_, rows) = read_csv(&dir.join("scale.csv"));
+        let _ = std::fs::remove_dir_all(&dir);
+        rows
+    };
+    // Everything but times, memory and the jobs count itself.
+    let varies = |c: &str| c.ends_with("_s") || c == "peak_rss_kib" || c == "jobs";
+    let fixed = |rows: &[Vec<(String, String)>]| -> Vec<Vec<(String, String)>> {
+        rows.iter()
+            .map(|r| r.iter().filter(|(c, _)| !varies(c)).cloned().collect())
+            .collect()
+    };
+    let one = run("1");
+    let three = run("3");
+    // conj_f and gf_resp pass 200 states at n = 8: an error ends each, and nothing after it
+    // appears, in both runs.
+    assert_eq!(one.len(), 8 + 10 + 8);
+    assert_eq!(fixed(&one), fixed(&three));
+    assert!(one.iter().all(|r| cell(r, "jobs") == "1"));
+    let jobs: Vec<usize> = three
+        .iter()
+        .map(|r| cell(r, "jobs").parse().unwrap())
+        .collect();
+    assert!(jobs.iter().all(|j| (1..=3).contains(j)), "{jobs:?}");
 }

@@ -6,18 +6,22 @@
 //! binary with the hidden `--single` flag, printing its rows as JSON lines): the parent kills it
 //! at the timeout, and `peak_rss_kib` is that member's own peak. `--in-process` measures on
 //! worker threads instead (peak memory is then the process's running maximum, and a timed-out
-//! worker keeps a core busy until the study ends). The CSV columns are documented in
-//! `docs/scaling.md` and `bolt::scale::CSV_COLUMNS`.
+//! worker keeps a core busy until the study ends). `--jobs N` measures N members at once (all
+//! cores by default), with the rows of a sequential run; each row's `jobs` cell says how many
+//! ran alongside it. The child reports each finished run on its standard error, so that the
+//! timeout bounds one run. The CSV columns are documented in `docs/scaling.md` and
+//! `bolt::scale::CSV_COLUMNS`.
 
-use std::io::{BufRead, IsTerminal, Read};
+use std::io::{BufRead, IsTerminal};
 use std::path::PathBuf;
 use std::process::{Command, ExitCode, Stdio};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use bolt::scale::{
-    Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, measure, parse_sizes,
-    run_study_with, write_csv, write_png,
+    Cancel, Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, measure,
+    measure_with, parse_sizes, run_study_with, write_csv, write_png,
 };
 use bolt::syntax::Dialect;
 use bolt::translate::{Strategy, TranslateConfig};
@@ -27,7 +31,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 #[derive(clap::Args)]
 #[command(
     after_help = "Examples:\n  bolt scale conj_f gf_resp --n 1..12 --out study\n  bolt scale \
-specs/breakout.bolt --param cols --n 2..12\n  bolt scale --emit nth_last --n 1..8 --dialect ltlf2dfa"
+specs/breakout.bolt --param cols --n 2..12\n  bolt scale --emit nth_last --n 1..8 --dialect ltlf2dfa\n\n\
+Exit status: 0 when at least one member was measured; 1 when every member failed or timed out \
+(the CSV and the plot are written all the same, with the reasons); 2 on bad arguments or \
+files that cannot be written."
 )]
 pub struct Args {
     /// Family names or spec documents.
@@ -45,9 +52,14 @@ pub struct Args {
     /// Translation strategy: direct or compositional.
     #[arg(long, default_value = "compositional")]
     pub strategy: Strategy,
-    /// Seconds to wait for one run of a member (0: no limit); a timeout ends the subject.
+    /// Seconds one run of a member may take (0: no limit); a run that takes longer ends the
+    /// subject: its member is recorded as `timeout` and no larger member is tried.
     #[arg(long, default_value_t = 60.0)]
     pub timeout: f64,
+    /// Members measured at the same time (default: one per core). The rows are those of a
+    /// sequential run; the `jobs` column says how many members shared the machine.
+    #[arg(long)]
+    pub jobs: Option<usize>,
     /// Runs per member; times are medians.
     #[arg(long, default_value_t = 3)]
     pub repeat: usize,
@@ -117,6 +129,11 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
         timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
         seed: args.seed,
         guards: !args.no_guards,
+        jobs: match args.jobs {
+            Some(0) => bail!("--jobs must be at least 1"),
+            Some(j) => j,
+            None => std::thread::available_parallelism().map_or(1, usize::from),
+        },
     })
 }
 
@@ -156,7 +173,12 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             timeout: None,
             ..config
         };
-        for row in measure(subject, *n, &config) {
+        let repeat = config.repeat;
+        let rows = measure_with(subject, *n, &config, |k| {
+            // The parent restarts its timeout clock on this line.
+            eprintln!("{RUN_DONE} {k} of {repeat}");
+        });
+        for row in rows {
             outln!("{}", serde_json::to_string(&row)?);
         }
         return Ok(ExitCode::SUCCESS);
@@ -178,7 +200,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let rows = run_study_with(
         &subjects,
         &sizes,
-        |s, n| {
+        config.jobs,
+        |s, n, cancel| {
             bar.set_message(format!("{} n={n}", s.name()));
             if args.in_process {
                 measure(s, n, &config)
@@ -189,7 +212,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                     .position(|x| x == s)
                     .and_then(|i| args.subjects.get(i))
                     .map_or("", String::as_str);
-                measure_in_child(&exe, args, arg, s, n, &config)
+                measure_in_child(&exe, args, arg, s, n, &config, cancel)
             }
         },
         |rows| {
@@ -213,6 +236,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         return Err(e.into());
     }
     outln!("wrote {} and {}", csv.display(), png.display());
+    if rows.iter().all(|r| r.status != Status::Ok) {
+        eprintln!("bolt scale: no member was measured (every member failed or timed out)");
+        return Ok(ExitCode::from(1));
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -254,14 +281,19 @@ fn failed(subject: &Subject, n: usize, config: &StudyConfig, status: Status) -> 
         peak_rss_kib: None,
         repeats: 0,
         strategy: config.translate.strategy,
+        jobs: 1,
     }]
 }
 
 /// How often the parent looks at a running child.
 const POLL: Duration = Duration::from_millis(5);
 
-/// Measure member `n` in a child process, killed if a run exceeds the timeout (the child does
-/// `repeat` runs, so it gets `repeat` times the timeout in all).
+/// The start of the line a child writes on its standard error after each run.
+const RUN_DONE: &str = "bolt-scale: finished run";
+
+/// Measure member `n` in a child process, killed when one of its runs takes longer than the
+/// timeout (the clock restarts at each line [`RUN_DONE`] from the child), or when `cancel` says
+/// the result is no longer wanted.
 fn measure_in_child(
     exe: &std::path::Path,
     args: &Args,
@@ -269,6 +301,7 @@ fn measure_in_child(
     subject: &Subject,
     n: usize,
     config: &StudyConfig,
+    cancel: &Cancel,
 ) -> Vec<StudyRow> {
     let fail = |m: String| failed(subject, n, config, Status::Error(m));
     let mut cmd = Command::new(exe);
@@ -314,25 +347,35 @@ fn measure_in_child(
         lines
     });
     let stderr = child.stderr.take();
+    let (run_done, runs) = mpsc::channel();
     let err_reader = std::thread::spawn(move || {
         let mut err = String::new();
-        if let Some(mut e) = stderr {
+        if let Some(e) = stderr {
             // A read error leaves what was read so far, which is all the message there is.
-            let _ = e.read_to_string(&mut err);
+            for line in std::io::BufReader::new(e).lines().map_while(Result::ok) {
+                if line.starts_with(RUN_DONE) {
+                    // The parent may have stopped listening (timeout): nothing to tell then.
+                    let _ = run_done.send(());
+                } else {
+                    err.push_str(&line);
+                    err.push('\n');
+                }
+            }
         }
         err
     });
-    let deadline = config
-        .timeout
-        .and_then(|t| t.checked_mul(u32::try_from(config.repeat).unwrap_or(u32::MAX)))
-        .map(|t| Instant::now() + t);
+    let mut run_start = Instant::now();
     let status = loop {
         match child.try_wait() {
             Ok(Some(status)) => break status,
             Ok(None) => {}
             Err(e) => return fail(format!("cannot wait for the child process: {e}")),
         }
-        if deadline.is_some_and(|d| Instant::now() >= d) {
+        while runs.try_recv().is_ok() {
+            run_start = Instant::now();
+        }
+        let late = config.timeout.is_some_and(|t| run_start.elapsed() >= t);
+        if late || cancel.is_set() {
             // Killing an already exited child fails harmlessly; the wait reaps it either way.
             let _ = child.kill();
             let _ = child.wait();

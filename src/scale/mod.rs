@@ -7,15 +7,17 @@
 
 mod emit;
 mod families;
+mod jobs;
 mod output;
 mod range;
 mod study;
 
 pub use emit::emit;
 pub use families::Family;
+pub use jobs::{Cancel, run_study_with};
 pub use output::{CSV_COLUMNS, write_csv, write_png};
 pub use range::{MAX_SIZES, parse_sizes};
 pub use study::{
-    Measurement, ScaleError, SpecSubject, Status, StudyConfig, StudyRow, Subject, measure,
-    peak_rss_kib, run_study, run_study_with,
+    MAX_MEMBER, Measurement, ScaleError, SpecSubject, Status, StudyConfig, StudyRow, Subject,
+    measure, measure_with, peak_rss_kib, run_study,
 };

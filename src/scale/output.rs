@@ -2,7 +2,7 @@
 //!
 //! CSV columns, in order ([`CSV_COLUMNS`]); sizes are counts, times seconds, memory KiB; cells
 //! of rows that did not finish are empty except `subject, formula, n, status, expected_states,
-//! peak_rss_kib, repeats, strategy`:
+//! peak_rss_kib, repeats, strategy, jobs`:
 //!
 //! | column | meaning |
 //! |---|---|
@@ -20,6 +20,7 @@
 //! | `peak_rss_kib` | peak resident memory of the measuring process, KiB |
 //! | `repeats` | runs combined into the medians |
 //! | `strategy` | `direct` or `compositional` |
+//! | `jobs` | the most members measured at the same time as this one, itself included (1 with `--jobs 1`): its times were taken sharing the machine with that many |
 //!
 //! The PNG has a title, three panels side by side against n, each with a logarithmic y axis,
 //! tick values and axis labels with units — minimal DFA states, peak BDD nodes of the
@@ -38,7 +39,7 @@ use crate::plot::{
 };
 
 /// The CSV header.
-pub const CSV_COLUMNS: [&str; 19] = [
+pub const CSV_COLUMNS: [&str; 20] = [
     "subject",
     "formula",
     "n",
@@ -58,6 +59,7 @@ pub const CSV_COLUMNS: [&str; 19] = [
     "peak_rss_kib",
     "repeats",
     "strategy",
+    "jobs",
 ];
 
 /// Write the rows as CSV.
@@ -98,6 +100,7 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
                 crate::translate::Strategy::Compositional => "compositional",
             }
             .to_owned(),
+            r.jobs.to_string(),
         ])
         .map_err(csv_err)?;
     }
@@ -288,6 +291,7 @@ mod tests {
             peak_rss_kib: None,
             repeats: 1,
             strategy: Strategy::Compositional,
+            jobs: 1,
         }
     }
 

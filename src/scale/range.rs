@@ -2,9 +2,10 @@
 //!
 //! Accepted forms, separated by commas: `7`, `a..b` (both ends included) and `a..b:step`, for
 //! example `1..12,14..20:2`. The result is sorted and without repeats, because a study stops a
-//! subject at its first timeout and assumes that larger members are harder.
+//! subject at its first timeout and assumes that larger members are harder. Sizes go up to
+//! [`MAX_MEMBER`].
 
-use super::study::ScaleError;
+use super::study::{MAX_MEMBER, ScaleError};
 
 /// The most sizes one `--n` value may name (guards against `1..1000000000`).
 pub const MAX_SIZES: usize = 100_000;
@@ -29,6 +30,11 @@ pub fn parse_sizes(text: &str) -> Result<Vec<usize>, ScaleError> {
             .map_err(|_| bad(&format!("`{}` is not a non-negative integer", s.trim())))?;
         if v == 0 {
             return Err(bad("sizes start at 1"));
+        }
+        if v > MAX_MEMBER {
+            return Err(bad(&format!(
+                "{v} is larger than {MAX_MEMBER}, the largest member a study builds"
+            )));
         }
         Ok(v)
     };
@@ -73,6 +79,7 @@ mod tests {
         assert_eq!(parse_sizes("1..3").unwrap(), [1, 2, 3]);
         // 1, 4, 7 from the stepped range; 2 and 4 from the list; sorted, 4 once.
         assert_eq!(parse_sizes("1..8:3, 4,2").unwrap(), [1, 2, 4, 7]);
+        assert_eq!(parse_sizes("100000").unwrap(), [MAX_MEMBER]);
     }
 
     #[test]
@@ -87,6 +94,8 @@ mod tests {
             "4:2",
             "1,,2",
             "1..1000000",
+            "4294967296",
+            "100001",
         ] {
             assert!(parse_sizes(bad).is_err(), "{bad}");
         }

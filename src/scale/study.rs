@@ -9,9 +9,10 @@
 //!
 //! Each member is translated `repeat` times; sizes come from the first run (translation is
 //! deterministic) and the times are medians. With a timeout, each run happens on a worker thread
-//! and the caller stops waiting after the timeout: the row says `timeout`, and [`run_study_with`]
-//! tries no larger member of that subject (nor after an error), then goes on with the next
-//! subject. A translation cannot be interrupted, so the abandoned worker keeps running until it
+//! and the caller stops waiting when one run takes longer than the timeout: the row says
+//! `timeout`, and [`run_study_with`] tries no larger member of that subject (nor after an
+//! error), then goes on with the next subject. [`run_study_with`] measures up to
+//! [`StudyConfig::jobs`] members at once (see its module for what stays the same). A translation cannot be interrupted, so the abandoned worker keeps running until it
 //! finishes or reaches [`TranslateConfig::max_states`]; its result is dropped. To get rid of it
 //! (and to measure per-member memory), run each member in a child process, as `bolt scale` does
 //! by default, with [`run_study_with`] and a measuring closure that spawns the child.
@@ -30,6 +31,7 @@ use crate::syntax::{Arena, Formula};
 use crate::translate::{Strategy, TranslateConfig, translate_with_stats};
 
 use super::Family;
+use super::jobs::run_study_with;
 
 /// Why a study could not be set up or written.
 #[derive(Debug, thiserror::Error)]
@@ -59,6 +61,16 @@ pub enum ScaleError {
         /// The cause.
         source: csv::Error,
     },
+    /// A member larger than [`MAX_MEMBER`].
+    #[error(
+        "member {n} is larger than {max}, the largest a study builds (member n is a formula of about n operators or more)"
+    )]
+    MemberTooLarge {
+        /// The member asked for.
+        n: usize,
+        /// [`MAX_MEMBER`].
+        max: usize,
+    },
     /// The plot could not be drawn.
     #[error("{path}: cannot draw the plot: {message}")]
     Plot {
@@ -68,6 +80,11 @@ pub enum ScaleError {
         message: String,
     },
 }
+
+/// The largest member a study builds: member n of a family is a formula of n to about 10 n
+/// operators (2 MB of text for xn, 35 MB for breakout_ev_r2 at this bound), so larger ones
+/// would only exhaust memory.
+pub const MAX_MEMBER: usize = 100_000;
 
 /// A spec document studied along one of its integer parameters.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -109,6 +126,9 @@ impl Subject {
     ///            "F p1 & F p2 & F p3");
     /// ```
     pub fn member(&self, n: usize, seed: u64) -> Result<(Arena, Vec<(String, Formula)>), String> {
+        if n > MAX_MEMBER {
+            return Err(ScaleError::MemberTooLarge { n, max: MAX_MEMBER }.to_string());
+        }
         match self {
             Subject::Family(family) => {
                 let mut arena = Arena::new();
@@ -152,6 +172,8 @@ pub struct StudyConfig {
     /// Build every per-edge guard after each translation (measures `edges`, `bdd_nodes`,
     /// `guards_s`).
     pub guards: bool,
+    /// Members measured at the same time by [`run_study`] (at least one).
+    pub jobs: usize,
 }
 
 impl Default for StudyConfig {
@@ -162,6 +184,7 @@ impl Default for StudyConfig {
             timeout: Some(Duration::from_secs(60)),
             seed: 0,
             guards: true,
+            jobs: 1,
         }
     }
 }
@@ -242,6 +265,14 @@ pub struct StudyRow {
     pub repeats: usize,
     /// The strategy used.
     pub strategy: Strategy,
+    /// The most members measured at the same time as this one, itself included (1 in a
+    /// sequential study): its times were taken sharing the machine with that many.
+    #[serde(default = "one")]
+    pub jobs: usize,
+}
+
+fn one() -> usize {
+    1
 }
 
 /// The process's peak resident memory so far (`VmHWM`), KiB; `None` where `/proc` is missing.
@@ -348,6 +379,18 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// assert_eq!(rows[0].measurement.as_ref().map(|m| m.states), Some(8));
 /// ```
 pub fn measure(subject: &Subject, n: usize, config: &StudyConfig) -> Vec<StudyRow> {
+    measure_with(subject, n, config, |_| {})
+}
+
+/// [`measure`], calling `after_run(k)` when run k (from 1) has finished: a caller that kills
+/// the measuring process at a timeout restarts its clock there, so that the timeout bounds
+/// one run, not all `repeat` of them.
+pub fn measure_with(
+    subject: &Subject,
+    n: usize,
+    config: &StudyConfig,
+    mut after_run: impl FnMut(usize),
+) -> Vec<StudyRow> {
     let row = |formula: String, status, measurement, repeats| StudyRow {
         subject: subject.name().to_owned(),
         formula,
@@ -358,12 +401,14 @@ pub fn measure(subject: &Subject, n: usize, config: &StudyConfig) -> Vec<StudyRo
         peak_rss_kib: peak_rss_kib(),
         repeats,
         strategy: config.translate.strategy,
+        jobs: 1,
     };
     let mut runs: Vec<Vec<(String, Measurement)>> = Vec::new();
     for _ in 0..config.repeat.max(1) {
         let status = match run_once(subject, n, config) {
             Ok(Ok(r)) => {
                 runs.push(r);
+                after_run(runs.len());
                 continue;
             }
             Ok(Err(message)) => Status::Error(message),
@@ -397,32 +442,8 @@ pub fn measure(subject: &Subject, n: usize, config: &StudyConfig) -> Vec<StudyRo
         .collect()
 }
 
-/// Run a study: every size of `sizes` (in increasing order) for every subject, with `measure`
-/// deciding how one member is measured (in-process with [`measure`], or in a child process).
-/// A subject stops at its first member that is not [`Status::Ok`]. `on_rows` sees each
-/// member's rows as they come (for progress bars).
-pub fn run_study_with(
-    subjects: &[Subject],
-    sizes: &[usize],
-    mut measure: impl FnMut(&Subject, usize) -> Vec<StudyRow>,
-    mut on_rows: impl FnMut(&[StudyRow]),
-) -> Vec<StudyRow> {
-    let mut all = Vec::new();
-    for subject in subjects {
-        for &n in sizes {
-            let rows = measure(subject, n);
-            on_rows(&rows);
-            let stop = rows.iter().any(|r| r.status != Status::Ok);
-            all.extend(rows);
-            if stop {
-                break;
-            }
-        }
-    }
-    all
-}
-
-/// [`run_study_with`] measuring in this process with [`measure`].
+/// [`run_study_with`] measuring in this process with [`measure`], [`StudyConfig::jobs`]
+/// members at a time.
 ///
 /// ```
 /// use bolt::scale::{run_study, Family, StudyConfig, Subject};
@@ -432,5 +453,11 @@ pub fn run_study_with(
 /// assert_eq!(states, [4, 5, 6]);
 /// ```
 pub fn run_study(subjects: &[Subject], sizes: &[usize], config: &StudyConfig) -> Vec<StudyRow> {
-    run_study_with(subjects, sizes, |s, n| measure(s, n, config), |_| {})
+    run_study_with(
+        subjects,
+        sizes,
+        config.jobs,
+        |s, n, _| measure(s, n, config),
+        |_| {},
+    )
 }
