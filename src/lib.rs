@@ -38,8 +38,9 @@
 //! [`syntax`] (formulas, parsing, printing, NNF) → [`spec`] (spec documents) → [`semantics`]
 //! (the reference evaluator) → [`trace`] (trace files) → [`alphabet`] (fluents and guards) →
 //! [`automaton`] (the `Dfa` type) → [`minimize`], [`product`], [`translate`], [`export`] →
-//! [`monitor`] → [`env`], [`bolt`], [`agent`] → [`scale`] (scaling studies). [`plot`] (the
-//! bundled font, colours and legends of every picture) depends on none of them.
+//! [`monitor`] → [`env`], [`bolt`], [`agent`] → [`scale`] (scaling studies), [`picture`]
+//! (episodes as animated GIFs). [`plot`] (the bundled font, colours and legends of every
+//! picture) depends on none of them.
 
 pub mod agent;
 pub mod alphabet;
@@ -50,6 +51,7 @@ pub mod error;
 pub mod export;
 pub mod minimize;
 pub mod monitor;
+pub mod picture;
 pub mod plot;
 pub mod product;
 pub mod scale;

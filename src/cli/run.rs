@@ -3,15 +3,46 @@
 //! The environment and bolt are rebuilt from the policy's metadata (environment name and
 //! options, the spec text and overrides, the bolt configuration). Each line shows the step,
 //! the action, the environment's state, the fluents that hold, the DFA states, and the reward;
-//! a state the training never wrote is marked `(unseen)` and gets action 0.
+//! a state the training never wrote is marked `(unseen)` and gets action 0. With `--gif FILE`
+//! the episode is also drawn, frame by frame, as an animated GIF (`bolt::picture`): the board
+//! and agent beside the bolt's DFA states and rewards.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use bolt::agent::policy::Policy;
 use bolt::env::{AgentView, FluentView};
+use bolt::picture::FilmConfig;
 
 use super::train::{Setup, setup};
+
+/// Draw the episode to a temporary file beside `path`, renamed over it when complete, so that
+/// a failure leaves no half-written GIF.
+fn write_gif(
+    path: &std::path::Path,
+    env: &mut dyn bolt::env::Environment,
+    bolt: &mut bolt::bolt::Bolt,
+    seed: u64,
+    actions: &[bolt::env::ActionId],
+    film: &FilmConfig,
+) -> anyhow::Result<usize> {
+    let name = path.file_name().map_or_else(
+        || "episode.gif".into(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let written = bolt::picture::write_gif(&tmp, env, bolt, seed, actions, film)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
+        .and_then(|frames| {
+            std::fs::rename(&tmp, path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+            Ok(frames)
+        });
+    if written.is_err() {
+        // Nothing of ours may stay behind; a missing temporary file is no error.
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
+}
 
 /// Arguments of `bolt run`.
 #[derive(clap::Args)]
@@ -21,6 +52,16 @@ pub struct Args {
     /// The reset seed of the episode.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Also draw the episode as an animated GIF: the board, the agent, the DFA states and the
+    /// rewards, one frame per step.
+    #[arg(long, value_name = "FILE")]
+    pub gif: Option<PathBuf>,
+    /// Milliseconds each GIF frame is shown.
+    #[arg(long, default_value_t = 250, requires = "gif")]
+    pub frame_ms: u32,
+    /// The most GIF frames; longer episodes keep every step where a DFA moved and every k-th.
+    #[arg(long, default_value_t = 400, requires = "gif")]
+    pub max_frames: usize,
 }
 
 /// Run `bolt run`.
@@ -57,11 +98,13 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     );
     let mut total = 0.0;
     let mut step = 0u64;
+    let mut taken = Vec::new();
     loop {
         let (a, seen) = match policy.action(s) {
             Some(a) => (a, ""),
             None => (bolt::env::ActionId(0), " (unseen)"),
         };
+        taken.push(a);
         let r = AgentView::new(env.as_mut()).step(a);
         let b = bolt.step(&FluentView::new(env.as_ref()), &r);
         FluentView::new(env.as_ref()).sense(&mut fluents);
@@ -87,6 +130,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         s = bolt.encode(r.observation, n_obs);
     }
     let summary = bolt.summary();
+    if let Some(path) = &args.gif {
+        let film = FilmConfig {
+            frame_ms: args.frame_ms,
+            max_frames: args.max_frames,
+        };
+        let frames = write_gif(path, env.as_mut(), &mut bolt, args.seed, &taken, &film)?;
+        outln!("wrote {} ({frames} frames)", path.display());
+    }
     outln!(
         "{step} steps, return {total}, score {}, goal {}",
         summary.score,

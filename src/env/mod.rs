@@ -107,7 +107,10 @@ pub struct EnvInfo {
 /// world.sense(&mut fluents);
 /// # let _ = start;
 /// ```
-pub trait Environment {
+///
+/// `Any` lets code that draws an environment recognise its concrete type
+/// ([`crate::picture::scene`]); every environment type without borrowed data has it.
+pub trait Environment: std::any::Any {
     /// Names and sizes.
     fn info(&self) -> &EnvInfo;
     /// Start an episode; the seed fixes every random choice until the next reset.

@@ -268,7 +268,7 @@ mod tests {
     use crate::translate::Strategy;
 
     fn row(subject: &str, formula: &str, n: usize, status: Status) -> StudyRow {
-        let measurement = (status == Status::Ok).then(|| Measurement {
+        let measurement = (status == Status::Ok).then_some(Measurement {
             states: n,
             accepting: 1,
             edges: None,
