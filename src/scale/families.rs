@@ -2,8 +2,8 @@
 //!
 //! Each family builds its n-th member directly in an [`Arena`] (no text round trip) and states
 //! its minimal DFA size in closed form where one is known (complete DFA, sinks counted, empty
-//! trace rejected). The formulas are those of the reference tools' benchmark generator
-//! (`shared/peers/families.py`), so sizes and times compare across tools.
+//! trace rejected). The formulas are those the reference tools were benchmarked on (the
+//! `tests/data/known-sizes.tsv` rows), so sizes and times compare across tools.
 
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
