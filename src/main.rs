@@ -67,7 +67,7 @@ fn main() -> ExitCode {
         Some(Command::Translate(args)) => cli::translate::run(&args, &interrupt),
         Some(Command::Check(args)) => cli::check::run(&args),
         Some(Command::Train(args)) => cli::train::run(&args, &interrupt),
-        Some(Command::Run(args)) => cli::run::run(&args),
+        Some(Command::Run(args)) => cli::run::run(&args, &interrupt),
         Some(Command::Scale(args)) => cli::scale::run(&args, &interrupt),
         Some(Command::Sat(args)) => cli::verify::sat(&args),
         Some(Command::Valid(args)) => cli::verify::valid(&args),

@@ -113,6 +113,7 @@ fn train_writes_its_episodes_on_the_first_ctrl_c() {
                 "breakout",
                 "--episodes",
                 "100000000",
+                "--no-stop",
                 "--out",
                 "run",
             ],

@@ -39,6 +39,27 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<(String, String)>>) {
     (header, rows)
 }
 
+/// A PNG's width, height and RGB pixels.
+fn read_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+/// Distinct shades of grey in a rectangle of an RGB image `w` pixels wide.
+fn grey_levels(rgb: &[u8], w: u32, xs: std::ops::Range<u32>, ys: std::ops::Range<u32>) -> usize {
+    let shades: std::collections::BTreeSet<u8> = ys
+        .flat_map(|y| xs.clone().map(move |x| ((y * w + x) * 3) as usize))
+        .filter(|&i| rgb[i] == rgb[i + 1] && rgb[i] == rgb[i + 2])
+        .map(|i| rgb[i])
+        .collect();
+    shades.len()
+}
+
 fn cell<'a>(row: &'a [(String, String)], col: &str) -> &'a str {
     &row.iter().find(|(c, _)| c == col).unwrap().1
 }
@@ -90,11 +111,17 @@ fn csv_columns_units_and_plot() {
         let raw: u64 = cell(row, "raw_states").parse().unwrap();
         assert!(raw >= states);
     }
-    let png = std::fs::read(dir.join("scale.png")).unwrap();
-    assert!(png.len() > 1000);
-    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let (w, h, rgb) = read_png(&dir.join("scale.png"));
+    assert_eq!((w, h), (1800, 660));
+    // Text, told from lines by its anti-aliased edges (many shades of grey): the title in the
+    // top band, the legend in the bottom band.
+    assert!(grey_levels(&rgb, w, 600..1200, 0..36) > 20, "no title");
+    assert!(grey_levels(&rgb, w, 0..400, h - 30..h) > 20, "no legend");
+    // One colour per subject in the legend: conj_f blue, then xn orange.
+    let has = |c: [u8; 3]| rgb.chunks(3).skip(((h - 30) * w) as usize).any(|p| p == c);
+    assert!(has([31, 119, 180]) && has([255, 127, 14]));
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("conj_f=blue, xn=orange"), "{stdout}");
+    assert!(stdout.contains("scale.png"), "{stdout}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -242,9 +269,127 @@ fn argument_errors_exit_with_2() {
         &["scale", "Cargo.toml"],
         &["scale", "conj_f", "--timeout", "-1"],
         &["scale", "conj_f", "--strategy", "magic"],
+        &["scale", "conj_f", "--jobs", "0"],
+        // A member this large would only exhaust memory: refused before anything is built.
+        &["scale", "--emit", "xn", "--n", "4294967296"],
+        &["scale", "xn", "--n", "100001"],
     ] {
         let o = bolt(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(!o.stderr.is_empty());
     }
+}
+
+#[test]
+fn a_timeout_bounds_one_run_not_all_repeats() {
+    let dir = out_dir("timeout-repeat");
+    // nth_last 22 takes many seconds a run: the child is killed one second into its first
+    // run, not after twenty (one per repeat).
+    let start = std::time::Instant::now();
+    let o = bolt(&[
+        "scale",
+        "nth_last",
+        "--n",
+        "22",
+        "--timeout",
+        "1",
+        "--repeat",
+        "20",
+        "--no-guards",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let seconds = start.elapsed().as_secs_f64();
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    assert_eq!(cell(&rows[0], "status"), "timeout");
+    assert!(seconds < 10.0, "{seconds} s for a 1 s timeout");
+    // Every member failed: the files are written, and the exit status says so.
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn exit_status_is_1_when_no_member_was_measured() {
+    let dir = out_dir("all-failed");
+    let args = |subjects: &[&str]| {
+        let mut a = vec!["scale"];
+        a.extend_from_slice(subjects);
+        a.extend_from_slice(&["--n", "12", "--max-states", "100"]);
+        a.extend_from_slice(&["--out", dir.to_str().unwrap()]);
+        a.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    // conj_f 12 needs 4,096 states: over the limit, an error row.
+    let a = args(&["conj_f"]);
+    let o = bolt(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let (_, rows) = read_csv(&dir.join("scale.csv"));
+    assert!(cell(&rows[0], "status").starts_with("error"), "{rows:?}");
+    // One member measured is enough for success.
+    let a = args(&["conj_f", "xn"]);
+    let o = bolt(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn parallel_jobs_give_the_rows_of_a_sequential_run() {
+    let run = |jobs: &str| {
+        let dir = out_dir(&format!("jobs{jobs}"));
+        let o = bolt(&[
+            "scale",
+            "conj_f",
+            "xn",
+            "gf_resp",
+            "--n",
+            "1..10",
+            "--repeat",
+            "1",
+            "--jobs",
+            jobs,
+            "--timeout",
+            "0",
+            "--max-states",
+            "200",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let (_, rows) = read_csv(&dir.join("scale.csv"));
+        let _ = std::fs::remove_dir_all(&dir);
+        rows
+    };
+    // Everything but times, memory and the jobs count itself.
+    let varies = |c: &str| c.ends_with("_s") || c == "peak_rss_kib" || c == "jobs";
+    let fixed = |rows: &[Vec<(String, String)>]| -> Vec<Vec<(String, String)>> {
+        rows.iter()
+            .map(|r| r.iter().filter(|(c, _)| !varies(c)).cloned().collect())
+            .collect()
+    };
+    let one = run("1");
+    let three = run("3");
+    // conj_f and gf_resp pass 200 states at n = 8: an error ends each, and nothing after it
+    // appears, in both runs.
+    assert_eq!(one.len(), 8 + 10 + 8);
+    assert_eq!(fixed(&one), fixed(&three));
+    assert!(one.iter().all(|r| cell(r, "jobs") == "1"));
+    let jobs: Vec<usize> = three
+        .iter()
+        .map(|r| cell(r, "jobs").parse().unwrap())
+        .collect();
+    assert!(jobs.iter().all(|j| (1..=3).contains(j)), "{jobs:?}");
 }

@@ -269,18 +269,12 @@ mod tests {
             "\"x.y\"",
             "F a // a.b/c",
             "(tt)",
+            "tt",
+            "last",
         ] {
             assert_eq!(classify(text), Ok(Source::Text), "{text}");
         }
-        for missing in [
-            "spec_v2",
-            "a",
-            "tt",
-            "nosuch.bolt",
-            "dir/x",
-            "./f",
-            "t.jsonl",
-        ] {
+        for missing in ["spec_v2", "a", "nosuch.bolt", "dir/x", "./f", "t.jsonl"] {
             let e = classify(missing).unwrap_err();
             assert!(e.contains("no such file"), "{missing}: {e}");
         }

@@ -180,6 +180,14 @@ pub struct HeldFile {
 }
 
 impl HeldFile {
+    /// Where the file is, for writers that open it by name.
+    pub fn path(&self) -> io::Result<&Path> {
+        self.file
+            .as_ref()
+            .map(tempfile::NamedTempFile::path)
+            .ok_or_else(|| io::Error::other("the temporary file is gone"))
+    }
+
     /// The open file, to write into.
     pub fn file(&mut self) -> io::Result<&mut File> {
         self.file

@@ -4,17 +4,47 @@
 //! options, the spec text and overrides, the bolt configuration). Each line shows the step,
 //! the action, the environment's state, the fluents that hold, the DFA states, and the reward;
 //! a state the training never wrote is marked `(unseen)` and gets action 0. A policy whose
-//! embedded spec no longer gives the rules it was trained with (edited by hand) is refused.
+//! embedded spec no longer gives the rules it was trained with (edited by hand) is refused. With
+//! `--gif FILE` the episode is also drawn, frame by frame, as an animated GIF
+//! (`bolt::picture`): the board and agent beside the bolt's DFA states and rewards.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use bolt::agent::policy::Policy;
 use bolt::env::{AgentView, FluentView};
+use bolt::picture::FilmConfig;
 use bolt::translate::TranslateConfig;
 
 use super::input::StateLimit;
+use super::interrupt::Interrupt;
+use super::output::Target;
 use super::train::{Setup, setup};
+
+/// Draw the episode into a temporary file, then write it to `path` through [`Target`], so that
+/// a failure leaves nothing half-written and `path` may be any target `-o` takes.
+fn write_gif(
+    path: &std::path::Path,
+    interrupt: &Interrupt,
+    env: &mut dyn bolt::env::Environment,
+    bolt: &mut bolt::bolt::Bolt,
+    seed: u64,
+    actions: &[bolt::env::ActionId],
+    film: &FilmConfig,
+) -> anyhow::Result<usize> {
+    use std::os::unix::fs::PermissionsExt;
+    let target = Target::new(path)?;
+    let held = interrupt.temp_file(
+        &std::env::temp_dir(),
+        std::ffi::OsStr::new("bolt-run.gif"),
+        std::fs::Permissions::from_mode(0o600),
+    )?;
+    let frames = bolt::picture::write_gif(held.path()?, env, bolt, seed, actions, film)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let bytes = std::fs::read(held.path()?)?;
+    target.write(interrupt, |w| Ok(w.write_all(&bytes)?))?;
+    Ok(frames)
+}
 
 /// Arguments of `bolt run`.
 #[derive(clap::Args)]
@@ -26,10 +56,20 @@ pub struct Args {
     pub seed: u64,
     #[command(flatten)]
     pub limit: StateLimit,
+    /// Also draw the episode as an animated GIF: the board, the agent, the DFA states and the
+    /// rewards, one frame per step.
+    #[arg(long, value_name = "FILE")]
+    pub gif: Option<PathBuf>,
+    /// Milliseconds each GIF frame is shown.
+    #[arg(long, default_value_t = 250, requires = "gif")]
+    pub frame_ms: u32,
+    /// The most GIF frames; longer episodes keep every step where a DFA moved and every k-th.
+    #[arg(long, default_value_t = 400, requires = "gif")]
+    pub max_frames: usize,
 }
 
 /// Run `bolt run`.
-pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     let policy = Policy::load(&args.policy)?;
     let m = &policy.meta;
     let src = &m.bolt_source;
@@ -99,11 +139,13 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     );
     let mut total = 0.0;
     let mut step = 0u64;
+    let mut taken = Vec::new();
     loop {
         let (a, seen) = match policy.action(s) {
             Some(a) => (a, ""),
             None => (bolt::env::ActionId(0), " (unseen)"),
         };
+        taken.push(a);
         let r = AgentView::new(env.as_mut()).step(a);
         let b = bolt.step(&FluentView::new(env.as_ref()), &r);
         FluentView::new(env.as_ref()).sense(&mut fluents);
@@ -129,6 +171,22 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         s = bolt.encode(r.observation, n_obs);
     }
     let summary = bolt.summary();
+    if let Some(path) = &args.gif {
+        let film = FilmConfig {
+            frame_ms: args.frame_ms,
+            max_frames: args.max_frames,
+        };
+        let frames = write_gif(
+            path,
+            interrupt,
+            env.as_mut(),
+            &mut bolt,
+            args.seed,
+            &taken,
+            &film,
+        )?;
+        outln!("wrote {} ({frames} frames)", path.display());
+    }
     outln!(
         "{step} steps, return {total}, score {}, goal {}",
         summary.score,

@@ -6,20 +6,24 @@
 //! binary with the hidden `--single` flag, printing its rows as JSON lines): the parent kills it
 //! at the timeout, and `peak_rss_kib` is that member's own peak. `--in-process` measures on
 //! worker threads instead (peak memory is then the process's running maximum, and a timed-out
-//! worker keeps a core busy until the study ends). The CSV columns are documented in
-//! `docs/scaling.md` and `bolt::scale::CSV_COLUMNS`. The first Ctrl-C lets the member in
-//! progress finish, measures no further one and writes the members done (exit code 130); a
-//! second one kills the child and stops.
+//! worker keeps a core busy until the study ends). `--jobs N` measures N members at once (all
+//! cores by default), with the rows of a sequential run; each row's `jobs` cell says how many
+//! ran alongside it. The child reports each finished run on its standard error, so that the
+//! timeout bounds one run. The CSV columns are documented in `docs/scaling.md` and
+//! `bolt::scale::CSV_COLUMNS`. The first Ctrl-C lets the members in progress finish, measures no
+//! further one and writes the members done (exit code 130); a second one kills the children and
+//! stops.
 
-use std::io::{BufRead, IsTerminal, Read};
+use std::io::{BufRead, IsTerminal};
 use std::path::PathBuf;
 use std::process::{Command, ExitCode, Stdio};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use bolt::scale::{
-    Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, legend, measure,
-    parse_sizes, run_study_with, write_csv, write_png,
+    Cancel, Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, measure,
+    measure_with, parse_sizes, run_study_with, write_csv, write_png,
 };
 use bolt::syntax::Dialect;
 use bolt::translate::{Strategy, TranslateConfig};
@@ -32,7 +36,10 @@ use super::output::Target;
 #[derive(clap::Args)]
 #[command(
     after_help = "Examples:\n  bolt scale conj_f gf_resp --n 1..12 --out study\n  bolt scale \
-specs/breakout.bolt --param cols --n 2..12\n  bolt scale --emit nth_last --n 1..8 --dialect ltlf2dfa"
+specs/breakout.bolt --param cols --n 2..12\n  bolt scale --emit nth_last --n 1..8 --dialect ltlf2dfa\n\n\
+Exit status: 0 when at least one member was measured; 1 when every member failed or timed out \
+(the CSV and the plot are written all the same, with the reasons); 2 on bad arguments or \
+files that cannot be written."
 )]
 pub struct Args {
     /// Family names or spec documents.
@@ -50,9 +57,14 @@ pub struct Args {
     /// Translation strategy: direct or compositional.
     #[arg(long, default_value = "compositional")]
     pub strategy: Strategy,
-    /// Seconds to wait for one run of a member (0: no limit); a timeout ends the subject.
+    /// Seconds one run of a member may take (0: no limit); a run that takes longer ends the
+    /// subject: its member is recorded as `timeout` and no larger member is tried.
     #[arg(long, default_value_t = 60.0)]
     pub timeout: f64,
+    /// Members measured at the same time (default: one per core). The rows are those of a
+    /// sequential run; the `jobs` column says how many members shared the machine.
+    #[arg(long)]
+    pub jobs: Option<usize>,
     /// Runs per member; times are medians.
     #[arg(long, default_value_t = 3,
           value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
@@ -123,6 +135,11 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
         timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
         seed: args.seed,
         guards: !args.no_guards,
+        jobs: match args.jobs {
+            Some(0) => bail!("--jobs must be at least 1"),
+            Some(j) => j,
+            None => std::thread::available_parallelism().map_or(1, usize::from),
+        },
     })
 }
 
@@ -162,7 +179,12 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
             timeout: None,
             ..config
         };
-        for row in measure(subject, *n, &config) {
+        let repeat = config.repeat;
+        let rows = measure_with(subject, *n, &config, |k| {
+            // The parent restarts its timeout clock on this line.
+            eprintln!("{RUN_DONE} {k} of {repeat}");
+        });
+        for row in rows {
             outln!("{}", serde_json::to_string(&row)?);
         }
         return Ok(ExitCode::SUCCESS);
@@ -181,6 +203,12 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
         bail!("--out {}: not a directory", args.out.display());
     }
     let exe = std::env::current_exe().context("cannot find the bolt executable")?;
+    let child = ChildRun {
+        exe: &exe,
+        args,
+        config: &config,
+        interrupt,
+    };
     interrupt.finish_work_on_first();
     let mut done = 0u64;
     // A closed stdout does not stop the study: the files are its result.
@@ -188,7 +216,8 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     let rows = run_study_with(
         &subjects,
         &sizes,
-        |s, n| {
+        config.jobs,
+        |s, n, cancel| {
             if interrupt.requested() {
                 return Vec::new();
             }
@@ -202,7 +231,7 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
                     .position(|x| x == s)
                     .and_then(|i| args.subjects.get(i))
                     .map_or("", String::as_str);
-                measure_in_child(&exe, args, arg, s, n, &config, interrupt)
+                child.measure(arg, s, n, cancel)
             }
         },
         |rows| {
@@ -221,23 +250,18 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     let csv = args.out.join("scale.csv");
     let png = args.out.join("scale.png");
     Target::new(&csv)?.write(interrupt, |w| Ok(write_csv(&rows, w)?))?;
-    Target::new(&png)?.write(interrupt, |w| Ok(write_png(&rows, w, 1800, 600)?))?;
+    Target::new(&png)?.write(interrupt, |w| Ok(write_png(&rows, w, 1800, 660)?))?;
     if let Some(e) = print_error {
         return Err(e.into());
     }
-    let colours: Vec<String> = legend(&rows)
-        .into_iter()
-        .map(|(l, c)| format!("{l}={c}"))
-        .collect();
-    outln!(
-        "wrote {} and {} (panels: states, peak BDD nodes, seconds; colours: {})",
-        csv.display(),
-        png.display(),
-        colours.join(", ")
-    );
+    outln!("wrote {} and {}", csv.display(), png.display());
     if interrupt.requested() {
         eprintln!("interrupted: the files hold the members measured before Ctrl-C");
         return Ok(ExitCode::from(INTERRUPTED));
+    }
+    if rows.iter().all(|r| r.status != Status::Ok) {
+        eprintln!("bolt scale: no member was measured (every member failed or timed out)");
+        return Ok(ExitCode::from(1));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -280,101 +304,127 @@ fn failed(subject: &Subject, n: usize, config: &StudyConfig, status: Status) -> 
         peak_rss_kib: None,
         repeats: 0,
         strategy: config.translate.strategy,
+        jobs: 1,
     }]
 }
 
 /// How often the parent looks at a running child.
 const POLL: Duration = Duration::from_millis(5);
 
-/// Measure member `n` in a child process, killed if a run exceeds the timeout (the child does
-/// `repeat` runs, so it gets `repeat` times the timeout in all).
-fn measure_in_child(
-    exe: &std::path::Path,
-    args: &Args,
-    arg: &str,
-    subject: &Subject,
-    n: usize,
-    config: &StudyConfig,
-    interrupt: &Interrupt,
-) -> Vec<StudyRow> {
-    let fail = |m: String| failed(subject, n, config, Status::Error(m));
-    let mut cmd = Command::new(exe);
-    cmd.arg("scale")
-        .arg("--single")
-        .arg("--n")
-        .arg(n.to_string());
-    cmd.arg("--repeat").arg(config.repeat.to_string());
-    cmd.arg("--seed").arg(config.seed.to_string());
-    cmd.arg("--max-states")
-        .arg(config.translate.max_states.to_string());
-    if !config.guards {
-        cmd.arg("--no-guards");
-    }
-    cmd.arg("--strategy").arg(match args.strategy {
-        Strategy::Direct => "direct",
-        Strategy::Compositional => "compositional",
-    });
-    match subject {
-        Subject::Family(f) => {
-            cmd.arg(f.name());
+/// The start of the line a child writes on its standard error after each run.
+const RUN_DONE: &str = "bolt-scale: finished run";
+
+/// What every child process of one study shares: the executable, the study's arguments and
+/// settings, and the interrupt handler that kills children on Ctrl-C.
+struct ChildRun<'a> {
+    exe: &'a std::path::Path,
+    args: &'a Args,
+    config: &'a StudyConfig,
+    interrupt: &'a Interrupt,
+}
+
+impl ChildRun<'_> {
+    /// Measure member `n` in a child process, killed when one of its runs takes longer than the
+    /// timeout (the clock restarts at each line [`RUN_DONE`] from the child), or when `cancel`
+    /// says the result is no longer wanted. `arg` is the command-line argument the subject was
+    /// read from.
+    fn measure(&self, arg: &str, subject: &Subject, n: usize, cancel: &Cancel) -> Vec<StudyRow> {
+        let ChildRun {
+            exe,
+            args,
+            config,
+            interrupt,
+        } = *self;
+        let fail = |m: String| failed(subject, n, config, Status::Error(m));
+        let mut cmd = Command::new(exe);
+        cmd.arg("scale")
+            .arg("--single")
+            .arg("--n")
+            .arg(n.to_string());
+        cmd.arg("--repeat").arg(config.repeat.to_string());
+        cmd.arg("--seed").arg(config.seed.to_string());
+        cmd.arg("--max-states")
+            .arg(config.translate.max_states.to_string());
+        if !config.guards {
+            cmd.arg("--no-guards");
         }
-        Subject::Spec(s) => {
-            cmd.arg(arg).arg("--param").arg(&s.param);
+        cmd.arg("--strategy").arg(match args.strategy {
+            Strategy::Direct => "direct",
+            Strategy::Compositional => "compositional",
+        });
+        match subject {
+            Subject::Family(f) => {
+                cmd.arg(f.name());
+            }
+            Subject::Spec(s) => {
+                cmd.arg(arg).arg("--param").arg(&s.param);
+            }
         }
-    }
-    let mut child = match interrupt.spawn(
-        cmd.stdin(Stdio::null())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped()),
-    ) {
-        Ok(c) => c,
-        Err(e) => return fail(format!("cannot start a child process: {e}")),
-    };
-    // Drain both pipes while waiting so that a large output cannot block the child.
-    let stdout = child.stdout.take();
-    let reader = std::thread::spawn(move || {
-        let mut lines = Vec::new();
-        if let Some(out) = stdout {
-            lines.extend(std::io::BufReader::new(out).lines().map_while(Result::ok));
+        let mut child = match interrupt.spawn(
+            cmd.stdin(Stdio::null())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped()),
+        ) {
+            Ok(c) => c,
+            Err(e) => return fail(format!("cannot start a child process: {e}")),
+        };
+        // Drain both pipes while waiting so that a large output cannot block the child.
+        let stdout = child.stdout.take();
+        let reader = std::thread::spawn(move || {
+            let mut lines = Vec::new();
+            if let Some(out) = stdout {
+                lines.extend(std::io::BufReader::new(out).lines().map_while(Result::ok));
+            }
+            lines
+        });
+        let stderr = child.stderr.take();
+        let (run_done, runs) = mpsc::channel();
+        let err_reader = std::thread::spawn(move || {
+            let mut err = String::new();
+            if let Some(e) = stderr {
+                // A read error leaves what was read so far, which is all the message there is.
+                for line in std::io::BufReader::new(e).lines().map_while(Result::ok) {
+                    if line.starts_with(RUN_DONE) {
+                        // The parent may have stopped listening (timeout): nothing to tell then.
+                        let _ = run_done.send(());
+                    } else {
+                        err.push_str(&line);
+                        err.push('\n');
+                    }
+                }
+            }
+            err
+        });
+        let mut run_start = Instant::now();
+        let status = loop {
+            match child.try_wait() {
+                Ok(Some(status)) => break status,
+                Ok(None) => {}
+                Err(e) => return fail(format!("cannot wait for the child process: {e}")),
+            }
+            while runs.try_recv().is_ok() {
+                run_start = Instant::now();
+            }
+            let late = config.timeout.is_some_and(|t| run_start.elapsed() >= t);
+            if late || cancel.is_set() {
+                // Killing an already exited child fails harmlessly; it is reaped either way.
+                let _ = child.kill();
+                return failed(subject, n, config, Status::Timeout);
+            }
+            std::thread::sleep(POLL);
+        };
+        let lines = reader.join().unwrap_or_default();
+        let err = err_reader.join().unwrap_or_default();
+        if !status.success() {
+            let last = err.lines().last().unwrap_or("no message").trim().to_owned();
+            return fail(format!("child process failed ({status}): {last}"));
         }
-        lines
-    });
-    let stderr = child.stderr.take();
-    let err_reader = std::thread::spawn(move || {
-        let mut err = String::new();
-        if let Some(mut e) = stderr {
-            // A read error leaves what was read so far, which is all the message there is.
-            let _ = e.read_to_string(&mut err);
+        let rows: Result<Vec<StudyRow>, _> =
+            lines.iter().map(|l| serde_json::from_str(l)).collect();
+        match rows {
+            Ok(rows) if !rows.is_empty() => rows,
+            Ok(_) => fail("the child process printed no rows".to_owned()),
+            Err(e) => fail(format!("unreadable child output: {e}")),
         }
-        err
-    });
-    let deadline = config
-        .timeout
-        .and_then(|t| t.checked_mul(u32::try_from(config.repeat).unwrap_or(u32::MAX)))
-        .map(|t| Instant::now() + t);
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(status)) => break status,
-            Ok(None) => {}
-            Err(e) => return fail(format!("cannot wait for the child process: {e}")),
-        }
-        if deadline.is_some_and(|d| Instant::now() >= d) {
-            // Killing an already exited child fails harmlessly; it is reaped either way.
-            let _ = child.kill();
-            return failed(subject, n, config, Status::Timeout);
-        }
-        std::thread::sleep(POLL);
-    };
-    let lines = reader.join().unwrap_or_default();
-    let err = err_reader.join().unwrap_or_default();
-    if !status.success() {
-        let last = err.lines().last().unwrap_or("no message").trim().to_owned();
-        return fail(format!("child process failed ({status}): {last}"));
-    }
-    let rows: Result<Vec<StudyRow>, _> = lines.iter().map(|l| serde_json::from_str(l)).collect();
-    match rows {
-        Ok(rows) if !rows.is_empty() => rows,
-        Ok(_) => fail("the child process printed no rows".to_owned()),
-        Err(e) => fail(format!("unreadable child output: {e}")),
     }
 }

@@ -332,8 +332,14 @@ impl Plan {
             Target::new(&dir.join(file))?.write(interrupt, body)
         };
         write("curve.csv", &|w| Ok(curve::write_csv(&result.curve, w)?))?;
+        let algo = serde_json::to_value(self.learner.algorithm)?;
+        let title = format!(
+            "bolt train {}: {} learner, seed {seed}",
+            self.name,
+            algo.as_str().unwrap_or_default()
+        );
         write("curve.png", &|w| {
-            Ok(curve::write_png(&result.curve, w, 960, 720)?)
+            Ok(curve::write_png(&result.curve, w, &title, 960, 720)?)
         })?;
         let meta = PolicyMeta {
             env: self.name.clone(),
