@@ -67,7 +67,7 @@ fn minimization(c: &mut Criterion) {
         else {
             continue;
         };
-        for algorithm in [Algorithm::Moore, Algorithm::Hopcroft] {
+        for algorithm in [Algorithm::Auto, Algorithm::Moore, Algorithm::Hopcroft] {
             let id = BenchmarkId::new(format!("{}/{algorithm:?}", family.name()), n);
             group.bench_function(id, |b| b.iter(|| minimize(&raw, algorithm).num_states()));
         }

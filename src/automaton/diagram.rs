@@ -362,6 +362,7 @@ impl SharedDfa {
     }
 
     /// The distinct targets of state `s`, in the order a low-first walk meets them.
+    #[cfg(test)]
     pub(crate) fn targets(&self, s: usize, scratch: &mut Walk) -> Vec<u32> {
         scratch.walk(&self.diagram, self.roots[s]);
         scratch.leaves.clone()

@@ -58,8 +58,9 @@ pub struct Args {
     /// How the empty trace is decided: exclude (standard LTLf) or include.
     #[arg(long, default_value = "exclude")]
     pub empty_trace: EmptyTrace,
-    /// Minimization algorithm: hopcroft or moore.
-    #[arg(long, default_value = "moore")]
+    /// Minimization algorithm: auto (Moore's rounds while they split fast, then Hopcroft's
+    /// worklist), moore or hopcroft.
+    #[arg(long, default_value = "auto")]
     pub minimize: Algorithm,
     /// Variable order of the fluents.
     #[arg(long, value_enum, default_value = "first")]
