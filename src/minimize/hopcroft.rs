@@ -9,7 +9,9 @@
 //! *Why the largest part may be skipped*: [δ(p, ℓ) ∈ B ∖ C] = [δ(p, ℓ) ∈ B] ∧ ¬[δ(p, ℓ) ∈ C]
 //! letter by letter, so a partition stable under `B` and under parts `C1 … Ck` of `B` is
 //! stable under `B ∖ (C1 ∪ … ∪ Ck)`. The partition is stable under the set of all states (ψ =
-//! true everywhere), so the worklist starts with every initial block but the largest; when a
+//! true everywhere), so the worklist starts with every initial block but the largest (after
+//! Moore rounds, with all but the largest of the parts of each class the last round split: the
+//! partition is stable under the classes before that round); when a
 //! block splits, its parts join the worklist if the block was queued (the queued id keeps one
 //! part, the others are added), and otherwise all parts but the largest do. Result: the coarsest
 //! partition refining the initial one that is stable under every block, which for an initial
@@ -34,16 +36,34 @@ use crate::automaton::diagram::{Ref, SharedDfa};
 const NONE: u32 = u32::MAX;
 
 /// The coarsest stable refinement of the partition `class` (dense ids below `count`), as
-/// dense class ids.
-pub(super) fn refine(dfa: &SharedDfa, class: &[u32], count: usize) -> Vec<u32> {
+/// dense class ids. `coarser`, when given, is a partition that `class` refines and is stable
+/// under (the one before a Moore round, whose result is `class`): then only the classes that
+/// split a class of `coarser` start the worklist, all but the largest of each.
+pub(super) fn refine(
+    dfa: &SharedDfa,
+    class: &[u32],
+    count: usize,
+    coarser: Option<&[u32]>,
+) -> Vec<u32> {
     let mut part = Partition::from_classes(class, count);
     let mut splitter = Splitter::new(dfa);
     let mut work = Worklist::default();
-    if let Some(largest) = (0..count as u32).max_by_key(|&b| part.size(b)) {
-        for b in 0..count as u32 {
-            if b != largest {
-                work.push(b);
-            }
+    // Without `coarser`, the partition is stable under the set of all states, one coarser
+    // class.
+    let outer = |b: u32| coarser.map_or(0, |c| c[part.members(b)[0] as usize]) as usize;
+    let mut largest: Vec<Option<u32>> = Vec::new();
+    for b in 0..count as u32 {
+        let o = outer(b);
+        if o >= largest.len() {
+            largest.resize(o + 1, None);
+        }
+        if largest[o].is_none_or(|l| part.size(l) < part.size(b)) {
+            largest[o] = Some(b);
+        }
+    }
+    for b in 0..count as u32 {
+        if largest[outer(b)] != Some(b) {
+            work.push(b);
         }
     }
     let mut split = Splits::default();

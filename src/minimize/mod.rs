@@ -108,14 +108,11 @@ fn classes(dfa: &SharedDfa, algorithm: Algorithm) -> Vec<u32> {
             moore::refine(dfa, &mut class, &mut count, |_, _| true);
             class
         }
-        Algorithm::Hopcroft => hopcroft::refine(dfa, &class, count),
-        Algorithm::Auto => {
-            if moore::refine(dfa, &mut class, &mut count, moore_pays) {
-                class
-            } else {
-                hopcroft::refine(dfa, &class, count)
-            }
-        }
+        Algorithm::Hopcroft => hopcroft::refine(dfa, &class, count, None),
+        Algorithm::Auto => match moore::refine(dfa, &mut class, &mut count, moore_pays) {
+            None => class,
+            Some(previous) => hopcroft::refine(dfa, &class, count, Some(&previous)),
+        },
     }
 }
 
@@ -189,7 +186,7 @@ mod tests {
     fn auto_switches_to_hopcroft_on_chains_and_all_three_agree() {
         let dfa = chains(40, 3);
         let (mut class, mut count) = acceptance(&dfa);
-        assert!(!moore::refine(&dfa, &mut class, &mut count, moore_pays));
+        assert!(moore::refine(&dfa, &mut class, &mut count, moore_pays).is_some());
         let partitions: Vec<Vec<u32>> = [Algorithm::Moore, Algorithm::Hopcroft, Algorithm::Auto]
             .into_iter()
             .map(|a| canonical(&classes(&dfa, a)))

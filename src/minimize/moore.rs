@@ -17,14 +17,15 @@ use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
 
 /// Refine `class` (dense ids below `*count`) by rounds until it is stable, or until
 /// `go_on(classes before, classes after)` returns false after a round that split some class.
-/// Returns whether the partition is stable; `class` and `count` hold the last round's
-/// partition, dense again.
+/// `class` and `count` hold the last round's partition, dense again. Returns `None` when it is
+/// stable, and otherwise the partition before the last round: the last one is stable under
+/// each of its classes (states in one class have equal signatures under it).
 pub(super) fn refine(
     dfa: &SharedDfa,
     class: &mut Vec<u32>,
     count: &mut usize,
     mut go_on: impl FnMut(usize, usize) -> bool,
-) -> bool {
+) -> Option<Vec<u32>> {
     let nodes = dfa.diagram.nodes();
     let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
     // Reused by every round: memory allocated afresh is page-faulted in again (see
@@ -53,10 +54,10 @@ pub(super) fn refine(
         // Stable when no class split, or when every state is alone in its class (nothing is
         // left to split: this saves the confirming round on DFAs that were minimal already).
         if new_count == old_count || new_count == class.len() {
-            return true;
+            return None;
         }
         if !go_on(old_count, new_count) {
-            return false;
+            return Some(next);
         }
     }
 }
