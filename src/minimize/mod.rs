@@ -7,20 +7,32 @@
 //! integer comparison.
 //!
 //! Three algorithms, selectable by [`Algorithm`], all giving the unique minimal complete DFA of
-//! the reachable part (states renumbered breadth-first when converted back to a `Dfa`):
+//! the reachable part (states renumbered breadth-first when converted back to a `Dfa`). With
+//! `n` states and `N` diagram nodes:
 //!
-//! - **Moore** ([`moore`]): rounds, each relabelling the whole shared table once — O(nodes) per
-//!   round, as many rounds as the distinguishing depth plus one.
-//! - **Hopcroft** ([`hopcroft`]): a worklist of splitter blocks, "all parts but the largest";
-//!   splitting by a block `C` compares, for the predecessors of `C` only, the Boolean function
-//!   "which letters lead into `C`" ([`splitter`]), found through the inverse of the diagram
-//!   ([`inverse`]). O(log n · Σ_t (|anc(t)| + |pred(t)|)) for `n` states, where anc(t) is the
-//!   set of diagram nodes from which leaf `t` is reachable and pred(t) the states with a
-//!   transition to `t`: independent of the distinguishing depth.
-//! - **Auto** (the default): Moore's rounds while each round multiplies the number of classes,
-//!   then Hopcroft from the partition reached (see [`Algorithm::Auto`]).
+//! - **Moore** (`moore.rs`): rounds, each relabelling the whole shared table once: O(N) per
+//!   round, as many rounds as the distinguishing depth plus one — up to `n` on chains and
+//!   cycles, O(n·N) in all.
+//! - **Hopcroft** (`hopcroft.rs`): a worklist of splitter blocks, "all parts but the largest".
+//!   Splitting by a block `C` compares, for the predecessors of `C` only, the Boolean function
+//!   "which letters lead into `C`" (`splitter.rs`), found by walking the inverse of the diagram
+//!   (`inverse.rs`) upwards from `C`'s leaves. O(N + n) to build the inverse, then
+//!   O(log n · Σ_t (|anc(t)| + |pred(t)|)) steps and at most as many hash-consed nodes, where
+//!   anc(t) is the set of diagram nodes from which leaf `t` can be reached and pred(t) the
+//!   states with a transition to `t`. The bound involves the predecessors' diagrams, not only
+//!   the transitions: Σ_t |anc(t)| is the sum over nodes of the distinct leaves below each,
+//!   about N when states have a few targets each (chains, cycles, counters), up to N × targets
+//!   when diagrams reach thousands of them (a conjunction of k eventualities: 2^k per state).
+//!   Independent of the distinguishing depth.
+//! - **Auto** (the default): Moore's rounds while each round at least doubles the number of
+//!   classes, then Hopcroft, its worklist seeded with the classes the last round split. Moore
+//!   is kept where it measured faster: DFAs told apart in one round (conjunctions of
+//!   eventualities or responses, whose products are minimal: one pass over the table, where
+//!   Hopcroft also builds the inverse first) and DFAs whose rounds double the classes
+//!   (`F(p & X^n last)`: n + 1 rounds, against Hopcroft's log factor at a larger constant).
+//!   Auto costs at most the rounds that doubled, one more, and Hopcroft from their partition.
 //!
-//! The quotient ([`quotient`]) keeps one state per class with its diagram relabelled.
+//! The quotient (`quotient.rs`) keeps one state per class with its diagram relabelled.
 
 mod hopcroft;
 mod inverse;
@@ -37,16 +49,18 @@ use crate::automaton::diagram::SharedDfa;
 pub enum Algorithm {
     /// Round-based refinement of all states (MONA, Spot): one round is one pass over the shared
     /// table, so it is fastest when few rounds are needed, and slow on DFAs whose states are
-    /// told apart only far ahead (chains, cycles, counters: up to one round per state).
+    /// told apart only far ahead (chains, cycles, counters: up to one round per state, seconds
+    /// already at 10^4 states).
     Moore,
     /// Hopcroft's worklist with inverse transitions and "skip the largest part": cost
     /// independent of the distinguishing depth, but every splitter walks up through the
-    /// diagram nodes above its states, so states whose diagrams reach many targets (a
-    /// conjunction of k eventualities: 2^k) pay their diagram once per target.
+    /// diagram nodes above its states, so a node is paid for once per target below it (times
+    /// log n), which is much when diagrams reach many targets (a conjunction of k
+    /// eventualities: 2^k per state).
     Hopcroft,
     /// Moore's rounds while each round at least doubles the number of classes, then Hopcroft
     /// from the partition reached: Moore where a few rounds finish (conjunctions, responses,
-    /// `nth_last`), Hopcroft on chains and cycles.
+    /// `F(p & X^n last)`), Hopcroft on chains and cycles.
     #[default]
     Auto,
 }
