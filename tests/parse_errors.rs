@@ -1,7 +1,7 @@
 //! Parse errors: positions, messages and expected tokens for typical mistakes, and robustness on
 //! hostile inputs (deep nesting, arbitrary strings and token sequences).
 
-use bolt::syntax::{Arena, Dialect, ParseError, Span, parse_formula};
+use bolt::syntax::{Arena, Dialect, MAX_DEPTH, ParseError, Span, parse_formula};
 use proptest::prelude::*;
 
 fn error(text: &str) -> ParseError {
@@ -101,16 +101,30 @@ fn hundred_thousand_parentheses() {
 
 #[test]
 fn operator_nesting_limit_is_an_error_not_a_crash() {
-    let mut ar = Arena::new();
-    for text in [
-        format!("{}a", "!".repeat(100_000)),
-        format!("{}a{}", "G (".repeat(50_000), ")".repeat(50_000)),
-        format!("a{}", " -> a".repeat(100_000)),
-        format!("<{}a{}>tt", "(".repeat(100_000), ")*".repeat(100_000)),
-    ] {
-        let e = parse_formula(&mut ar, &text, Dialect::Default).unwrap_err();
-        assert!(e.message.contains("deeper"), "{}", e.message);
-    }
+    // One level beyond the limit, in the four shapes of nesting: prefix, parenthesised, right
+    // chain, postfix. Run with the default 2 MiB test stack: nothing may recurse.
+    let n = MAX_DEPTH as usize + 1;
+    std::thread::Builder::new()
+        .stack_size(2 << 20)
+        .spawn(move || {
+            let mut ar = Arena::new();
+            for text in [
+                format!("{}a", "!".repeat(n)),
+                format!("{}a{}", "G (".repeat(n), ")".repeat(n)),
+                format!("a{}", " -> a".repeat(n)),
+                format!("<{}a{}>tt", "(".repeat(n), ")*".repeat(n)),
+            ] {
+                let e = parse_formula(&mut ar, &text, Dialect::Default).unwrap_err();
+                assert!(e.message.contains("deeper"), "{}", e.message);
+                assert!(e.span.end <= text.len());
+            }
+            // At the limit itself the formula is read.
+            let text = format!("{}a", "!".repeat(n - 1));
+            assert!(parse_formula(&mut ar, &text, Dialect::Default).is_ok());
+        })
+        .unwrap()
+        .join()
+        .unwrap();
 }
 
 const TOKENS: &[&str] = &[

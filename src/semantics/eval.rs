@@ -21,7 +21,9 @@
 //! built by hand is read at `i < n` by the table).
 //!
 //! Cost: `O(|φ| · n)` time and memory, except that a modality costs `O(|ρ| · n)` per fixpoint
-//! round of each star, so nested stars multiply by `n + 1` each.
+//! round of each star, so nested stars multiply by `n + 1` each. Nothing recurses over the
+//! formula or its regular expressions: tables are computed children first, and pre-images run on
+//! an explicit stack.
 
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
@@ -184,27 +186,88 @@ impl<'a> Evaluator<'a> {
     }
 
     /// `{i : ∃ j ∈ target, (i, j) ∈ R(r)}`, as a table over `0..=n`.
+    ///
+    /// The equations of the module documentation, run on two explicit stacks (jobs, and the
+    /// tables they exchange) so that deeply nested regular expressions do not recurse: `Pre(ρ)`
+    /// replaces the table on top by its pre-image under `ρ`; the other jobs are the second half
+    /// of a choice, the union that ends it, and one round of a star's fixpoint.
     fn pre(&self, r: Regex, target: Vec<bool>) -> Vec<bool> {
+        enum Job {
+            Pre(Regex),
+            /// Below the top: the target; on top: `pre(ρ, target)`. Then `pre(σ, target)`.
+            ChoiceSecond(Regex),
+            /// The two tables on top: their union.
+            Union,
+            /// Below the top: the positions reached so far; on top: `pre(ρ, reached)`.
+            StarRound(Regex),
+        }
         let n = self.trace.len();
-        match self.arena.regex_node(r) {
-            RegexNode::Letter(phi) => {
-                let phi = self.get(*phi);
-                (0..=n).map(|i| i < n && phi[i] && target[i + 1]).collect()
-            }
-            RegexNode::Test(psi) => and(self.get(*psi), &target),
-            RegexNode::Choice(a, b) => or(&self.pre(*a, target.clone()), &self.pre(*b, target)),
-            RegexNode::Seq(a, b) => self.pre(*a, self.pre(*b, target)),
-            RegexNode::Star(a) => {
-                let mut reached = target;
-                loop {
-                    let next = or(&reached, &self.pre(*a, reached.clone()));
-                    if next == reached {
-                        return reached;
+        let mut jobs = vec![Job::Pre(r)];
+        let mut tables = vec![target];
+        // Each job consumes the tables its description says, which the jobs before it pushed.
+        let pop = |tables: &mut Vec<Vec<bool>>| tables.pop().unwrap_or_else(|| vec![false; n + 1]);
+        while let Some(job) = jobs.pop() {
+            match job {
+                Job::Pre(r) => match self.arena.regex_node(r) {
+                    RegexNode::Letter(phi) => {
+                        let phi = self.get(*phi);
+                        let target = pop(&mut tables);
+                        tables.push((0..=n).map(|i| i < n && phi[i] && target[i + 1]).collect());
                     }
-                    reached = next;
+                    RegexNode::Test(psi) => {
+                        let target = pop(&mut tables);
+                        tables.push(and(self.get(*psi), &target));
+                    }
+                    RegexNode::Choice(a, b) => {
+                        let target = pop(&mut tables);
+                        tables.push(target.clone());
+                        tables.push(target);
+                        jobs.push(Job::ChoiceSecond(*b));
+                        jobs.push(Job::Pre(*a));
+                    }
+                    // pre(ρ;σ, T) = pre(ρ, pre(σ, T)): σ's job runs first.
+                    RegexNode::Seq(a, b) => {
+                        jobs.push(Job::Pre(*a));
+                        jobs.push(Job::Pre(*b));
+                    }
+                    RegexNode::Star(a) => {
+                        let reached = pop(&mut tables);
+                        tables.push(reached.clone());
+                        tables.push(reached);
+                        jobs.push(Job::StarRound(*a));
+                        jobs.push(Job::Pre(*a));
+                    }
+                },
+                Job::ChoiceSecond(b) => {
+                    let first = pop(&mut tables);
+                    let target = pop(&mut tables);
+                    tables.push(first);
+                    tables.push(target);
+                    jobs.push(Job::Union);
+                    jobs.push(Job::Pre(b));
+                }
+                Job::Union => {
+                    let second = pop(&mut tables);
+                    let first = pop(&mut tables);
+                    tables.push(or(&first, &second));
+                }
+                // X = T ∪ pre(ρ, X), from X = T, until nothing is added.
+                Job::StarRound(a) => {
+                    let step = pop(&mut tables);
+                    let reached = pop(&mut tables);
+                    let next = or(&reached, &step);
+                    if next == reached {
+                        tables.push(reached);
+                    } else {
+                        tables.push(next.clone());
+                        tables.push(next);
+                        jobs.push(Job::StarRound(a));
+                        jobs.push(Job::Pre(a));
+                    }
                 }
             }
         }
+        pop(&mut tables)
     }
 }
 

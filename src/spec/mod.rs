@@ -14,8 +14,9 @@
 use rustc_hash::FxHashSet;
 
 use crate::syntax::ast::{FamilyDecl, Stmt};
+use crate::syntax::expand::{Definitions, LetDef, SpecScope, member_name};
 use crate::syntax::lexer::{UserError, is_keyword};
-use crate::syntax::lower::{Definitions, LetDef, Lowerer, member_name};
+use crate::syntax::lower::lower_formula;
 use crate::syntax::parse::parse_spec_tree;
 use crate::syntax::{Arena, Dialect, Formula, ParseError, Span};
 
@@ -181,7 +182,7 @@ impl Builder<'_> {
                     self.fresh(&name, span)?;
                     let v = match self.overrides.iter().rev().find(|(n, _)| *n == name) {
                         Some(&(_, v)) => v,
-                        None => self.lowerer().int(&value)?,
+                        None => SpecScope::new(&self.defs).int(&value)?,
                     };
                     self.used.insert(name.clone());
                     self.defs.params.insert(name.clone(), v);
@@ -220,12 +221,12 @@ impl Builder<'_> {
                     if !formula_names.insert(name.clone()) {
                         return fail(span, format!("a formula named `{name}` is already defined"));
                     }
-                    let formula = Lowerer::with_definitions(
+                    let formula = lower_formula(
                         &mut self.spec.arena,
                         self.spec.dialect,
-                        &self.defs,
-                    )
-                    .formula(&body)?;
+                        &mut SpecScope::new(&self.defs),
+                        &body,
+                    )?;
                     self.spec.formulas.push(NamedFormula {
                         name,
                         formula,
@@ -248,10 +249,6 @@ impl Builder<'_> {
             );
         }
         Ok(self.spec)
-    }
-
-    fn lowerer(&mut self) -> Lowerer<'_> {
-        Lowerer::with_definitions(&mut self.spec.arena, self.spec.dialect, &self.defs)
     }
 
     /// A new parameter, family or `let` name must not be taken already.
@@ -289,7 +286,7 @@ impl Builder<'_> {
         let mut count: usize = 1;
         for (lo, hi) in &d.dims {
             let span = Span::new(lo.span.start, hi.span.end);
-            let (l, h) = self.lowerer().range(lo, hi, span)?;
+            let (l, h) = SpecScope::new(&self.defs).range(lo, hi, span)?;
             if l < 0 {
                 return fail(span, "the indices of a fluent family must not be negative");
             }

@@ -381,17 +381,61 @@ impl Arena {
         }
     }
 
-    /// The formulas that occur directly in a regular expression (letters and tests).
+    /// The formulas that occur directly in a regular expression (letters and tests), left to
+    /// right, once per occurrence.
     pub fn regex_formulas(&self, r: Regex) -> Vec<Formula> {
-        match self.regex_node(r) {
-            RegexNode::Letter(f) | RegexNode::Test(f) => vec![*f],
-            RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => {
-                let mut v = self.regex_formulas(*a);
-                v.extend(self.regex_formulas(*b));
-                v
+        let mut out = Vec::new();
+        // An explicit stack: regular expressions can be nested deeper than the call stack allows.
+        let mut stack = vec![r];
+        while let Some(r) = stack.pop() {
+            match self.regex_node(r) {
+                RegexNode::Letter(f) | RegexNode::Test(f) => out.push(*f),
+                RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => {
+                    stack.push(*b);
+                    stack.push(*a);
+                }
+                RegexNode::Star(a) => stack.push(*a),
             }
-            RegexNode::Star(a) => self.regex_formulas(*a),
         }
+        out
+    }
+
+    /// Every regular expression reachable from `r` (itself included, not through the formulas
+    /// of tests), each once, children before parents: the order in which to rebuild `r` bottom
+    /// up without recursion.
+    ///
+    /// ```
+    /// use bolt::syntax::{Arena, RegexNode};
+    /// let mut arena = bolt::syntax::Arena::new();
+    /// let a = arena.atom_formula("a");
+    /// let letter = arena.intern_regex(RegexNode::Letter(a));
+    /// let star = arena.intern_regex(RegexNode::Star(letter));
+    /// let seq = arena.intern_regex(RegexNode::Seq(star, letter));
+    /// assert_eq!(arena.subregexes(seq), [letter, star, seq]);
+    /// ```
+    pub fn subregexes(&self, r: Regex) -> Vec<Regex> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut order = Vec::new();
+        let mut stack = vec![(r, false)];
+        while let Some((g, expanded)) = stack.pop() {
+            if expanded {
+                order.push(g);
+                continue;
+            }
+            if !seen.insert(g) {
+                continue;
+            }
+            stack.push((g, true));
+            match self.regex_node(g) {
+                RegexNode::Letter(_) | RegexNode::Test(_) => {}
+                RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => {
+                    stack.push((*b, false));
+                    stack.push((*a, false));
+                }
+                RegexNode::Star(a) => stack.push((*a, false)),
+            }
+        }
+        order
     }
 
     /// Every formula reachable from `f` (itself included, through regular expressions too),
@@ -465,14 +509,16 @@ impl Arena {
     }
 
     fn regex_size(&self, r: Regex, memo: &FxHashMap<Formula, u64>) -> u64 {
-        match self.regex_node(r) {
-            RegexNode::Letter(f) | RegexNode::Test(f) => memo[f].saturating_add(1),
-            RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => self
-                .regex_size(*a, memo)
-                .saturating_add(self.regex_size(*b, memo))
-                .saturating_add(1),
-            RegexNode::Star(a) => self.regex_size(*a, memo).saturating_add(1),
+        let mut sizes: FxHashMap<Regex, u64> = FxHashMap::default();
+        for g in self.subregexes(r) {
+            let size = match self.regex_node(g) {
+                RegexNode::Letter(f) | RegexNode::Test(f) => memo[f],
+                RegexNode::Seq(a, b) | RegexNode::Choice(a, b) => sizes[a].saturating_add(sizes[b]),
+                RegexNode::Star(a) => sizes[a],
+            };
+            sizes.insert(g, size.saturating_add(1));
         }
+        sizes[&r]
     }
 
     /// True when `f` contains a past operator (`Y WY S O H start`).

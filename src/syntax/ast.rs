@@ -6,20 +6,24 @@
 //! Parentheses make no node. Left-associative chains (`& | ^ ; +`) are kept as lists, so long
 //! flat formulas stay shallow.
 //!
-//! Invariant: every node's `depth` is at most [`MAX_DEPTH`]; the constructors refuse deeper
-//! nodes, so later passes may recurse over the tree without exhausting the stack, and dropping
-//! a tree never recurses deeper than that either.
+//! Every node records its `depth`, and the constructors refuse nodes deeper than [`MAX_DEPTH`],
+//! a limit far above any formula written by hand or generated (it bounds memory, not the stack).
+//! Nothing walks a tree by recursion: lowering uses an explicit stack, and dropping a tree takes
+//! it apart with one ([`Drop`] is written out for [`Expr`] and [`IntExpr`]), so a formula nested
+//! a hundred thousand deep is read with the default thread stack. For the same reason the trees
+//! are neither `Clone` nor `Debug` (both would recurse).
 
 use super::Span;
 use super::lexer::{Const, TempOp, UnOp, UserError};
 
-/// The deepest operator nesting accepted (parentheses do not count).
-pub const MAX_DEPTH: u32 = 1000;
+/// The deepest operator nesting accepted (parentheses do not count). Deeper text is refused with
+/// a located error; nesting up to this depth costs memory linear in the text and no stack.
+pub const MAX_DEPTH: u32 = 1_000_000;
 
 /// One expression with its source span.
-#[derive(Clone, Debug)]
 pub(crate) struct Expr {
     pub span: Span,
+    /// Operators on the longest path down to a leaf, this node included (0 for a leaf).
     pub depth: u32,
     pub kind: Kind,
 }
@@ -32,7 +36,6 @@ pub(crate) enum BigOp {
 }
 
 /// `name in lo..hi`.
-#[derive(Clone, Debug)]
 pub(crate) struct Binding {
     pub name: String,
     pub lo: IntExpr,
@@ -40,7 +43,6 @@ pub(crate) struct Binding {
     pub span: Span,
 }
 
-#[derive(Clone, Debug)]
 pub(crate) enum Kind {
     Const(Const),
     /// An unquoted lowercase name: an atom, or in a spec a `let` name or a fluent.
@@ -69,9 +71,9 @@ pub(crate) enum Kind {
 }
 
 /// Integer expressions of spec documents (indices, ranges, parameter defaults).
-#[derive(Clone, Debug)]
 pub(crate) struct IntExpr {
     pub span: Span,
+    /// Operators on the longest path down to a leaf (0 for a literal or a name).
     pub depth: u32,
     pub kind: IntKind,
 }
@@ -85,7 +87,6 @@ pub(crate) enum IntOp {
     Rem,
 }
 
-#[derive(Clone, Debug)]
 pub(crate) enum IntKind {
     Lit(i64),
     Var(String),
@@ -103,18 +104,17 @@ fn too_deep(span: Span) -> UserError {
 }
 
 impl Expr {
-    /// A node over `children`, refused when it would be deeper than [`MAX_DEPTH`].
+    /// A node over `children`, refused when it would nest more than [`MAX_DEPTH`] operators.
     pub fn new(l: usize, r: usize, kind: Kind) -> Result<Expr, UserError> {
         let span = Span::new(l, r);
-        let child_depth = kind.max_child_depth();
-        if child_depth >= MAX_DEPTH {
+        let depth = match kind {
+            Kind::Const(_) | Kind::Name(_) | Kind::Quoted(_) => 0,
+            _ => kind.max_child_depth() + 1,
+        };
+        if depth > MAX_DEPTH {
             return Err(too_deep(span));
         }
-        Ok(Expr {
-            span,
-            depth: child_depth + 1,
-            kind,
-        })
+        Ok(Expr { span, depth, kind })
     }
 
     /// A list node (`&`, `|`, …) from its first element and the rest.
@@ -157,27 +157,87 @@ impl Kind {
 }
 
 impl IntExpr {
-    /// An integer node, refused when deeper than [`MAX_DEPTH`].
+    /// An integer node, refused when it would nest more than [`MAX_DEPTH`] operators.
     pub fn new(l: usize, r: usize, kind: IntKind) -> Result<IntExpr, UserError> {
         let span = Span::new(l, r);
-        let child_depth = match &kind {
+        let depth = match &kind {
             IntKind::Lit(_) | IntKind::Var(_) => 0,
-            IntKind::Neg(e) => e.depth,
-            IntKind::Bin(_, a, b) => a.depth.max(b.depth),
+            IntKind::Neg(e) => e.depth + 1,
+            IntKind::Bin(_, a, b) => a.depth.max(b.depth) + 1,
         };
-        if child_depth >= MAX_DEPTH {
+        if depth > MAX_DEPTH {
             return Err(too_deep(span));
         }
-        Ok(IntExpr {
-            span,
-            depth: child_depth + 1,
-            kind,
-        })
+        Ok(IntExpr { span, depth, kind })
+    }
+}
+
+impl Drop for Expr {
+    /// Takes the tree apart with an explicit stack: the derived drop would recurse once per
+    /// level of nesting.
+    fn drop(&mut self) {
+        let mut stack = Vec::new();
+        self.kind.take_children(&mut stack);
+        while let Some(mut e) = stack.pop() {
+            e.kind.take_children(&mut stack);
+        }
+    }
+}
+
+impl Kind {
+    /// Move the sub-expressions out (into `out`), leaving a leaf behind.
+    fn take_children(&mut self, out: &mut Vec<Expr>) {
+        if matches!(self, Kind::Const(_) | Kind::Name(_) | Kind::Quoted(_)) {
+            return;
+        }
+        match std::mem::replace(self, Kind::Const(Const::True)) {
+            Kind::Unary(_, x) | Kind::Star(x) | Kind::Test(x) => out.push(*x),
+            Kind::And(xs) | Kind::Or(xs) | Kind::Xor(xs) | Kind::Seq(xs) | Kind::Choice(xs) => {
+                out.extend(xs)
+            }
+            Kind::Implies(a, b)
+            | Kind::Equiv(a, b)
+            | Kind::Temporal(_, a, b)
+            | Kind::Diamond(a, b)
+            | Kind::BoxModal(a, b) => {
+                out.push(*a);
+                out.push(*b);
+            }
+            Kind::Big(_, _, body) => out.push(*body),
+            // Integer expressions drop themselves without recursion.
+            Kind::Index(..) | Kind::Call(..) | Kind::Const(_) | Kind::Name(_) | Kind::Quoted(_) => {
+            }
+        }
+    }
+}
+
+impl Drop for IntExpr {
+    fn drop(&mut self) {
+        let mut stack = Vec::new();
+        self.kind.take_children(&mut stack);
+        while let Some(mut e) = stack.pop() {
+            e.kind.take_children(&mut stack);
+        }
+    }
+}
+
+impl IntKind {
+    fn take_children(&mut self, out: &mut Vec<IntExpr>) {
+        if matches!(self, IntKind::Lit(_) | IntKind::Var(_)) {
+            return;
+        }
+        match std::mem::replace(self, IntKind::Lit(0)) {
+            IntKind::Neg(x) => out.push(*x),
+            IntKind::Bin(_, a, b) => {
+                out.push(*a);
+                out.push(*b);
+            }
+            IntKind::Lit(_) | IntKind::Var(_) => {}
+        }
     }
 }
 
 /// A statement of a spec document.
-#[derive(Clone, Debug)]
 pub(crate) enum Stmt {
     Dialect {
         name: String,
@@ -204,7 +264,6 @@ pub(crate) enum Stmt {
 }
 
 /// `name[lo..hi]…` in a `fluent` statement.
-#[derive(Clone, Debug)]
 pub(crate) struct FamilyDecl {
     pub name: String,
     pub quoted: bool,

@@ -278,15 +278,21 @@ impl Nnf<'_> {
         self.arena.intern(if pol { same(a, b) } else { dual(a, b) })
     }
 
-    /// The regular expression with its letters and tests in NNF (already memoized positively).
+    /// The regular expression with its letters and tests in NNF (already memoized positively),
+    /// rebuilt bottom up over [`Arena::subregexes`] (no recursion).
     fn regex(&mut self, r: Regex) -> Regex {
-        let node = match self.arena.regex_node(r).clone() {
-            RegexNode::Letter(f) => RegexNode::Letter(self.get(f, true)),
-            RegexNode::Test(f) => RegexNode::Test(self.get(f, true)),
-            RegexNode::Seq(a, b) => RegexNode::Seq(self.regex(a), self.regex(b)),
-            RegexNode::Choice(a, b) => RegexNode::Choice(self.regex(a), self.regex(b)),
-            RegexNode::Star(a) => RegexNode::Star(self.regex(a)),
-        };
-        self.arena.intern_regex(node)
+        let mut done: FxHashMap<Regex, Regex> = FxHashMap::default();
+        for g in self.arena.subregexes(r) {
+            let node = match self.arena.regex_node(g).clone() {
+                RegexNode::Letter(f) => RegexNode::Letter(self.get(f, true)),
+                RegexNode::Test(f) => RegexNode::Test(self.get(f, true)),
+                RegexNode::Seq(a, b) => RegexNode::Seq(done[&a], done[&b]),
+                RegexNode::Choice(a, b) => RegexNode::Choice(done[&a], done[&b]),
+                RegexNode::Star(a) => RegexNode::Star(done[&a]),
+            };
+            let n = self.arena.intern_regex(node);
+            done.insert(g, n);
+        }
+        done[&r]
     }
 }

@@ -8,7 +8,7 @@
 
 use super::ast::{GrammarError, Stmt};
 use super::lexer::{self, Mode, UserError};
-use super::lower::Lowerer;
+use super::lower::{Plain, lower_formula};
 use super::{Arena, Dialect, Formula, Span};
 
 lalrpop_util::lalrpop_mod!(
@@ -65,7 +65,7 @@ pub fn parse_formula(
     let tree = grammar::TopParser::new()
         .parse(tokens)
         .map_err(|e| convert(text, e))?;
-    Ok(Lowerer::new(arena, dialect).formula(&tree)?)
+    Ok(lower_formula(arena, dialect, &mut Plain, &tree)?)
 }
 
 /// The syntax tree of a spec document (for [`crate::spec`]).

@@ -11,9 +11,13 @@
 //! anything enabled, modalities and past operators included), sequence, choice and star.
 //! Letters of regular expressions are propositional, as the grammar requires.
 //!
-//! Cost: the formula is a tree of depth at most `max_depth` whose nodes stop with probability
-//! 3/10 each, so its expected size stays small for the depths tests use (≤ 8); generation
-//! recurses once per level of depth.
+//! [`random_nested`] draws formulas as deep as wanted along one path, for tests of deep
+//! formulas.
+//!
+//! Cost: the formula of [`random_formula`] is a tree of depth at most `max_depth` whose nodes
+//! stop with probability 3/10 each, so its expected size stays small for the depths tests use
+//! (≤ 8) and grows exponentially beyond; [`random_nested`] is linear in its depth. Generation
+//! runs on an explicit stack (no recursion), in the order of draws of a depth-first generator.
 
 use super::{Arena, Atom, Formula, Node, Regex, RegexNode};
 use rand::Rng;
@@ -78,6 +82,65 @@ pub fn random_formula(arena: &mut Arena, rng: &mut impl Rng, config: &RandomConf
         atoms,
     };
     let f = g.formula(config.max_depth);
+    if config.past && !config.future && !config.ldlf && !g.arena.is_pure_past(f) {
+        return g.past_unary(f);
+    }
+    f
+}
+
+/// A random formula nested exactly `depth` operators deep along one path, its *spine*: each
+/// spine operator is drawn from the families `config` enables, the spine continues through one
+/// of its formula operands (drawn at random), and the other operands are drawn as by
+/// [`random_formula`]; the spine ends in a random leaf. With `past` alone the formula is pure
+/// past, as for [`random_formula`].
+///
+/// This makes formulas as deep as wanted (a hundred thousand levels and more) whose size stays
+/// linear in `depth`: `random_formula` with a large `max_depth` would grow exponentially instead.
+/// Cost: linear in the size of the result; nothing recurses.
+///
+/// ```
+/// use bolt::syntax::Arena;
+/// use bolt::syntax::random::{RandomConfig, random_nested};
+/// use rand::SeedableRng;
+/// let mut arena = Arena::new();
+/// let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+/// let config = RandomConfig { max_depth: 1, ..RandomConfig::default() };
+/// let f = random_nested(&mut arena, &mut rng, &config, 1000);
+/// assert!(arena.size(f) > 1000);
+/// ```
+pub fn random_nested(
+    arena: &mut Arena,
+    rng: &mut impl Rng,
+    config: &RandomConfig,
+    depth: usize,
+) -> Formula {
+    let atoms = atom_pool(arena, config.atoms);
+    let mut g = Generator {
+        arena,
+        rng,
+        config,
+        atoms,
+    };
+    let ops = g.ops();
+    // Top-down: each spine operator with its other operands and the spine's place among them.
+    let mut spine: Vec<(Op, Vec<Formula>, usize, Option<Regex>)> = Vec::with_capacity(depth);
+    for _ in 0..depth {
+        let op = g.pick(&ops);
+        let k = match op {
+            Op::And | Op::Or => g.rng.random_range(2..=3),
+            _ => op_arity(op),
+        };
+        let at = g.rng.random_range(0..k);
+        let regex = matches!(op, Op::Diamond | Op::Box)
+            .then(|| g.regex(config.max_depth.min(3), config.max_depth));
+        let others = (1..k).map(|_| g.formula(config.max_depth)).collect();
+        spine.push((op, others, at, regex));
+    }
+    let mut f = g.leaf();
+    for (op, mut operands, at, regex) in spine.into_iter().rev() {
+        operands.insert(at, f);
+        f = combine(g.arena, op, &operands, regex);
+    }
     if config.past && !config.future && !config.ldlf && !g.arena.is_pure_past(f) {
         return g.past_unary(f);
     }
@@ -161,9 +224,55 @@ struct Generator<'a, R> {
     atoms: Vec<Atom>,
 }
 
+/// Work of the generator's explicit stack. A draw task makes its random choices when it runs
+/// and schedules its operands; the `Build` it schedules below them combines their values.
+/// Operands are scheduled so that they run left to right, which makes the sequence of draws that
+/// of a recursive depth-first generator.
+enum Task {
+    Formula(usize),
+    /// A regular expression of depth at most `.0` whose tests have depth below `.1`.
+    Regex(usize, usize),
+    /// A propositional formula (a letter of a regular expression).
+    Propositional(usize),
+    Build(Make),
+}
+
+/// How a `Build` combines the values on top of the stack.
+#[derive(Clone, Copy)]
+enum Make {
+    /// An operator of formulas over `k` formula operands (and a regular expression first, for
+    /// a modality).
+    Op(Op, usize),
+    Seq,
+    Choice,
+    Star,
+    Letter,
+    Test,
+}
+
+#[derive(Clone, Copy)]
+enum Val {
+    F(Formula),
+    R(Regex),
+}
+
 impl<R: Rng> Generator<'_, R> {
     fn pick<T: Copy>(&mut self, items: &[T]) -> T {
         items[self.rng.random_range(0..items.len())]
+    }
+
+    fn ops(&self) -> Vec<Op> {
+        let mut ops: Vec<Op> = BOOLEAN.to_vec();
+        if self.config.future {
+            ops.extend(FUTURE);
+        }
+        if self.config.ldlf {
+            ops.extend(LDLF);
+        }
+        if self.config.past {
+            ops.extend(PAST);
+        }
+        ops
     }
 
     fn leaf(&mut self) -> Formula {
@@ -183,138 +292,141 @@ impl<R: Rng> Generator<'_, R> {
     }
 
     fn formula(&mut self, depth: usize) -> Formula {
+        match self.run(Task::Formula(depth)) {
+            Val::F(f) => f,
+            Val::R(_) => self.arena.tt(),
+        }
+    }
+
+    fn regex(&mut self, depth: usize, test_depth: usize) -> Regex {
+        match self.run(Task::Regex(depth, test_depth)) {
+            Val::R(r) => r,
+            Val::F(f) => self.arena.intern_regex(RegexNode::Test(f)),
+        }
+    }
+
+    /// Run `first` and everything it schedules; its value.
+    fn run(&mut self, first: Task) -> Val {
+        let mut tasks = vec![first];
+        let mut vals: Vec<Val> = Vec::new();
+        while let Some(task) = tasks.pop() {
+            match task {
+                Task::Formula(depth) => self.draw_formula(depth, &mut tasks, &mut vals),
+                Task::Regex(depth, test_depth) => self.draw_regex(depth, test_depth, &mut tasks),
+                Task::Propositional(depth) => self.draw_propositional(depth, &mut tasks, &mut vals),
+                Task::Build(make) => {
+                    let v = self.build(make, &mut vals);
+                    vals.push(v);
+                }
+            }
+        }
+        vals.pop().unwrap_or_else(|| Val::F(self.arena.tt()))
+    }
+
+    fn draw_formula(&mut self, depth: usize, tasks: &mut Vec<Task>, vals: &mut Vec<Val>) {
         if depth == 0 || self.rng.random_bool(0.3) {
-            return self.leaf();
+            let f = self.leaf();
+            vals.push(Val::F(f));
+            return;
         }
-        let mut ops: Vec<Op> = BOOLEAN.to_vec();
-        if self.config.future {
-            ops.extend(FUTURE);
-        }
-        if self.config.ldlf {
-            ops.extend(LDLF);
-        }
-        if self.config.past {
-            ops.extend(PAST);
-        }
+        let ops = self.ops();
         let op = self.pick(&ops);
         let d = depth - 1;
-        match op {
-            Op::Not => {
-                let a = self.formula(d);
-                self.arena.not(a)
-            }
-            Op::And | Op::Or => {
-                let k = self.rng.random_range(2..=3);
-                let cs: Vec<Formula> = (0..k).map(|_| self.formula(d)).collect();
-                if matches!(op, Op::And) {
-                    self.arena.and(cs)
-                } else {
-                    self.arena.or(cs)
-                }
-            }
-            Op::Diamond | Op::Box => {
-                let r = self.regex(d.min(3), d);
-                let a = self.formula(d);
-                if matches!(op, Op::Diamond) {
-                    self.arena.diamond(r, a)
-                } else {
-                    self.arena.box_(r, a)
-                }
-            }
-            Op::Next
-            | Op::WeakNext
-            | Op::Eventually
-            | Op::Always
-            | Op::Yesterday
-            | Op::WeakYesterday
-            | Op::Once
-            | Op::Historically => {
-                let a = self.formula(d);
-                self.arena.intern(match op {
-                    Op::Next => Node::Next(a),
-                    Op::WeakNext => Node::WeakNext(a),
-                    Op::Eventually => Node::Eventually(a),
-                    Op::Always => Node::Always(a),
-                    Op::Yesterday => Node::Yesterday(a),
-                    Op::WeakYesterday => Node::WeakYesterday(a),
-                    Op::Once => Node::Once(a),
-                    _ => Node::Historically(a),
-                })
-            }
-            Op::Implies
-            | Op::Equiv
-            | Op::Xor
-            | Op::Until
-            | Op::Release
-            | Op::WeakUntil
-            | Op::StrongRelease
-            | Op::Since => {
-                let a = self.formula(d);
-                let b = self.formula(d);
-                self.arena.intern(match op {
-                    Op::Implies => Node::Implies(a, b),
-                    Op::Equiv => Node::Equiv(a, b),
-                    Op::Xor => Node::Xor(a, b),
-                    Op::Until => Node::Until(a, b),
-                    Op::Release => Node::Release(a, b),
-                    Op::WeakUntil => Node::WeakUntil(a, b),
-                    Op::StrongRelease => Node::StrongRelease(a, b),
-                    _ => Node::Since(a, b),
-                })
-            }
+        let k = match op {
+            Op::And | Op::Or => self.rng.random_range(2..=3),
+            _ => op_arity(op),
+        };
+        tasks.push(Task::Build(Make::Op(op, k)));
+        tasks.extend((0..k).map(|_| Task::Formula(d)));
+        if matches!(op, Op::Diamond | Op::Box) {
+            // The regular expression is drawn before the formula.
+            tasks.push(Task::Regex(d.min(3), d));
         }
     }
 
-    /// A regular expression of depth at most `depth` whose tests have depth below `test_depth`.
-    fn regex(&mut self, depth: usize, test_depth: usize) -> Regex {
+    fn draw_regex(&mut self, depth: usize, test_depth: usize, tasks: &mut Vec<Task>) {
         if depth == 0 || self.rng.random_bool(0.35) {
-            let node = if self.rng.random_bool(0.7) {
-                RegexNode::Letter(self.propositional(2))
+            if self.rng.random_bool(0.7) {
+                tasks.push(Task::Build(Make::Letter));
+                tasks.push(Task::Propositional(2));
             } else {
-                RegexNode::Test(self.formula(test_depth.saturating_sub(1)))
-            };
-            return self.arena.intern_regex(node);
+                tasks.push(Task::Build(Make::Test));
+                tasks.push(Task::Formula(test_depth.saturating_sub(1)));
+            }
+            return;
         }
         let d = depth - 1;
-        let node = match self.rng.random_range(0..3) {
-            0 => RegexNode::Seq(self.regex(d, test_depth), self.regex(d, test_depth)),
-            1 => RegexNode::Choice(self.regex(d, test_depth), self.regex(d, test_depth)),
-            _ => RegexNode::Star(self.regex(d, test_depth)),
+        let (make, k) = match self.rng.random_range(0..3) {
+            0 => (Make::Seq, 2),
+            1 => (Make::Choice, 2),
+            _ => (Make::Star, 1),
         };
-        self.arena.intern_regex(node)
+        tasks.push(Task::Build(make));
+        tasks.extend((0..k).map(|_| Task::Regex(d, test_depth)));
     }
 
-    /// A propositional formula (a letter of a regular expression).
-    fn propositional(&mut self, depth: usize) -> Formula {
+    fn draw_propositional(&mut self, depth: usize, tasks: &mut Vec<Task>, vals: &mut Vec<Val>) {
         if depth == 0 || self.rng.random_bool(0.4) {
             if !self.atoms.is_empty() && self.rng.random_bool(0.8) {
                 let a = self.atoms[self.rng.random_range(0..self.atoms.len())];
-                return self.arena.intern(Node::Atom(a));
+                vals.push(Val::F(self.arena.intern(Node::Atom(a))));
+                return;
             }
             let node = if self.rng.random_bool(0.7) {
                 Node::True
             } else {
                 Node::False
             };
-            return self.arena.intern(node);
+            vals.push(Val::F(self.arena.intern(node)));
+            return;
         }
-        let d = depth - 1;
         let op = self.pick(&BOOLEAN);
-        match op {
-            Op::Not => {
-                let a = self.propositional(d);
-                self.arena.not(a)
+        // A letter's `&` and `|` are binary.
+        let k = if matches!(op, Op::Not) { 1 } else { 2 };
+        tasks.push(Task::Build(Make::Op(op, k)));
+        tasks.extend((0..k).map(|_| Task::Propositional(depth - 1)));
+    }
+
+    fn build(&mut self, make: Make, vals: &mut Vec<Val>) -> Val {
+        match make {
+            Make::Op(op, k) => {
+                let base = vals.len().saturating_sub(k);
+                let fs: Vec<Formula> = vals
+                    .split_off(base)
+                    .into_iter()
+                    .map(|v| match v {
+                        Val::F(f) => f,
+                        Val::R(_) => self.arena.tt(),
+                    })
+                    .collect();
+                let r = matches!(op, Op::Diamond | Op::Box).then(|| pop_regex(vals, self.arena));
+                Val::F(combine(self.arena, op, &fs, r))
             }
-            _ => {
-                let a = self.propositional(d);
-                let b = self.propositional(d);
-                match op {
-                    Op::And => self.arena.and2(a, b),
-                    Op::Or => self.arena.or2(a, b),
-                    Op::Implies => self.arena.implies(a, b),
-                    Op::Equiv => self.arena.equiv(a, b),
-                    _ => self.arena.xor(a, b),
-                }
+            Make::Seq | Make::Choice => {
+                let b = pop_regex(vals, self.arena);
+                let a = pop_regex(vals, self.arena);
+                let node = if matches!(make, Make::Seq) {
+                    RegexNode::Seq(a, b)
+                } else {
+                    RegexNode::Choice(a, b)
+                };
+                Val::R(self.arena.intern_regex(node))
+            }
+            Make::Star => {
+                let a = pop_regex(vals, self.arena);
+                Val::R(self.arena.intern_regex(RegexNode::Star(a)))
+            }
+            Make::Letter | Make::Test => {
+                let f = match vals.pop() {
+                    Some(Val::F(f)) => f,
+                    _ => self.arena.true_(),
+                };
+                let node = if matches!(make, Make::Letter) {
+                    RegexNode::Letter(f)
+                } else {
+                    RegexNode::Test(f)
+                };
+                Val::R(self.arena.intern_regex(node))
             }
         }
     }
@@ -327,5 +439,65 @@ impl<R: Rng> Generator<'_, R> {
             _ => Node::Historically(f),
         };
         self.arena.intern(node)
+    }
+}
+
+/// The regular expression on top of `vals` (every `Build` finds its operands there).
+fn pop_regex(vals: &mut Vec<Val>, arena: &mut Arena) -> Regex {
+    match vals.pop() {
+        Some(Val::R(r)) => r,
+        Some(Val::F(f)) => arena.intern_regex(RegexNode::Test(f)),
+        None => {
+            let tt = arena.tt();
+            arena.intern_regex(RegexNode::Test(tt))
+        }
+    }
+}
+
+/// The number of formula operands of `op` (`&` and `|` are drawn with two or three).
+fn op_arity(op: Op) -> usize {
+    match op {
+        Op::Not
+        | Op::Next
+        | Op::WeakNext
+        | Op::Eventually
+        | Op::Always
+        | Op::Yesterday
+        | Op::WeakYesterday
+        | Op::Once
+        | Op::Historically
+        | Op::Diamond
+        | Op::Box => 1,
+        _ => 2,
+    }
+}
+
+/// `op` over the formulas `fs` (and the regular expression `r` of a modality).
+fn combine(arena: &mut Arena, op: Op, fs: &[Formula], r: Option<Regex>) -> Formula {
+    let (a, b) = (fs[0], fs.get(1).copied().unwrap_or(fs[0]));
+    match (op, r) {
+        (Op::Diamond, Some(r)) => arena.diamond(r, a),
+        (Op::Box, Some(r)) => arena.box_(r, a),
+        (Op::And, _) => arena.and(fs.iter().copied()),
+        (Op::Or, _) => arena.or(fs.iter().copied()),
+        (Op::Not, _) => arena.not(a),
+        (op, _) => arena.intern(match op {
+            Op::Next => Node::Next(a),
+            Op::WeakNext => Node::WeakNext(a),
+            Op::Eventually => Node::Eventually(a),
+            Op::Always => Node::Always(a),
+            Op::Yesterday => Node::Yesterday(a),
+            Op::WeakYesterday => Node::WeakYesterday(a),
+            Op::Once => Node::Once(a),
+            Op::Historically => Node::Historically(a),
+            Op::Implies => Node::Implies(a, b),
+            Op::Equiv => Node::Equiv(a, b),
+            Op::Xor => Node::Xor(a, b),
+            Op::Until => Node::Until(a, b),
+            Op::Release => Node::Release(a, b),
+            Op::WeakUntil => Node::WeakUntil(a, b),
+            Op::StrongRelease => Node::StrongRelease(a, b),
+            _ => Node::Since(a, b),
+        }),
     }
 }

@@ -503,8 +503,19 @@ impl Simplifier<'_> {
         }
     }
 
-    /// Letters are simplified where a letter exists, tests anywhere.
+    /// Letters are simplified where a letter exists, tests anywhere; the expression is rebuilt
+    /// bottom up over [`Arena::subregexes`] (no recursion).
     fn regex(&mut self, r: Regex) -> Regex {
+        let mut done: FxHashMap<Regex, Regex> = FxHashMap::default();
+        for g in self.arena.subregexes(r) {
+            let simplified = self.regex_step(g, &done);
+            done.insert(g, simplified);
+        }
+        done[&r]
+    }
+
+    /// The simplified `r`, its sub-expressions already simplified in `done`.
+    fn regex_step(&mut self, r: Regex, done: &FxHashMap<Regex, Regex>) -> Regex {
         let node = match self.arena.regex_node(r).clone() {
             RegexNode::Letter(f) => {
                 let mode = if self.arena.is_propositional(f) {
@@ -516,7 +527,7 @@ impl Simplifier<'_> {
             }
             RegexNode::Test(f) => RegexNode::Test(self.memo[&f]),
             RegexNode::Seq(a, b) => {
-                let (a, b) = (self.regex(a), self.regex(b));
+                let (a, b) = (done[&a], done[&b]);
                 if self.is_tt_test(a) {
                     return b;
                 }
@@ -525,9 +536,9 @@ impl Simplifier<'_> {
                 }
                 RegexNode::Seq(a, b)
             }
-            RegexNode::Choice(a, b) => RegexNode::Choice(self.regex(a), self.regex(b)),
+            RegexNode::Choice(a, b) => RegexNode::Choice(done[&a], done[&b]),
             RegexNode::Star(a) => {
-                let a = self.regex(a);
+                let a = done[&a];
                 if matches!(self.arena.regex_node(a), RegexNode::Star(_)) {
                     return a;
                 }
