@@ -131,17 +131,7 @@ impl Spec {
     ///            "F p_1 & F p_2 & F p_3");
     /// ```
     pub fn parse(text: &str, overrides: &[(String, i64)]) -> Result<Spec, SpecError> {
-        let mut dialect = Dialect::Default;
-        let mut stmts = parse_spec_tree(text, dialect)?;
-        if let Some(Stmt::Dialect { name, span }) = stmts.first() {
-            dialect = name
-                .parse::<Dialect>()
-                .map_err(|m| SpecError::from(UserError::new(*span, m)))?;
-            if dialect == Dialect::Lydia {
-                // Lydia's binary temporal operators bind differently, which the lexer decides.
-                stmts = parse_spec_tree(text, dialect)?;
-            }
-        }
+        let (dialect, stmts) = parse_spec_tree(text)?;
         Builder {
             spec: Spec {
                 arena: Arena::new(),

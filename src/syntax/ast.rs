@@ -55,6 +55,8 @@ pub(crate) enum Kind {
     Xor(Vec<Expr>),
     Implies(Box<Expr>, Box<Expr>),
     Equiv(Box<Expr>, Box<Expr>),
+    /// `a <-> b <-> …` read as "all equal" (the `ltlf2dfa` dialect).
+    AllEqual(Vec<Expr>),
     Temporal(TempOp, Box<Expr>, Box<Expr>),
     Diamond(Box<Expr>, Box<Expr>),
     BoxModal(Box<Expr>, Box<Expr>),
@@ -117,6 +119,26 @@ impl Expr {
         Ok(Expr { span, depth, kind })
     }
 
+    /// Append `e` to this list node (`&`, `|`, …), which then ends at `end`.
+    pub fn extend(&mut self, end: usize, e: Expr) -> Result<(), UserError> {
+        let depth = self.depth.max(e.depth + 1);
+        if depth > MAX_DEPTH {
+            return Err(too_deep(Span::new(self.span.start, end)));
+        }
+        if let Kind::And(xs)
+        | Kind::Or(xs)
+        | Kind::Xor(xs)
+        | Kind::AllEqual(xs)
+        | Kind::Seq(xs)
+        | Kind::Choice(xs) = &mut self.kind
+        {
+            xs.push(e);
+        }
+        self.depth = depth;
+        self.span.end = end;
+        Ok(())
+    }
+
     /// A list node (`&`, `|`, …) from its first element and the rest.
     pub fn list(
         l: usize,
@@ -137,9 +159,12 @@ impl Kind {
         match self {
             Kind::Const(_) | Kind::Name(_) | Kind::Quoted(_) => 0,
             Kind::Unary(_, e) | Kind::Star(e) | Kind::Test(e) => e.depth,
-            Kind::And(es) | Kind::Or(es) | Kind::Xor(es) | Kind::Seq(es) | Kind::Choice(es) => {
-                max(es)
-            }
+            Kind::And(es)
+            | Kind::Or(es)
+            | Kind::Xor(es)
+            | Kind::AllEqual(es)
+            | Kind::Seq(es)
+            | Kind::Choice(es) => max(es),
             Kind::Implies(a, b)
             | Kind::Equiv(a, b)
             | Kind::Temporal(_, a, b)
@@ -192,9 +217,12 @@ impl Kind {
         }
         match std::mem::replace(self, Kind::Const(Const::True)) {
             Kind::Unary(_, x) | Kind::Star(x) | Kind::Test(x) => out.push(*x),
-            Kind::And(xs) | Kind::Or(xs) | Kind::Xor(xs) | Kind::Seq(xs) | Kind::Choice(xs) => {
-                out.extend(xs)
-            }
+            Kind::And(xs)
+            | Kind::Or(xs)
+            | Kind::Xor(xs)
+            | Kind::AllEqual(xs)
+            | Kind::Seq(xs)
+            | Kind::Choice(xs) => out.extend(xs),
             Kind::Implies(a, b)
             | Kind::Equiv(a, b)
             | Kind::Temporal(_, a, b)
@@ -240,7 +268,6 @@ impl IntKind {
 /// A statement of a spec document.
 pub(crate) enum Stmt {
     Dialect {
-        name: String,
         span: Span,
     },
     Param {
@@ -277,6 +304,23 @@ pub(crate) type GrammarError = lalrpop_util::ParseError<usize, super::lexer::Tok
 /// Wrap a constructor's error for the grammar.
 pub(crate) fn user(error: UserError) -> GrammarError {
     lalrpop_util::ParseError::User { error }
+}
+
+/// flloat's prefix test `?φ`, read in the `ltlf2dfa` dialect only.
+pub(crate) fn prefix_test(
+    dialect: super::Dialect,
+    l: usize,
+    r: usize,
+    e: Expr,
+) -> Result<Expr, GrammarError> {
+    if dialect != super::Dialect::Ltlf2dfa {
+        return Err(user(UserError::new(
+            Span::new(l, l + 1),
+            "a test is written after its formula, `φ?` (the prefix test `?φ` is flloat's: \
+             read it with the ltlf2dfa dialect)",
+        )));
+    }
+    Expr::new(l, r, Kind::Test(Box::new(e))).map_err(user)
 }
 
 /// A binary integer node for the grammar.

@@ -1,12 +1,17 @@
 //! Input dialects: the same logic written with the conventions of other tools.
 //!
-//! The default dialect follows tl-grammars and Spot (`DESIGN.md` §3). The others change only how
-//! plain `X` is read and how `U` binds; printing is always in the default dialect unless a
-//! dialect is asked for, and the printer makes `X[!]` / `WX` explicit so that no reading is
-//! ambiguous.
+//! The default dialect follows tl-grammars and Spot (`DESIGN.md` §3). The others read a formula
+//! as the tool they are named after does: how plain `X` is read, and the precedence and grouping
+//! of every binary operator ([`Dialect::binding`], tabulated in `docs/dialects.md`); `ltlf2dfa`
+//! also accepts flloat's prefix test `?φ`. Lexing is the same in every dialect. The printer's
+//! text reads the same in all of them: `X[!]` / `WX` are explicit and every binary operand is
+//! parenthesised.
 
 use std::fmt;
 use std::str::FromStr;
+
+use super::lexer::TempOp;
+use super::precedence::{Assoc, BinOp};
 
 /// How a formula's text is to be read.
 #[derive(
@@ -16,9 +21,11 @@ pub enum Dialect {
     /// tl-grammars / Spot: plain `X` is weak next, `U` binds tighter than `&`.
     #[default]
     Default,
-    /// LTLf2DFA and flloat: plain `X` is *strong* next (`WX` is weak).
+    /// LTLf2DFA and flloat: plain `X` is *strong* next (`WX` is weak); `<->` is loosest and
+    /// "all equal" when chained, `->` groups to the left, `R` binds tighter than `U`.
     Ltlf2dfa,
-    /// Lydia: `U` and `R` bind looser than `&` and `|`, and associate to the left.
+    /// Lydia: `U` and `R` bind looser than `&` and `|` (`R` tighter than `U`) and group to the
+    /// left; `<->` is looser than `->` and groups to the left.
     Lydia,
 }
 
@@ -29,6 +36,47 @@ impl Dialect {
     /// Is plain `X` strong next in this dialect?
     pub fn x_is_strong(self) -> bool {
         matches!(self, Dialect::Ltlf2dfa)
+    }
+
+    /// The level (higher binds tighter) and grouping of a binary operator: the tables of
+    /// `docs/dialects.md`, taken from each tool's grammar file. Every unary operator (`!`, `X`,
+    /// `F`, `<ρ>`, …) binds tighter than every binary one, in every dialect.
+    pub(crate) fn binding(self, op: BinOp) -> (u8, Assoc) {
+        use Assoc::{AllEqual, Left, Right};
+        use TempOp::{Release, Since, StrongRelease, Until, WeakUntil};
+        match self {
+            // tl-grammars / Spot, with `^` below `|`.
+            Dialect::Default => match op {
+                BinOp::Equiv | BinOp::Implies => (1, Right),
+                BinOp::Xor => (2, Left),
+                BinOp::Or => (3, Left),
+                BinOp::And => (4, Left),
+                BinOp::Temporal(_) => (5, Right),
+            },
+            // ltlf.lark / ppltl.lark: equivalence, implication, or, and, until (since),
+            // release, each `x (OP x)*`; the transformers read `->` to the left, `U R S` to
+            // the right and `<->` as "all equal".
+            Dialect::Ltlf2dfa => match op {
+                BinOp::Equiv => (1, AllEqual),
+                BinOp::Implies => (2, Left),
+                BinOp::Xor => (3, Left),
+                BinOp::Or => (4, Left),
+                BinOp::And => (5, Left),
+                BinOp::Temporal(Until | WeakUntil | Since) => (6, Right),
+                BinOp::Temporal(Release | StrongRelease) => (7, Right),
+            },
+            // Lydia's parser.yy: %left EQUIVALENCE, %right IMPLICATION, %left UNTIL,
+            // %left RELEASE, %left OR, %left AND.
+            Dialect::Lydia => match op {
+                BinOp::Equiv => (1, Left),
+                BinOp::Implies => (2, Right),
+                BinOp::Temporal(Until | WeakUntil | Since) => (3, Left),
+                BinOp::Temporal(Release | StrongRelease) => (4, Left),
+                BinOp::Xor => (5, Left),
+                BinOp::Or => (6, Left),
+                BinOp::And => (7, Left),
+            },
+        }
     }
 
     /// The dialect's name on the command line.

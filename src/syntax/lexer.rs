@@ -10,11 +10,11 @@
 //!   is followed by a statement keyword or the end of the text ends a statement (any other `;`
 //!   is regular-expression sequencing).
 //!
-//! In the Lydia dialect the binary temporal operators are emitted as [`Tok::TBinLoose`], which the
-//! grammar places below `|`; everywhere else as [`Tok::TBin`], placed just above the unary level.
-//! Cost: one pass over the text, O(length).
+//! Lexing is the same in every dialect: how operators group is decided after the grammar has
+//! read a chain of them (see [`precedence`](super::precedence)), and how plain `X` reads, when
+//! it is lowered. Cost: one pass over the text, O(length).
 
-use super::{Dialect, Span};
+use super::Span;
 
 /// A binary temporal operator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,7 +64,6 @@ pub(crate) enum Tok {
     Const(Const),
     Un(UnOp),
     TBin(TempOp),
-    TBinLoose(TempOp),
     And,
     Or,
     Xor,
@@ -146,14 +145,8 @@ pub(crate) fn is_plain_atom(name: &str) -> bool {
         && !is_keyword(name)
 }
 
-fn formula_keyword(word: &str, dialect: Dialect) -> Option<Tok> {
-    let temporal = |op| {
-        if dialect == Dialect::Lydia {
-            Tok::TBinLoose(op)
-        } else {
-            Tok::TBin(op)
-        }
-    };
+fn formula_keyword(word: &str) -> Option<Tok> {
+    let temporal = Tok::TBin;
     Some(match word {
         "true" => Tok::Const(Const::True),
         "false" => Tok::Const(Const::False),
@@ -241,21 +234,15 @@ struct Lexer<'t> {
     bytes: &'t [u8],
     pos: usize,
     mode: Mode,
-    dialect: Dialect,
 }
 
 /// Split `text` into tokens, or return the first lexical error.
-pub(crate) fn lex(
-    text: &str,
-    mode: Mode,
-    dialect: Dialect,
-) -> Result<Vec<(usize, Tok, usize)>, UserError> {
+pub(crate) fn lex(text: &str, mode: Mode) -> Result<Vec<(usize, Tok, usize)>, UserError> {
     let mut lexer = Lexer {
         text,
         bytes: text.as_bytes(),
         pos: 0,
         mode,
-        dialect,
     };
     let mut out = Vec::new();
     while let Some(tok) = lexer.next_token()? {
@@ -398,7 +385,7 @@ impl Lexer<'_> {
             self.pos = end + 3;
             return Ok((start, Tok::Un(UnOp::StrongX), self.pos));
         }
-        if let Some(tok) = formula_keyword(word, self.dialect) {
+        if let Some(tok) = formula_keyword(word) {
             return Ok((start, tok, end));
         }
         if self.mode == Mode::Spec
@@ -484,7 +471,7 @@ mod tests {
     use super::*;
 
     fn toks(text: &str, mode: Mode) -> Vec<Tok> {
-        lex(text, mode, Dialect::Default)
+        lex(text, mode)
             .map(|v| v.into_iter().map(|(_, t, _)| t).collect())
             .unwrap_or_default()
     }

@@ -202,7 +202,12 @@ impl<'e, J> Machine<'_, 'e, J> {
                 self.jobs.push(Job::Build(e));
                 self.jobs.push(Job::Visit(x));
             }
-            Kind::And(xs) | Kind::Or(xs) | Kind::Xor(xs) | Kind::Seq(xs) | Kind::Choice(xs) => {
+            Kind::And(xs)
+            | Kind::Or(xs)
+            | Kind::Xor(xs)
+            | Kind::AllEqual(xs)
+            | Kind::Seq(xs)
+            | Kind::Choice(xs) => {
                 self.jobs.push(Job::Build(e));
                 self.jobs.extend(xs.iter().rev().map(Job::Visit));
             }
@@ -263,6 +268,15 @@ impl<'e, J> Machine<'_, 'e, J> {
                     acc = self.arena.xor(acc, f);
                 }
                 Lowered::F(acc)
+            }
+            // All equal: each operand equivalent to the next.
+            Kind::AllEqual(xs) => {
+                let fs = self.formulas(xs)?;
+                let pairs: Vec<Formula> = fs
+                    .windows(2)
+                    .map(|w| self.arena.equiv(w[0], w[1]))
+                    .collect();
+                Lowered::F(self.arena.and(pairs))
             }
             Kind::Implies(a, b)
             | Kind::Equiv(a, b)

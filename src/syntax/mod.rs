@@ -12,6 +12,7 @@ pub(crate) mod lexer;
 pub(crate) mod lower;
 pub mod nnf;
 pub mod parse;
+pub(crate) mod precedence;
 pub mod print;
 pub mod random;
 pub mod simplify;

@@ -7,7 +7,7 @@
 //! input; cost is linear in the text.
 
 use super::ast::{GrammarError, Stmt};
-use super::lexer::{self, Mode, UserError};
+use super::lexer::{self, Mode, Tok, UserError};
 use super::lower::{Plain, lower_formula};
 use super::{Arena, Dialect, Formula, Span};
 
@@ -61,19 +61,27 @@ pub fn parse_formula(
     text: &str,
     dialect: Dialect,
 ) -> Result<Formula, ParseError> {
-    let tokens = lexer::lex(text, Mode::Formula, dialect)?;
+    let tokens = lexer::lex(text, Mode::Formula)?;
     let tree = grammar::TopParser::new()
-        .parse(tokens)
+        .parse(dialect, tokens)
         .map_err(|e| convert(text, e))?;
     Ok(lower_formula(arena, dialect, &mut Plain, &tree)?)
 }
 
-/// The syntax tree of a spec document (for [`crate::spec`]).
-pub(crate) fn parse_spec_tree(text: &str, dialect: Dialect) -> Result<Vec<Stmt>, ParseError> {
-    let tokens = lexer::lex(text, Mode::Spec, dialect)?;
-    grammar::SpecParser::new()
-        .parse(tokens)
-        .map_err(|e| convert(text, e))
+/// The syntax tree of a spec document (for [`crate::spec`]) and the dialect its formulas are
+/// written in: the one its first statement `dialect NAME;` names, the default otherwise.
+pub(crate) fn parse_spec_tree(text: &str) -> Result<(Dialect, Vec<Stmt>), ParseError> {
+    let tokens = lexer::lex(text, Mode::Spec)?;
+    let dialect = match tokens.as_slice() {
+        [(_, Tok::KwDialect, _), (l, Tok::Ident(name), r), ..] => name
+            .parse::<Dialect>()
+            .map_err(|m| ParseError::from(UserError::new(Span::new(*l, *r), m)))?,
+        _ => Dialect::Default,
+    };
+    let stmts = grammar::SpecParser::new()
+        .parse(dialect, tokens)
+        .map_err(|e| convert(text, e))?;
+    Ok((dialect, stmts))
 }
 
 fn convert(text: &str, e: GrammarError) -> ParseError {
@@ -146,9 +154,7 @@ fn readable(expected: Vec<String>) -> Vec<String> {
             "decimal number" => "a decimal number".to_owned(),
             "constant" => "a constant (true, false, tt, ff, last, end, start)".to_owned(),
             "unary operator" => "a unary operator (! X X[!] WX N F G Y WY O H)".to_owned(),
-            "U, R, W, M, V or S" | "U, R, W, M, V or S (Lydia)" => {
-                "a binary temporal operator (U R W M V S)".to_owned()
-            }
+            "U, R, W, M, V or S" => "a binary temporal operator (U R W M V S)".to_owned(),
             "; (end of statement)" => "`;` (end of statement)".to_owned(),
             other => format!("`{other}`"),
         };
