@@ -156,3 +156,78 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn an_empty_quoted_atom_is_a_located_error() {
+    let e = error("a & \"\" | b");
+    assert_eq!(e.span, Span::new(4, 6));
+    assert!(e.message.contains("empty"), "{}", e.message);
+    let Err(e) = bolt::spec::Spec::parse("fluent a, \"\";\nformula f reward 1: F a;", &[]) else {
+        panic!("an empty fluent name was accepted");
+    };
+    assert_eq!(e.span, Span::new(10, 12));
+    // A quoted atom with a name is fine, even one that needs the quotes.
+    let mut ar = Arena::new();
+    let f = parse_formula(&mut ar, "\" \"", Dialect::Default).unwrap();
+    assert_eq!(f, ar.atom_formula(" "));
+}
+
+#[test]
+fn a_leading_byte_order_mark_is_skipped_in_formulas_and_spec_documents() {
+    let mut ar = Arena::new();
+    let plain = parse_formula(&mut ar, "G (a -> F b)", Dialect::Default).unwrap();
+    let bom = parse_formula(&mut ar, "\u{feff}G (a -> F b)", Dialect::Default).unwrap();
+    assert_eq!(bom, plain);
+    // Spans stay byte offsets into the text as given.
+    let e = parse_formula(&mut ar, "\u{feff}a &", Dialect::Default).unwrap_err();
+    assert_eq!(e.span, Span::new(6, 6));
+    let spec = bolt::spec::Spec::parse("\u{feff}fluent a;\nformula f reward 1: F a;", &[]).unwrap();
+    assert_eq!(spec.fluents, ["a"]);
+    // Anywhere else it is a character like any other: an error.
+    let e = parse_formula(&mut ar, "a & \u{feff}b", Dialect::Default).unwrap_err();
+    assert_eq!(e.span, Span::new(4, 7));
+}
+
+#[test]
+fn messages_quote_at_most_a_short_excerpt_of_a_huge_token() {
+    let huge = "x".repeat(1_000_000);
+    for text in [
+        format!("a \"{huge}\""),
+        format!("a & {}", huge.to_uppercase()),
+        format!("a & 9{}", "9".repeat(100_000)),
+    ] {
+        let e = error(&text);
+        assert!(e.message.len() < 300, "{} bytes", e.message.len());
+        assert!(e.message.contains('…'), "{}", e.message);
+    }
+}
+
+/// The CLI's rendering of an error on a 1 MB line is a short window around it, at the right
+/// line and column.
+#[test]
+fn the_cli_shows_a_bounded_window_of_a_long_line() {
+    let dir = std::env::temp_dir().join(format!("bolt-longline-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("long.ltlf");
+    let n = 250_000;
+    std::fs::write(
+        &file,
+        format!("\u{feff}{}) {}c", "a & ".repeat(n), "b & ".repeat(n)),
+    )
+    .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_bolt"))
+        .arg("parse")
+        .arg(&file)
+        .output()
+        .unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.len() < 2000, "{} bytes of stderr", stderr.len());
+    // The byte-order mark is one character of line 1: the `)` is at column 4n + 2.
+    assert!(
+        stderr.contains(&format!("long.ltlf:1:{}", 4 * n + 2)),
+        "{stderr}"
+    );
+    assert!(stderr.contains("unexpected `)`"), "{stderr}");
+}

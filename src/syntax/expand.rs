@@ -14,7 +14,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::Span;
 use super::ast::{BigOp, Binding, Expr, IntExpr, IntKind, IntOp, Kind};
-use super::lexer::UserError;
+use super::lexer::{UserError, excerpt};
 use super::lower::{Lowered, Machine, Scope};
 use super::{Formula, Regex, RegexNode};
 
@@ -174,6 +174,7 @@ impl<'e> SpecScope<'e> {
                 ),
             );
         }
+        let n = excerpt(n);
         err(
             span,
             format!(
@@ -444,6 +445,7 @@ impl<'e> Scope<'e> for SpecScope<'e> {
             Kind::Name(n) => self.name(m, n, span),
             Kind::Quoted(n) => {
                 if !self.defs.fluents.contains(n) {
+                    let n = excerpt(n);
                     return err(
                         span,
                         format!("undeclared fluent \"{n}\": declare it with `fluent \"{n}\";`"),

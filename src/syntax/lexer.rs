@@ -1,7 +1,8 @@
 //! The hand-written lexer shared by formulas and spec documents (`DESIGN.md` §3).
 //!
-//! Words are read whole (maximal munch) and classified as keyword, atom or error, which is what
-//! makes `GFa` an error with a useful hint instead of a silent atom. The lexer also settles the
+//! A byte-order mark at the start of the text is skipped. Words are read whole (maximal munch)
+//! and classified as keyword, atom or error, which is what makes `GFa` an error with a useful
+//! hint instead of a silent atom. The lexer also settles the
 //! three places where one character could start two things, so the LR grammar stays LR(1):
 //! - `X[!]` (exactly these four characters, no white space inside) is one token, strong next;
 //!   any other `[` is a box `[ρ]φ` or, after a name in a spec document, an index;
@@ -132,6 +133,18 @@ pub(crate) const SPEC_KEYWORDS: [&str; 7] = [
     "param", "fluent", "let", "formula", "reward", "in", "dialect",
 ];
 
+/// The most characters of the input a message quotes.
+pub(crate) const EXCERPT: usize = 40;
+
+/// `s` as quoted in a message: its first [`EXCERPT`] characters, and `…` when it is longer, so
+/// that an error about a huge token stays short.
+pub(crate) fn excerpt(s: &str) -> std::borrow::Cow<'_, str> {
+    match s.char_indices().nth(EXCERPT) {
+        None => s.into(),
+        Some((cut, _)) => format!("{}…", &s[..cut]).into(),
+    }
+}
+
 /// Is `word` a keyword of formulas or of spec documents?
 pub(crate) fn is_keyword(word: &str) -> bool {
     FORMULA_KEYWORDS.contains(&word) || SPEC_KEYWORDS.contains(&word)
@@ -217,6 +230,12 @@ fn split_operators(word: &str) -> Option<String> {
 }
 
 fn unknown_word(word: &str) -> String {
+    if word.chars().nth(EXCERPT).is_some() {
+        return format!(
+            "unknown word `{}`: an atom starts with a lowercase letter or `_`; quote other names",
+            excerpt(word)
+        );
+    }
     match split_operators(word) {
         Some(split) => format!(
             "unknown word `{word}`: write operators apart from their operands, e.g. `{split}`; \
@@ -241,7 +260,9 @@ pub(crate) fn lex(text: &str, mode: Mode) -> Result<Vec<(usize, Tok, usize)>, Us
     let mut lexer = Lexer {
         text,
         bytes: text.as_bytes(),
-        pos: 0,
+        // A byte-order mark at the very start is skipped (editors write one in UTF-8 files);
+        // spans stay offsets into `text`.
+        pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
         mode,
     };
     let mut out = Vec::new();
@@ -419,12 +440,15 @@ impl Lexer<'_> {
         let tok = if decimal {
             text.parse()
                 .map(Tok::Decimal)
-                .map_err(|_| UserError::new(span, format!("bad number `{text}`")))?
+                .map_err(|_| UserError::new(span, format!("bad number `{}`", excerpt(text))))?
         } else {
             text.parse().map(Tok::Int).map_err(|_| {
                 UserError::new(
                     span,
-                    format!("integer `{text}` is too large (at most 2^63 − 1)"),
+                    format!(
+                        "integer `{}` is too large (at most 2^63 − 1)",
+                        excerpt(text)
+                    ),
                 )
             })?
         };
@@ -432,7 +456,8 @@ impl Lexer<'_> {
     }
 
     /// A double-quoted atom; `\"` and `\\` are the only escapes, any other character (line
-    /// breaks included) stands for itself, so every atom name can be written.
+    /// breaks included) stands for itself, so every atom name can be written — except the empty
+    /// one, which is an error.
     fn quoted(&mut self) -> Result<(usize, Tok, usize), UserError> {
         let start = self.pos;
         let mut name = String::new();
@@ -441,6 +466,12 @@ impl Lexer<'_> {
             match ch {
                 '"' => {
                     self.pos = start + 1 + i + 1;
+                    if name.is_empty() {
+                        return Err(UserError::new(
+                            Span::new(start, self.pos),
+                            "an atom's name cannot be empty: `\"\"` names no fluent",
+                        ));
+                    }
                     return Ok((start, Tok::Quoted(name), self.pos));
                 }
                 '\\' => match chars.next() {

@@ -7,7 +7,7 @@
 //! input; cost is linear in the text.
 
 use super::ast::{GrammarError, Stmt};
-use super::lexer::{self, Mode, Tok, UserError};
+use super::lexer::{self, Mode, Tok, UserError, excerpt};
 use super::lower::{Plain, lower_formula};
 use super::{Arena, Dialect, Formula, Span};
 
@@ -103,14 +103,14 @@ fn convert(text: &str, e: GrammarError) -> ParseError {
             expected,
         } => ParseError {
             span: Span::new(l, r),
-            message: format!("unexpected `{}`", text.get(l..r).unwrap_or("?")),
+            message: format!("unexpected `{}`", excerpt(text.get(l..r).unwrap_or("?"))),
             expected: readable(expected),
         },
         P::ExtraToken { token: (l, _, r) } => ParseError {
             span: Span::new(l, r),
             message: format!(
                 "unexpected `{}` after a complete formula",
-                text.get(l..r).unwrap_or("?")
+                excerpt(text.get(l..r).unwrap_or("?"))
             ),
             expected: Vec::new(),
         },
