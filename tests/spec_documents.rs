@@ -297,3 +297,157 @@ const SOUP: &[&str] = &[
     "..",
     ",",
 ];
+
+#[test]
+fn overrides_follow_one_rule() {
+    use bolt::spec::{Document, Overrides};
+    let Ok(doc) = Document::parse(
+        "# board\nparam rows = 4;\nparam cols = 6;\nfluent a;\nformula f reward 1: F a;",
+    ) else {
+        panic!("the document does not parse")
+    };
+    assert_eq!(doc.params(), ["rows", "cols"]);
+    let defs = |d: &[(&str, i64)]| {
+        d.iter()
+            .map(|(n, v)| ((*n).to_owned(), *v))
+            .collect::<Vec<_>>()
+    };
+    let expand_err = |o: Overrides| match doc.expand(&o) {
+        Ok(_) => panic!("{:?} accepted", o.defines()),
+        Err(e) => e,
+    };
+    // A typo: located at the first `param` statement, naming the declared parameters, with
+    // the closest one suggested.
+    let e = expand_err(Overrides::new(&defs(&[("row", 2)])));
+    assert_eq!(e.span.start, 8);
+    assert!(
+        e.message.contains("it declares rows, cols"),
+        "{}",
+        e.message
+    );
+    assert!(e.message.contains("did you mean `rows`?"), "{}", e.message);
+    // No suggestion when nothing is close.
+    let e = expand_err(Overrides::new(&defs(&[("speed", 2)])));
+    assert!(!e.message.contains("did you mean"), "{}", e.message);
+    // A name given twice is an error, even with the same value.
+    for twice in [[("rows", 2), ("rows", 3)], [("cols", 5), ("cols", 5)]] {
+        let e = expand_err(Overrides::new(&defs(&twice)));
+        assert!(e.message.contains("given twice"), "{}", e.message);
+    }
+    // Names another reader takes pass through; the document applies its own, in order.
+    let shared = Overrides::new(&defs(&[("fire", 1), ("cols", 8), ("rows", 2)]))
+        .shared_with("environment `breakout`", ["rows", "cols", "fire"]);
+    let Ok(spec) = doc.expand(&shared) else {
+        panic!("shared names refused")
+    };
+    assert_eq!(
+        spec.params,
+        [("rows".to_owned(), 2), ("cols".to_owned(), 8)]
+    );
+    assert_eq!(spec.overrides, defs(&[("cols", 8), ("rows", 2)]));
+    // Names nobody takes are still errors, naming both readers' names.
+    let e = expand_err(
+        Overrides::new(&defs(&[("firee", 1)])).shared_with("environment `breakout`", ["fire"]),
+    );
+    assert!(
+        e.message.contains("environment `breakout` takes fire"),
+        "{}",
+        e.message
+    );
+    assert!(e.message.contains("did you mean `fire`?"), "{}", e.message);
+    // One parse, many expansions.
+    for rows in 1..4 {
+        let Ok(spec) = doc.expand(&Overrides::new(&defs(&[("rows", rows)]))) else {
+            panic!("rows = {rows} refused")
+        };
+        assert_eq!(spec.params[0], ("rows".to_owned(), rows));
+    }
+}
+
+#[test]
+fn a_spec_has_one_alphabet_for_every_command() {
+    use bolt::spec::fluent_order;
+    use bolt::translate::VariableOrder;
+    let spec = parsed(
+        "fluent z, a, m[1..2];\nformula f reward 1: F (m[2] & a);\nformula g reward 1: G (a -> F z);",
+        &[],
+    );
+    // Declaration order by default, every declared fluent included.
+    assert_eq!(
+        spec.fluent_order(&VariableOrder::FirstAppearance).unwrap(),
+        ["z", "a", "m_1", "m_2"]
+    );
+    // A given list first, then the other declared fluents.
+    let given = VariableOrder::Given(vec!["a".into(), "m_2".into(), "z".into()]);
+    assert_eq!(spec.fluent_order(&given).unwrap(), ["a", "m_2", "z", "m_1"]);
+    // The list must name every fluent the formulas use.
+    assert!(
+        spec.fluent_order(&VariableOrder::Given(vec!["a".into()]))
+            .is_err()
+    );
+    // Clusters of the formulas in document order, then the unused fluents.
+    assert_eq!(
+        spec.fluent_order(&VariableOrder::Clustered).unwrap(),
+        ["m_2", "a", "z", "m_1"]
+    );
+    assert_eq!(spec.alphabet(&VariableOrder::Clustered).unwrap().len(), 4);
+    // A lone formula is the document that declares its atoms: the rule gives `arrange`.
+    let mut ar = bolt::syntax::Arena::new();
+    let f = bolt::syntax::parse_formula(&mut ar, "G (b -> F (c U a))", Default::default()).unwrap();
+    let atoms: Vec<String> = ar
+        .atoms(f)
+        .into_iter()
+        .map(|a| ar.atom_name(a).to_owned())
+        .collect();
+    for order in [
+        VariableOrder::FirstAppearance,
+        VariableOrder::Clustered,
+        VariableOrder::Given(vec!["c".into(), "a".into(), "b".into(), "x".into()]),
+    ] {
+        assert_eq!(
+            fluent_order(&ar, &[f], &atoms, &order).unwrap(),
+            order.arrange(&ar, f).unwrap(),
+            "{order:?}"
+        );
+    }
+}
+
+/// `bolt train` matches `-D` with the spec and the environment through that one rule: a typo
+/// is a located error (exit 2, nothing written), the environment's own options pass.
+#[test]
+fn train_rejects_a_define_that_neither_the_spec_nor_the_environment_takes() {
+    let dir = std::env::temp_dir().join(format!("bolt-train-defines-{}", std::process::id()));
+    let train = |defines: &[&str]| {
+        let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_bolt"));
+        cmd.args([
+            "train",
+            "breakout",
+            "--episodes",
+            "1",
+            "--eval-every",
+            "0",
+            "--out",
+        ]);
+        cmd.arg(&dir);
+        for d in defines {
+            cmd.args(["-D", d]);
+        }
+        cmd.output().unwrap()
+    };
+    let out = train(&["row=2"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("did you mean `rows`?"), "{stderr}");
+    assert!(
+        stderr.contains("param rows"),
+        "the error points at the parameters: {stderr}"
+    );
+    assert!(!dir.exists(), "nothing is written");
+    let out = train(&["rows=2", "fire=1"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

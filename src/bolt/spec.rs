@@ -1,5 +1,6 @@
 //! Bolts from spec documents: each named formula translated to a minimal DFA over the
-//! document's full fluent list, with the formula's reward.
+//! document's one alphabet ([`Spec::alphabet`]: every declared fluent, in the configured
+//! variable order), with the formula's reward.
 //!
 //! Translating over the full list (rather than each formula's own fluents) puts every DFA on
 //! one alphabet, so they all read the same letters; the bolt's tables only range over the
@@ -9,7 +10,6 @@
 use std::sync::Arc;
 
 use super::{Bolt, BoltConfig, BoltError, Rule};
-use crate::alphabet::Alphabet;
 use crate::spec::Spec;
 use crate::translate::{TranslateConfig, translate_with_alphabet};
 
@@ -25,8 +25,10 @@ use crate::translate::{TranslateConfig, translate_with_alphabet};
 /// assert_eq!(rules[0].dfa.num_states(), 3);
 /// ```
 pub fn rules_from_spec(spec: &Spec, config: &TranslateConfig) -> Result<Vec<Rule>, BoltError> {
-    let alphabet =
-        Arc::new(Alphabet::new(&spec.fluents).map_err(|e| BoltError::Spec(e.to_string()))?);
+    let alphabet = Arc::new(
+        spec.alphabet(&config.order)
+            .map_err(|e| BoltError::Spec(e.to_string()))?,
+    );
     spec.formulas
         .iter()
         .map(|f| {

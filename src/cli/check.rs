@@ -28,6 +28,7 @@ use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::monitor::{Explanation, Monitor, MonitorConfig, Verdict};
 use bolt::semantics::EmptyTrace;
+use bolt::spec::fluent_order;
 use bolt::trace::{TraceEvent, TraceFormat, TraceReader, UnknownFluents};
 use bolt::translate::{TranslateConfig, translate_with_alphabet};
 
@@ -188,7 +189,11 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
             args.spec
         );
     }
-    let alphabet = Arc::new(Alphabet::new(&input.fluents).with_context(|| args.spec.clone())?);
+    // One alphabet for all formulas: the spec layer's rule (bolt::spec).
+    let ids: Vec<_> = input.formulas.iter().map(|nf| nf.formula).collect();
+    let fluents = fluent_order(&input.arena, &ids, &input.fluents, &config.order)
+        .with_context(|| args.spec.clone())?;
+    let alphabet = Arc::new(Alphabet::new(fluents).with_context(|| args.spec.clone())?);
     let mut names = Vec::with_capacity(input.formulas.len());
     let mut dfas = Vec::with_capacity(input.formulas.len());
     for nf in &input.formulas {

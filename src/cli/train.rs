@@ -15,7 +15,7 @@ use bolt::agent::policy::{BoltSource, Policy, PolicyMeta};
 use bolt::agent::{Algorithm, Epsilon, LearnerConfig, RunConfig, StepSize, curve, train_with};
 use bolt::bolt::{Bolt, BoltConfig, RewardMode};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
-use bolt::spec::{Spec, parse_define};
+use bolt::spec::{Document, Overrides, parse_define};
 use bolt::translate::TranslateConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -116,7 +116,8 @@ pub struct Setup {
 }
 
 /// Build the environment `name` with `options` and the bolt of `spec_path` (or the
-/// environment's default spec), keeping only the overrides the spec declares. Spec errors are
+/// environment's default spec): the definitions the spec declares set its parameters, the
+/// others must be options of the environment (`bolt::spec::Overrides`). Spec errors are
 /// rendered at their place and reported as `Ok(None)`.
 pub fn setup(
     name: &str,
@@ -133,19 +134,14 @@ pub fn setup(
             None => bail!("environment `{name}` has no default spec: give one with --spec"),
         },
     };
-    let declared = match Spec::parse(&text, &[]) {
-        Ok(s) => s.params.into_iter().map(|(n, _)| n).collect::<Vec<_>>(),
-        Err(e) => {
-            eprint!("{}", render(&path, &text, e.span, &e.message, &e.expected));
-            return Ok(None);
-        }
-    };
-    let overrides: Vec<(String, i64)> = defines
+    // `-D` names the spec declares set its parameters; the others must be the environment's.
+    let env_names = registry()
         .iter()
-        .filter(|(n, _)| declared.contains(n))
-        .cloned()
-        .collect();
-    let spec = match Spec::parse(&text, &overrides) {
+        .find(|e| e.name == name)
+        .map_or(&[][..], |e| e.options);
+    let overrides = Overrides::new(defines)
+        .shared_with(format!("environment `{name}`"), env_names.iter().copied());
+    let spec = match Document::parse(&text).and_then(|d| d.expand(&overrides)) {
         Ok(s) => s,
         Err(e) => {
             eprint!("{}", render(&path, &text, e.span, &e.message, &e.expected));
@@ -168,7 +164,7 @@ pub fn setup(
         source: BoltSource {
             path,
             text,
-            overrides,
+            overrides: spec.overrides.clone(),
         },
     }))
 }

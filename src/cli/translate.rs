@@ -17,6 +17,7 @@ use bolt::alphabet::Alphabet;
 use bolt::export;
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
+use bolt::spec::fluent_order;
 use bolt::syntax::{Arena, Formula, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
 
@@ -64,7 +65,8 @@ pub struct Args {
     /// Variable order of the fluents.
     #[arg(long, value_enum, default_value = "first")]
     pub order: Order,
-    /// Variable order given explicitly, comma-separated (must list every fluent).
+    /// Variable order given explicitly, comma-separated (must list every fluent the formulas
+    /// use; the other fluents a spec document declares follow).
     #[arg(long, value_delimiter = ',', conflicts_with = "order")]
     pub order_list: Option<Vec<String>>,
     #[command(flatten)]
@@ -148,12 +150,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             None => return Ok(ExitCode::from(2)),
         };
         let is_spec = loaded.is_spec;
+        // One alphabet for all formulas of the input: the spec layer's rule (bolt::spec).
+        let ids: Vec<Formula> = loaded.formulas.iter().map(|nf| nf.formula).collect();
+        let fluents = fluent_order(&loaded.arena, &ids, &loaded.fluents, &config.order)?;
         for nf in &loaded.formulas {
-            let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
-                loaded.fluents.clone()
-            } else {
-                config.order.arrange(&loaded.arena, nf.formula)?
-            };
             match one(
                 &loaded.arena,
                 nf.formula,

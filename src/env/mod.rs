@@ -211,6 +211,8 @@ pub struct EnvEntry {
     pub name: &'static str,
     /// One line describing it and its options.
     pub about: &'static str,
+    /// The `-D` option names it reads.
+    pub options: &'static [&'static str],
     /// The constructor.
     pub make: fn(&EnvOptions) -> Result<Box<dyn Environment>, EnvError>,
 }
@@ -229,26 +231,31 @@ pub fn registry() -> Vec<EnvEntry> {
         EnvEntry {
             name: "gridworld",
             about: "a grid with coloured cells (options: size, seed-free); fluents red, green, blue",
+            options: &["size"],
             make: |o| Ok(Box::new(gridworld::GridWorld::from_options(o)?)),
         },
         EnvEntry {
             name: "breakout",
             about: "Breakout with rows × cols bricks (options: rows, cols, fire 0 / 1); fluents brick_r_c (removed)",
+            options: &["rows", "cols", "fire"],
             make: |o| Ok(Box::new(breakout::Breakout::from_options(o)?)),
         },
         EnvEntry {
             name: "sapientino",
             about: "7 × 5 board with 21 coloured cells (options: agent 0 omni / 1 differential, level 2 / 3); fluents bip, red_1 … purple_3",
+            options: &["agent", "level"],
             make: |o| Ok(Box::new(sapientino::Sapientino::from_options(o)?)),
         },
         EnvEntry {
             name: "cocktail",
             about: "5 × 5 CocktailParty (option: minors 0 / 1); fluents deliver_ITEM_PERSON, PERSON_minor",
+            options: &["minors"],
             make: |o| Ok(Box::new(cocktail::CocktailParty::from_options(o)?)),
         },
         EnvEntry {
             name: "minecraft",
             about: "10 × 10 Minecraft with ten crafting tasks; fluents get_wood … use_axe",
+            options: &[],
             make: |o| Ok(Box::new(minecraft::Minecraft::from_options(o)?)),
         },
     ]

@@ -25,8 +25,8 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
 use crate::alphabet::Alphabet;
-use crate::spec::Spec;
-use crate::syntax::{Arena, Formula};
+use crate::spec::{Spec, fluent_order};
+use crate::syntax::{Arena, Atom, Formula};
 use crate::translate::{Strategy, TranslateConfig, translate_with_stats};
 
 use super::Family;
@@ -257,14 +257,29 @@ type RunResult = Result<Vec<(String, Measurement)>, String>;
 fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunResult {
     let (arena, formulas) = subject.member(n, config.seed)?;
     let mut out = Vec::with_capacity(formulas.len());
+    // One alphabet for all formulas of a member, by the spec layer's rule: a document's
+    // declared fluents (the arena's first atoms, in order), a family formula's own atoms.
+    let start = Instant::now();
+    let ids: Vec<Formula> = formulas.iter().map(|(_, f)| *f).collect();
+    let declared: Vec<String> = match subject {
+        Subject::Spec(_) => (0..arena.atom_count())
+            .map(|i| arena.atom_name(Atom(i as u32)).to_owned())
+            .collect(),
+        Subject::Family(_) => {
+            let mut seen = rustc_hash::FxHashSet::default();
+            ids.iter()
+                .flat_map(|&f| arena.atoms(f))
+                .filter(|&a| seen.insert(a))
+                .map(|a| arena.atom_name(a).to_owned())
+                .collect()
+        }
+    };
+    let names = fluent_order(&arena, &ids, &declared, &config.translate.order)
+        .map_err(|e| e.to_string())?;
+    let alphabet = Arc::new(Alphabet::new(names).map_err(|e| e.to_string())?);
+    let alphabet_seconds = start.elapsed().as_secs_f64();
     for (name, f) in formulas {
         let start = Instant::now();
-        let names = config
-            .translate
-            .order
-            .arrange(&arena, f)
-            .map_err(|e| e.to_string())?;
-        let alphabet = Arc::new(Alphabet::new(names).map_err(|e| e.to_string())?);
         let (dfa, stats) =
             translate_with_stats(&arena, f, &alphabet, &config.translate).map_err(|e| {
                 if name.is_empty() {
@@ -273,7 +288,7 @@ fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunRes
                     format!("{name}: {e}")
                 }
             })?;
-        let total_seconds = start.elapsed().as_secs_f64();
+        let total_seconds = start.elapsed().as_secs_f64() + alphabet_seconds;
         let start = Instant::now();
         let bdd_nodes = config.guards.then(|| dfa.bdd_nodes());
         let guards_seconds = config.guards.then(|| start.elapsed().as_secs_f64());

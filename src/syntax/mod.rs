@@ -7,7 +7,6 @@
 mod arena;
 pub(crate) mod ast;
 mod dialect;
-pub(crate) mod expand;
 pub(crate) mod lexer;
 pub(crate) mod lower;
 pub mod nnf;

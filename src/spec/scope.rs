@@ -8,15 +8,16 @@
 //! back: nothing recurses, however deep the `let`s nest. Integer expressions are evaluated with
 //! an explicit stack too.
 //!
-//! Costs: one machine visit per expanded node, within [`EXPANSION_LIMIT`](super::lower::EXPANSION_LIMIT).
+//! Costs: one machine visit per expanded node, within
+//! [`EXPANSION_LIMIT`](crate::syntax::lower::EXPANSION_LIMIT).
 
 use rustc_hash::{FxHashMap, FxHashSet};
 
-use super::Span;
-use super::ast::{BigOp, Binding, Expr, IntExpr, IntKind, IntOp, Kind};
-use super::lexer::{UserError, excerpt};
-use super::lower::{Lowered, Machine, Scope};
-use super::{Formula, Regex, RegexNode};
+use crate::syntax::Span;
+use crate::syntax::ast::{BigOp, Binding, Expr, IntExpr, IntKind, IntOp, Kind};
+use crate::syntax::lexer::{UserError, excerpt};
+use crate::syntax::lower::{Lowered, Machine, Scope};
+use crate::syntax::{Formula, Regex, RegexNode};
 
 /// A value bound to a name inside an expansion: an integer, or a fluent family passed to a `let`.
 #[derive(Clone, Debug)]
@@ -25,21 +26,21 @@ pub(crate) enum Value {
     Family(String),
 }
 
-/// A `let` definition of a spec document.
-pub(crate) struct LetDef {
+/// A `let` definition of a spec document (its body borrowed from the document's tree).
+pub(crate) struct LetDef<'d> {
     pub params: Vec<String>,
-    pub body: Expr,
+    pub body: &'d Expr,
 }
 
 /// What a spec document has declared so far.
 #[derive(Default)]
-pub(crate) struct Definitions {
+pub(crate) struct Definitions<'d> {
     pub params: FxHashMap<String, i64>,
     /// Family name → inclusive index ranges (empty for a plain fluent).
     pub families: FxHashMap<String, Vec<(i64, i64)>>,
     /// Every declared fluent name (family members included).
     pub fluents: FxHashSet<String>,
-    pub lets: Vec<LetDef>,
+    pub lets: Vec<LetDef<'d>>,
     pub let_index: FxHashMap<String, usize>,
 }
 
@@ -59,7 +60,7 @@ fn err<T>(span: Span, message: impl Into<String>) -> Result<T, UserError> {
 
 /// The names visible at one point of a spec document.
 pub(crate) struct SpecScope<'e> {
-    defs: &'e Definitions,
+    defs: &'e Definitions<'e>,
     locals: Vec<(String, Value)>,
     visible_lets: usize,
 }
@@ -91,7 +92,7 @@ pub(crate) struct BigLoop<'e> {
 
 impl<'e> SpecScope<'e> {
     /// The scope of a `formula` statement: every definition of `defs` is visible.
-    pub fn new(defs: &'e Definitions) -> Self {
+    pub fn new(defs: &'e Definitions<'e>) -> Self {
         SpecScope {
             defs,
             locals: Vec::new(),
@@ -107,7 +108,7 @@ impl<'e> SpecScope<'e> {
             .map(|(_, v)| v)
     }
 
-    fn visible_let(&self, name: &str) -> Option<(usize, &'e LetDef)> {
+    fn visible_let(&self, name: &str) -> Option<(usize, &'e LetDef<'e>)> {
         let defs = self.defs;
         defs.let_index
             .get(name)
@@ -276,7 +277,7 @@ impl<'e> SpecScope<'e> {
         m: &mut Machine<'_, 'e, SpecJob<'e>>,
         n: &str,
         index: usize,
-        def: &'e LetDef,
+        def: &'e LetDef<'e>,
         values: Vec<Value>,
         span: Span,
     ) -> Result<(), UserError> {
@@ -300,7 +301,7 @@ impl<'e> SpecScope<'e> {
             locals,
             visible_lets,
         });
-        m.schedule_visit(&def.body);
+        m.schedule_visit(def.body);
         Ok(())
     }
 
