@@ -1,5 +1,5 @@
 //! Formula parsing: every operator and alias in each dialect lowers to the expected node, the
-//! precedence table of DESIGN.md §3, and examples in the styles of Spot, Lydia and the
+//! precedence table of docs/semantics.md, and examples in the styles of Spot, Lydia and the
 //! finite-synthesis datasets. Expected formulas are built by hand with the arena constructors.
 
 use bolt::syntax::{Arena, Dialect, Formula, Node, RegexNode, parse_formula};

@@ -1,6 +1,6 @@
 //! Hand-checked truth tables of the reference semantics, one operator at a time.
 //!
-//! Every expected value is worked out by hand from the table of `DESIGN.md` §2; the comment on
+//! Every expected value is worked out by hand from the table of `docs/semantics.md`; the comment on
 //! each assertion says which clause decides it. Tables are written as strings of `1`/`0`, one
 //! character per position `0..=n` (the last character is the end, `i = n`).
 //!

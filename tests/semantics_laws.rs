@@ -1,7 +1,7 @@
 //! Laws of the reference semantics, checked on seeded random formulas and traces:
 //!
 //! - the evaluator agrees with a second, naive oracle written independently from the table of
-//!   `DESIGN.md` §2 (quantifiers over positions, regular expressions as explicit sets of pairs
+//!   `docs/semantics.md` (quantifiers over positions, regular expressions as explicit sets of pairs
 //!   with the star as a closure), at every position and for the whole-trace verdict;
 //! - LTLf operators agree with their LDLf encodings, derived by hand below;
 //! - `nnf` and `simplify` keep the truth value at every position and the verdict in both
@@ -185,7 +185,7 @@ impl<'a> Naive<'a> {
         v
     }
 
-    /// The verdict of `DESIGN.md` §2, with the pure-past classification computed here.
+    /// The verdict of `docs/semantics.md`, with the pure-past classification computed here.
     fn holds(&mut self, f: Formula, mode: EmptyTrace) -> bool {
         let n = self.tr.len();
         if naive_pure_past(self.ar, f) {

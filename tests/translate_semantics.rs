@@ -2,7 +2,7 @@
 //! random traces, in both empty-trace modes; and the minimization laws.
 //!
 //! Two independent computations: the translator (symbolic progression + minimization) and the
-//! direct recursive evaluator of `DESIGN.md` §2.
+//! direct recursive evaluator of `docs/semantics.md`.
 
 use std::sync::Arc;
 

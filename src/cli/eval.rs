@@ -1,7 +1,7 @@
 //! `bolt eval`: the reference semantics on a trace file — the oracle, from the command line.
 //!
 //! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating
-//! `DESIGN.md` §2 directly (no automaton). Exit code 0 when every formula holds on every trace,
+//! `docs/semantics.md` directly (no automaton). Exit code 0 when every formula holds on every trace,
 //! 1 when one does not, 2 on a usage or input error.
 
 use std::io::BufReader;

@@ -1,4 +1,4 @@
-//! The four RV-LTL verdicts on finite traces (DESIGN.md §6).
+//! The four RV-LTL verdicts on finite traces (`docs/semantics.md`, "Verdicts on prefixes").
 //!
 //! A verdict says what the prefix read so far means for the formula: *permanently* when every
 //! continuation (the empty one included) gets the same answer, *currently* when the answer still

@@ -1,4 +1,4 @@
-//! The evaluator of `π, i ⊨ φ`, written straight from the table of `DESIGN.md` §2.
+//! The evaluator of `π, i ⊨ φ`, written straight from the table of `docs/semantics.md`.
 //!
 //! Every subformula gets a *truth table*: one `bool` per position `0..=n` of the trace, where
 //! `n = trace.len()` and position `n` is the end, where no letter is left. Tables are computed
@@ -100,7 +100,8 @@ impl<'a> Evaluator<'a> {
         self.table(f)[i]
     }
 
-    /// The whole-trace verdict of `f` (`DESIGN.md` §2): see [`holds`].
+    /// The whole-trace verdict of `f` (`docs/semantics.md`, "Whether a trace satisfies a
+    /// formula"): see [`holds`].
     pub fn holds(&mut self, f: Formula, mode: EmptyTrace) -> bool {
         let n = self.trace.len();
         if self.arena.is_pure_past(f) {
@@ -351,7 +352,8 @@ pub fn holds_at(arena: &Arena, f: Formula, trace: &[Vec<Atom>], i: usize) -> boo
     Evaluator::new(arena, trace).holds_at(f, i)
 }
 
-/// Whether `trace` satisfies `f` as a whole (`DESIGN.md` §2).
+/// Whether `trace` satisfies `f` as a whole (`docs/semantics.md`, "Whether a trace satisfies a
+/// formula").
 ///
 /// A pure-past formula ([`Arena::is_pure_past`]) holds on a non-empty trace iff it holds at the
 /// last position `n − 1`, and never on the empty trace. Every other formula holds iff it holds at

@@ -1,7 +1,7 @@
 //! Reference semantics: the oracle every translation is tested against.
 //!
 //! [`holds_at`] decides `π, i ⊨ φ` and [`holds`] the whole-trace verdict, both straight from the
-//! normative table of `DESIGN.md` §2; an [`Evaluator`] keeps the truth tables of one trace to
+//! normative table of `docs/semantics.md`; an [`Evaluator`] keeps the truth tables of one trace to
 //! answer many questions about it. Evaluation is polynomial (one table over the positions
 //! `0..=n` per subformula) and iterative over the formula, so deep formulas do not overflow the
 //! stack.
@@ -10,7 +10,7 @@ mod eval;
 
 pub use eval::{Evaluator, holds, holds_at};
 
-/// How the empty trace ε is decided (`DESIGN.md` §2).
+/// How the empty trace ε is decided (`docs/semantics.md`, "The empty trace").
 #[derive(
     Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
 )]

@@ -47,7 +47,7 @@ impl Regex {
     }
 }
 
-/// One formula node. The semantics of each variant is the table of `DESIGN.md` §2.
+/// One formula node. The semantics of each variant is the table of `docs/semantics.md`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Node {
     /// A fluent: true at `i` iff `i < n` and the fluent is in the letter `ℓi`.
@@ -557,7 +557,7 @@ impl Arena {
         })
     }
 
-    /// Pure past (`DESIGN.md` §2): at least one past operator and no future one. A pure-past
+    /// Pure past (`docs/semantics.md`): at least one past operator and no future one. A pure-past
     /// formula holds on a non-empty trace iff it holds at its last position.
     pub fn is_pure_past(&self, f: Formula) -> bool {
         self.has_past(f) && !self.has_future(f)

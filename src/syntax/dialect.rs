@@ -1,6 +1,6 @@
 //! Input dialects: the same logic written with the conventions of other tools.
 //!
-//! The default dialect follows tl-grammars and Spot (`DESIGN.md` §3). The others read a formula
+//! The default dialect follows tl-grammars and Spot (`docs/semantics.md`). The others read a formula
 //! as the tool they are named after does: how plain `X` is read, and the precedence and grouping
 //! of every binary operator ([`Dialect::binding`], tabulated in `docs/dialects.md`); `ltlf2dfa`
 //! also accepts flloat's prefix test `?φ`. Lexing is the same in every dialect. The printer's

@@ -1,4 +1,4 @@
-//! The hand-written lexer shared by formulas and spec documents (`DESIGN.md` §3).
+//! The hand-written lexer shared by formulas and spec documents (`docs/semantics.md`, "Lexing").
 //!
 //! A byte-order mark at the start of the text is skipped. Words are read whole (maximal munch)
 //! and classified as keyword, atom or error, which is what makes `GFa` an error with a useful
@@ -122,7 +122,7 @@ impl UserError {
     }
 }
 
-/// The keywords of formulas (`DESIGN.md` §3).
+/// The keywords of formulas (`docs/semantics.md`, "Lexing").
 pub(crate) const FORMULA_KEYWORDS: [&str; 24] = [
     "true", "false", "tt", "ff", "last", "end", "start", "first", "X", "N", "F", "G", "U", "R",
     "V", "W", "M", "Y", "O", "H", "S", "WX", "WY", "xor",

@@ -1,5 +1,5 @@
 //! Negation normal form: negations pushed down to the literals, by the dualities of the table of
-//! `DESIGN.md` §2.
+//! `docs/semantics.md`.
 //!
 //! # What NNF means here
 //! A formula is in NNF ([`is_nnf`]) when it has no `->`, `<->`, `^`, and every `!` stands directly

@@ -1,7 +1,7 @@
 //! Cheap, meaning-preserving simplification.
 //!
 //! [`simplify`] rewrites bottom-up with local rules, each valid at *every* position `i ∈ [0, n]`
-//! of every trace by the table of `DESIGN.md` §2 (the end `i = n` included), so a subformula can
+//! of every trace by the table of `docs/semantics.md` (the end `i = n` included), so a subformula can
 //! be replaced wherever it stands. The rules respect the two kinds of constants: `tt`/`ff` are
 //! logical (`tt` holds at the end), `true` needs a letter (`true` fails at the end), and `false`
 //! and `ff` both never hold. So `tt & φ = φ` but `true & φ = φ` only when `φ` itself needs a
