@@ -1,8 +1,8 @@
 //! `bolt eval`: the reference semantics on a trace file — the oracle, from the command line.
 //!
-//! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating the
-//! semantics of `bolt::semantics` directly (no automaton, so no state limit). Exit code 0 when
-//! every formula holds on every trace, 1 when one does not, 2 on a usage or input error.
+//! Prints `true` or `false` per formula (for a spec document `name: true`), evaluating
+//! `docs/semantics.md` directly (no automaton). Exit code 0 when every formula holds on every trace,
+//! 1 when one does not, 2 on a usage or input error.
 
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};

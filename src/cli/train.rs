@@ -26,7 +26,7 @@ use bolt::agent::{
 };
 use bolt::bolt::{Bolt, BoltConfig, RewardMode};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
-use bolt::spec::{Spec, parse_define};
+use bolt::spec::{Document, Overrides, parse_define};
 use bolt::translate::TranslateConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -164,8 +164,8 @@ pub struct Setup {
 
 /// Build the environment `name` and the bolt of `spec` (path and text; default: the
 /// environment's own). Each of `defines` must be an option of the environment or a parameter
-/// the spec declares, and goes to each that has it. Spec errors are rendered at their place and
-/// reported as `Ok(None)`.
+/// the spec declares, and goes to each that has it (the rule of `bolt::spec::Overrides`). Spec
+/// errors, an unknown name among them, are rendered at their place and reported as `Ok(None)`.
 pub fn setup(
     name: &str,
     spec: Option<(String, String)>,
@@ -184,47 +184,17 @@ pub fn setup(
             None => bail!("environment `{name}` has no default spec: give one with --spec"),
         },
     };
-    let declared = match Spec::parse(&text, &[]) {
-        Ok(s) => s.params.into_iter().map(|(n, _)| n).collect::<Vec<_>>(),
-        Err(e) => {
-            eprint!("{}", render(&path, &text, e.span, &e.message, &e.expected));
-            return Ok(None);
-        }
-    };
-    if let Some((n, _)) = defines
+    // `-D` names the spec declares set its parameters; the others must be the environment's.
+    let values = defines
         .iter()
-        .find(|(n, _)| !known.contains(&n.as_str()) && !declared.contains(n))
-    {
-        let list = |names: Vec<&str>| {
-            if names.is_empty() {
-                "none".to_owned()
-            } else {
-                names.join(", ")
-            }
-        };
-        let spec = if path == DEFAULT_SPEC {
-            "its default spec"
-        } else {
-            path.as_str()
-        };
-        bail!(
-            "-D {n}: not an option of `{name}` (its options: {}) nor a parameter of {spec} \
-             (its parameters: {})",
-            list(known.to_vec()),
-            list(declared.iter().map(String::as_str).collect())
-        );
-    }
-    let overrides = defines
-        .iter()
-        .filter(|(n, _)| declared.contains(n))
         .map(|(n, v)| match v.parse::<i64>() {
             Ok(v) => Ok((n.clone(), v)),
-            Err(_) => Err(anyhow::anyhow!(
-                "-D {n}={v}: the spec parameter `{n}` takes an integer"
-            )),
+            Err(_) => Err(anyhow::anyhow!("-D {n}={v}: the value must be an integer")),
         })
         .collect::<anyhow::Result<Vec<(String, i64)>>>()?;
-    let spec = match Spec::parse(&text, &overrides) {
+    let overrides = Overrides::new(&values)
+        .shared_with(format!("environment `{name}`"), known.iter().copied());
+    let spec = match Document::parse(&text).and_then(|d| d.expand(&overrides)) {
         Ok(s) => s,
         Err(e) => {
             eprint!("{}", render(&path, &text, e.span, &e.message, &e.expected));
@@ -242,7 +212,7 @@ pub fn setup(
         source: BoltSource {
             path,
             text,
-            overrides,
+            overrides: spec.overrides.clone(),
         },
         env_options,
     }))

@@ -17,6 +17,7 @@ use bolt::alphabet::Alphabet;
 use bolt::export;
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
+use bolt::spec::fluent_order;
 use bolt::syntax::{Arena, Formula, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
 
@@ -123,14 +124,12 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
         let Some(loaded) = args.source.load(input) else {
             return Ok(ExitCode::from(2));
         };
+        let is_spec = loaded.is_spec;
+        // One alphabet for all formulas of the input: the spec layer's rule (bolt::spec).
+        let ids: Vec<Formula> = loaded.formulas.iter().map(|nf| nf.formula).collect();
+        let fluents = fluent_order(&loaded.arena, &ids, &loaded.fluents, &config.order)?;
         let written = sink.write(interrupt, |out| {
-            let is_spec = loaded.is_spec;
             for nf in &loaded.formulas {
-                let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
-                    loaded.fluents.clone()
-                } else {
-                    config.order.arrange(&loaded.arena, nf.formula)?
-                };
                 match one(
                     &loaded.arena,
                     nf.formula,

@@ -1,4 +1,4 @@
-//! The evaluator of `π, i ⊨ φ`, written straight from the table of `DESIGN.md` §2.
+//! The evaluator of `π, i ⊨ φ`, written straight from the table of `docs/semantics.md`.
 //!
 //! Every subformula gets a *truth table*: one `bool` per position `0..=n` of the trace, where
 //! `n = trace.len()` and position `n` is the end, where no letter is left. Tables are computed
@@ -21,7 +21,9 @@
 //! built by hand is read at `i < n` by the table).
 //!
 //! Cost: `O(|φ| · n)` time and memory, except that a modality costs `O(|ρ| · n)` per fixpoint
-//! round of each star, so nested stars multiply by `n + 1` each.
+//! round of each star, so nested stars multiply by `n + 1` each. Nothing recurses over the
+//! formula or its regular expressions: tables are computed children first, and pre-images run on
+//! an explicit stack.
 
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Atom, Formula, Node, Regex, RegexNode};
@@ -98,7 +100,8 @@ impl<'a> Evaluator<'a> {
         self.table(f)[i]
     }
 
-    /// The whole-trace verdict of `f` (`DESIGN.md` §2): see [`holds`].
+    /// The whole-trace verdict of `f` (`docs/semantics.md`, "Whether a trace satisfies a
+    /// formula"): see [`holds`].
     pub fn holds(&mut self, f: Formula, mode: EmptyTrace) -> bool {
         let n = self.trace.len();
         if self.arena.is_pure_past(f) {
@@ -184,27 +187,88 @@ impl<'a> Evaluator<'a> {
     }
 
     /// `{i : ∃ j ∈ target, (i, j) ∈ R(r)}`, as a table over `0..=n`.
+    ///
+    /// The equations of the module documentation, run on two explicit stacks (jobs, and the
+    /// tables they exchange) so that deeply nested regular expressions do not recurse: `Pre(ρ)`
+    /// replaces the table on top by its pre-image under `ρ`; the other jobs are the second half
+    /// of a choice, the union that ends it, and one round of a star's fixpoint.
     fn pre(&self, r: Regex, target: Vec<bool>) -> Vec<bool> {
+        enum Job {
+            Pre(Regex),
+            /// Below the top: the target; on top: `pre(ρ, target)`. Then `pre(σ, target)`.
+            ChoiceSecond(Regex),
+            /// The two tables on top: their union.
+            Union,
+            /// Below the top: the positions reached so far; on top: `pre(ρ, reached)`.
+            StarRound(Regex),
+        }
         let n = self.trace.len();
-        match self.arena.regex_node(r) {
-            RegexNode::Letter(phi) => {
-                let phi = self.get(*phi);
-                (0..=n).map(|i| i < n && phi[i] && target[i + 1]).collect()
-            }
-            RegexNode::Test(psi) => and(self.get(*psi), &target),
-            RegexNode::Choice(a, b) => or(&self.pre(*a, target.clone()), &self.pre(*b, target)),
-            RegexNode::Seq(a, b) => self.pre(*a, self.pre(*b, target)),
-            RegexNode::Star(a) => {
-                let mut reached = target;
-                loop {
-                    let next = or(&reached, &self.pre(*a, reached.clone()));
-                    if next == reached {
-                        return reached;
+        let mut jobs = vec![Job::Pre(r)];
+        let mut tables = vec![target];
+        // Each job consumes the tables its description says, which the jobs before it pushed.
+        let pop = |tables: &mut Vec<Vec<bool>>| tables.pop().unwrap_or_else(|| vec![false; n + 1]);
+        while let Some(job) = jobs.pop() {
+            match job {
+                Job::Pre(r) => match self.arena.regex_node(r) {
+                    RegexNode::Letter(phi) => {
+                        let phi = self.get(*phi);
+                        let target = pop(&mut tables);
+                        tables.push((0..=n).map(|i| i < n && phi[i] && target[i + 1]).collect());
                     }
-                    reached = next;
+                    RegexNode::Test(psi) => {
+                        let target = pop(&mut tables);
+                        tables.push(and(self.get(*psi), &target));
+                    }
+                    RegexNode::Choice(a, b) => {
+                        let target = pop(&mut tables);
+                        tables.push(target.clone());
+                        tables.push(target);
+                        jobs.push(Job::ChoiceSecond(*b));
+                        jobs.push(Job::Pre(*a));
+                    }
+                    // pre(ρ;σ, T) = pre(ρ, pre(σ, T)): σ's job runs first.
+                    RegexNode::Seq(a, b) => {
+                        jobs.push(Job::Pre(*a));
+                        jobs.push(Job::Pre(*b));
+                    }
+                    RegexNode::Star(a) => {
+                        let reached = pop(&mut tables);
+                        tables.push(reached.clone());
+                        tables.push(reached);
+                        jobs.push(Job::StarRound(*a));
+                        jobs.push(Job::Pre(*a));
+                    }
+                },
+                Job::ChoiceSecond(b) => {
+                    let first = pop(&mut tables);
+                    let target = pop(&mut tables);
+                    tables.push(first);
+                    tables.push(target);
+                    jobs.push(Job::Union);
+                    jobs.push(Job::Pre(b));
+                }
+                Job::Union => {
+                    let second = pop(&mut tables);
+                    let first = pop(&mut tables);
+                    tables.push(or(&first, &second));
+                }
+                // X = T ∪ pre(ρ, X), from X = T, until nothing is added.
+                Job::StarRound(a) => {
+                    let step = pop(&mut tables);
+                    let reached = pop(&mut tables);
+                    let next = or(&reached, &step);
+                    if next == reached {
+                        tables.push(reached);
+                    } else {
+                        tables.push(next.clone());
+                        tables.push(next);
+                        jobs.push(Job::StarRound(a));
+                        jobs.push(Job::Pre(a));
+                    }
                 }
             }
         }
+        pop(&mut tables)
     }
 }
 
@@ -288,7 +352,8 @@ pub fn holds_at(arena: &Arena, f: Formula, trace: &[Vec<Atom>], i: usize) -> boo
     Evaluator::new(arena, trace).holds_at(f, i)
 }
 
-/// Whether `trace` satisfies `f` as a whole (`DESIGN.md` §2).
+/// Whether `trace` satisfies `f` as a whole (`docs/semantics.md`, "Whether a trace satisfies a
+/// formula").
 ///
 /// A pure-past formula ([`Arena::is_pure_past`]) holds on a non-empty trace iff it holds at the
 /// last position `n − 1`, and never on the empty trace. Every other formula holds iff it holds at

@@ -1,7 +1,8 @@
-//! The hand-written lexer shared by formulas and spec documents (`DESIGN.md` §3).
+//! The hand-written lexer shared by formulas and spec documents (`docs/semantics.md`, "Lexing").
 //!
-//! Words are read whole (maximal munch) and classified as keyword, atom or error, which is what
-//! makes `GFa` an error with a useful hint instead of a silent atom. The lexer also settles the
+//! A byte-order mark at the start of the text is skipped. Words are read whole (maximal munch)
+//! and classified as keyword, atom or error, which is what makes `GFa` an error with a useful
+//! hint instead of a silent atom. The lexer also settles the
 //! three places where one character could start two things, so the LR grammar stays LR(1):
 //! - `X[!]` (exactly these four characters, no white space inside) is one token, strong next;
 //!   any other `[` is a box `[ρ]φ` or, after a name in a spec document, an index;
@@ -10,11 +11,11 @@
 //!   is followed by a statement keyword or the end of the text ends a statement (any other `;`
 //!   is regular-expression sequencing).
 //!
-//! In the Lydia dialect the binary temporal operators are emitted as [`Tok::TBinLoose`], which the
-//! grammar places below `|`; everywhere else as [`Tok::TBin`], placed just above the unary level.
-//! Cost: one pass over the text, O(length).
+//! Lexing is the same in every dialect: how operators group is decided after the grammar has
+//! read a chain of them (see [`precedence`](super::precedence)), and how plain `X` reads, when
+//! it is lowered. Cost: one pass over the text, O(length).
 
-use super::{Dialect, Span};
+use super::Span;
 
 /// A binary temporal operator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,7 +65,6 @@ pub(crate) enum Tok {
     Const(Const),
     Un(UnOp),
     TBin(TempOp),
-    TBinLoose(TempOp),
     And,
     Or,
     Xor,
@@ -122,7 +122,7 @@ impl UserError {
     }
 }
 
-/// The keywords of formulas (`DESIGN.md` §3).
+/// The keywords of formulas (`docs/semantics.md`, "Lexing").
 pub(crate) const FORMULA_KEYWORDS: [&str; 24] = [
     "true", "false", "tt", "ff", "last", "end", "start", "first", "X", "N", "F", "G", "U", "R",
     "V", "W", "M", "Y", "O", "H", "S", "WX", "WY", "xor",
@@ -132,6 +132,18 @@ pub(crate) const FORMULA_KEYWORDS: [&str; 24] = [
 pub(crate) const SPEC_KEYWORDS: [&str; 7] = [
     "param", "fluent", "let", "formula", "reward", "in", "dialect",
 ];
+
+/// The most characters of the input a message quotes.
+pub(crate) const EXCERPT: usize = 40;
+
+/// `s` as quoted in a message: its first [`EXCERPT`] characters, and `…` when it is longer, so
+/// that an error about a huge token stays short.
+pub(crate) fn excerpt(s: &str) -> std::borrow::Cow<'_, str> {
+    match s.char_indices().nth(EXCERPT) {
+        None => s.into(),
+        Some((cut, _)) => format!("{}…", &s[..cut]).into(),
+    }
+}
 
 /// Is `word` a keyword of formulas or of spec documents?
 pub(crate) fn is_keyword(word: &str) -> bool {
@@ -146,14 +158,8 @@ pub(crate) fn is_plain_atom(name: &str) -> bool {
         && !is_keyword(name)
 }
 
-fn formula_keyword(word: &str, dialect: Dialect) -> Option<Tok> {
-    let temporal = |op| {
-        if dialect == Dialect::Lydia {
-            Tok::TBinLoose(op)
-        } else {
-            Tok::TBin(op)
-        }
-    };
+fn formula_keyword(word: &str) -> Option<Tok> {
+    let temporal = Tok::TBin;
     Some(match word {
         "true" => Tok::Const(Const::True),
         "false" => Tok::Const(Const::False),
@@ -224,6 +230,12 @@ fn split_operators(word: &str) -> Option<String> {
 }
 
 fn unknown_word(word: &str) -> String {
+    if word.chars().nth(EXCERPT).is_some() {
+        return format!(
+            "unknown word `{}`: an atom starts with a lowercase letter or `_`; quote other names",
+            excerpt(word)
+        );
+    }
     match split_operators(word) {
         Some(split) => format!(
             "unknown word `{word}`: write operators apart from their operands, e.g. `{split}`; \
@@ -241,21 +253,17 @@ struct Lexer<'t> {
     bytes: &'t [u8],
     pos: usize,
     mode: Mode,
-    dialect: Dialect,
 }
 
 /// Split `text` into tokens, or return the first lexical error.
-pub(crate) fn lex(
-    text: &str,
-    mode: Mode,
-    dialect: Dialect,
-) -> Result<Vec<(usize, Tok, usize)>, UserError> {
+pub(crate) fn lex(text: &str, mode: Mode) -> Result<Vec<(usize, Tok, usize)>, UserError> {
     let mut lexer = Lexer {
         text,
         bytes: text.as_bytes(),
-        pos: 0,
+        // A byte-order mark at the very start is skipped (editors write one in UTF-8 files);
+        // spans stay offsets into `text`.
+        pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
         mode,
-        dialect,
     };
     let mut out = Vec::new();
     while let Some(tok) = lexer.next_token()? {
@@ -398,7 +406,7 @@ impl Lexer<'_> {
             self.pos = end + 3;
             return Ok((start, Tok::Un(UnOp::StrongX), self.pos));
         }
-        if let Some(tok) = formula_keyword(word, self.dialect) {
+        if let Some(tok) = formula_keyword(word) {
             return Ok((start, tok, end));
         }
         if self.mode == Mode::Spec
@@ -432,12 +440,15 @@ impl Lexer<'_> {
         let tok = if decimal {
             text.parse()
                 .map(Tok::Decimal)
-                .map_err(|_| UserError::new(span, format!("bad number `{text}`")))?
+                .map_err(|_| UserError::new(span, format!("bad number `{}`", excerpt(text))))?
         } else {
             text.parse().map(Tok::Int).map_err(|_| {
                 UserError::new(
                     span,
-                    format!("integer `{text}` is too large (at most 2^63 − 1)"),
+                    format!(
+                        "integer `{}` is too large (at most 2^63 − 1)",
+                        excerpt(text)
+                    ),
                 )
             })?
         };
@@ -445,7 +456,8 @@ impl Lexer<'_> {
     }
 
     /// A double-quoted atom; `\"` and `\\` are the only escapes, any other character (line
-    /// breaks included) stands for itself, so every atom name can be written.
+    /// breaks included) stands for itself, so every atom name can be written — except the empty
+    /// one, which is an error.
     fn quoted(&mut self) -> Result<(usize, Tok, usize), UserError> {
         let start = self.pos;
         let mut name = String::new();
@@ -454,6 +466,12 @@ impl Lexer<'_> {
             match ch {
                 '"' => {
                     self.pos = start + 1 + i + 1;
+                    if name.is_empty() {
+                        return Err(UserError::new(
+                            Span::new(start, self.pos),
+                            "an atom's name cannot be empty: `\"\"` names no fluent",
+                        ));
+                    }
                     return Ok((start, Tok::Quoted(name), self.pos));
                 }
                 '\\' => match chars.next() {
@@ -484,7 +502,7 @@ mod tests {
     use super::*;
 
     fn toks(text: &str, mode: Mode) -> Vec<Tok> {
-        lex(text, mode, Dialect::Default)
+        lex(text, mode)
             .map(|v| v.into_iter().map(|(_, t, _)| t).collect())
             .unwrap_or_default()
     }
