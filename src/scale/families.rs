@@ -21,6 +21,9 @@ pub enum Family {
     GfResp,
     /// `p1 U (p2 U (… U pn))`: n + 1 states for n ≥ 2 (3 for n = 1: `p1` alone).
     NestedUntil,
+    /// `p1 R (p2 R (… (pn R q)))`: n + 3 states (which release is the first still pending,
+    /// the released and the failed sinks, and the initial state, which rejects the empty trace).
+    ReleaseChain,
     /// `X[!] X[!] … X[!] p` (n strong nexts): n + 3 states.
     Xn,
     /// `F(p & X[!]^n last)`: p holds n positions before the end; 2^(n+1) states.
@@ -46,11 +49,12 @@ pub enum Family {
 
 impl Family {
     /// Every family.
-    pub const ALL: [Family; 13] = [
+    pub const ALL: [Family; 14] = [
         Family::ConjF,
         Family::GConjF,
         Family::GfResp,
         Family::NestedUntil,
+        Family::ReleaseChain,
         Family::Xn,
         Family::NthLast,
         Family::BreakoutR2,
@@ -69,6 +73,7 @@ impl Family {
             Family::GConjF => "g_conj_f",
             Family::GfResp => "gf_resp",
             Family::NestedUntil => "nested_until",
+            Family::ReleaseChain => "release_chain",
             Family::Xn => "xn",
             Family::NthLast => "nth_last",
             Family::BreakoutR2 => "breakout_r2",
@@ -99,7 +104,7 @@ impl Family {
             Family::GConjF => pow(n.checked_sub(1)?).map(|p| p + 1 + u64::from(n == 1)),
             Family::GfResp => pow(n).map(|p| p + 1),
             Family::NestedUntil => Some(if n == 1 { 3 } else { n as u64 + 1 }),
-            Family::Xn => Some(n as u64 + 3),
+            Family::ReleaseChain | Family::Xn => Some(n as u64 + 3),
             Family::NthLast => pow(n + 1),
             Family::BreakoutR2 | Family::BreakoutR3 => Some(if n == 1 { 2 } else { 3 }),
             Family::BreakoutEvR2 => Some(if n == 1 { 4 } else { 3 * n as u64 + 2 }),
@@ -152,6 +157,14 @@ impl Family {
                 for i in (1..n).rev() {
                     let p = arena.atom_formula(&format!("p{i}"));
                     f = arena.until(p, f);
+                }
+                f
+            }
+            Family::ReleaseChain => {
+                let mut f = arena.atom_formula("q");
+                for i in (1..=n).rev() {
+                    let p = arena.atom_formula(&format!("p{i}"));
+                    f = arena.release(p, f);
                 }
                 f
             }

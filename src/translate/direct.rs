@@ -20,9 +20,17 @@
 //! before, and compositions and acceptance are memoized per node for the whole run when there
 //! is no past (without past a node's composition is the same in every state). biodivine's
 //! owned BDDs, used everywhere else, cost O(size) per operation and per comparison, which made
-//! this loop quadratic on formulas with many states (measured in docs/scaling.md). Obligation
-//! variables are added to the manager as progression discovers them; when its node table is
-//! full the run moves its states to a manager with a larger one and goes on.
+//! this loop quadratic on formulas with many states (measured in docs/scaling.md). The
+//! obligations that progression can make are found before the first step, with the
+//! implications between them, and their variables laid out weaker above stronger (see
+//! [`Implications::level_order`]); an obligation found later gets a variable at the bottom.
+//! When the node table is full the run moves its states to a manager with a larger one and
+//! goes on.
+//!
+//! Chains of implications (nested untils or releases) cost one step per link: a state is the
+//! closed literal of one obligation, which composes to that obligation's progression with no
+//! work ([`compose`]), and a fixpoint's unfolding skips the obligations its literal absorbs
+//! ([`Progress::unfold`]).
 //!
 //! Obligations come in three kinds that differ only at the end of the trace: strong (`X[!]ψ`,
 //! false at the end), weak (`WX ψ`, true at the end) and plain (LDLf `<ϕ>ψ`: ψ at the next
@@ -62,6 +70,7 @@ enum Kind {
 }
 
 /// Why a run stopped early.
+#[derive(Debug)]
 enum Fail {
     /// The manager's node table is full: the run moves to a larger one (during set-up, it
     /// starts again in one).
@@ -155,10 +164,26 @@ struct Progress<'a> {
     has_past: bool,
     obligations: Vec<(Formula, Kind)>,
     obligation_index: FxHashMap<(Formula, Kind), usize>,
-    /// For each obligation, the others known to imply it (see [`Progress::closed_literal`]).
-    implied_by: Vec<Vec<usize>>,
-    /// Set when `implied_by` grew: progressions computed before hold literals closed under
-    /// fewer implications, so the transition is computed again (see `transition`).
+    /// Which obligations imply which (see [`Progress::close`]).
+    implications: Implications,
+    /// Whether the obligations found before the first transition have their variables (see
+    /// [`Progress::seal`]); later ones get theirs as they are found.
+    sealed: bool,
+    /// The closed literal of each obligation, once sealed, and the obligation of each closed
+    /// literal's node (one of them, where several share it), whose composition is its
+    /// progression (see [`compose`]).
+    closed: Vec<Dd>,
+    closed_of: NodeIndex,
+    /// Whether a formula has past operators (asked of plain obligations' formulas).
+    past: FxHashMap<Formula, bool>,
+    /// What each formula's progression mentions of the obligations ([`Progress::mentions`]),
+    /// and functions with every obligation set to false and to true ([`Progress::restrict`]);
+    /// both cleared with the progressions.
+    mention_memo: FxHashMap<Formula, Mentions>,
+    restricted: [NodeMap<Dd>; 2],
+    /// Set when implications were found after sealing: progressions computed before hold
+    /// literals closed under fewer implications, so the transition is computed again (see
+    /// `transition`).
     implications_changed: bool,
     cache: FxHashMap<Formula, Dd>,
     /// The progression of each obligation, for compositions (a copy of `cache`'s entries
@@ -174,7 +199,51 @@ struct Progress<'a> {
     mem: Vec<bool>,
 }
 
-impl Progress<'_> {
+impl<'a> Progress<'a> {
+    /// Progression for one run in `ws`, whose manager is made if there is none, with the run's
+    /// `first` flag and memory variables added; and the manager's node count before the run.
+    fn new(
+        arena: &'a mut Arena,
+        ws: &'a mut Workspace,
+        fluent_var: &'a FxHashMap<Atom, usize>,
+        memory: &'a [Formula],
+        has_past: bool,
+    ) -> Res<(Progress<'a>, usize)> {
+        let (tt, ff, tt_id, nodes_before) = ws.constants()?;
+        let first_var = ws.var.len();
+        ws.add_vars(1 + memory.len())?;
+        let p = Progress {
+            arena,
+            ws,
+            tt,
+            ff,
+            fluent_var,
+            first_var,
+            memory,
+            memory_index: memory.iter().enumerate().map(|(i, &m)| (m, i)).collect(),
+            has_past,
+            obligations: Vec::new(),
+            obligation_index: FxHashMap::default(),
+            implications: Implications::default(),
+            sealed: false,
+            closed: Vec::new(),
+            closed_of: NodeIndex::default(),
+            past: FxHashMap::default(),
+            mention_memo: FxHashMap::default(),
+            restricted: Default::default(),
+            implications_changed: false,
+            cache: FxHashMap::default(),
+            replacement: Vec::new(),
+            tt_id,
+            path: Vec::new(),
+            visiting: Vec::new(),
+            end_visiting: Vec::new(),
+            first: true,
+            mem: vec![false; memory.len()],
+        };
+        Ok((p, nodes_before))
+    }
+
     fn memory_base(&self) -> usize {
         self.first_var + 1
     }
@@ -186,93 +255,125 @@ impl Progress<'_> {
         if b { self.tt.clone() } else { self.ff.clone() }
     }
 
+    /// The closed literal of obligation `(f, kind)`, found now if new (see
+    /// [`Progress::register`]).
     fn obligation(&mut self, f: Formula, kind: Kind) -> Res<Dd> {
-        let i = match self.obligation_index.get(&(f, kind)) {
-            Some(&i) => i,
-            None => {
-                let i = self.obligations.len();
-                debug_assert_eq!(self.ws.var.len(), self.obligation_base() + i);
-                self.ws.add_vars(1)?;
-                self.obligations.push((f, kind));
-                self.obligation_index.insert((f, kind), i);
-                self.implied_by.push(Vec::new());
-                let mut changed = false;
-                for j in 0..i {
-                    if self.obligation_implies(j, i) {
-                        self.implied_by[i].push(j);
-                        changed = true;
-                    }
-                    if self.obligation_implies(i, j) {
-                        self.implied_by[j].push(i);
-                        changed = true;
-                    }
-                }
-                if changed {
-                    self.close_implications();
-                    self.implications_changed = true;
-                }
-                i
-            }
-        };
-        self.closed_literal(self.obligation_base() + i)
+        let i = self.register(f, kind)?;
+        debug_assert!(
+            self.sealed,
+            "literals are asked for once the variables are laid out"
+        );
+        Ok(self.closed[i].clone())
     }
 
-    /// Variable `var` or'ed with the obligations known to imply it: the only form in which an
-    /// obligation enters a BDD. Since `implied_by` is transitive, a function built from such
-    /// literals is unchanged when each of its variables is replaced by its closed literal, so two
-    /// states that agree on every assignment consistent with the implications (the only ones
-    /// that occur) are the same BDD and so one state — nested untils would otherwise give 2^n
-    /// propositionally distinct states. It also keeps transition BDDs small. When an implication
-    /// is found later, `implications_changed` makes the transition be built again.
-    fn closed_literal(&self, var: usize) -> Res<Dd> {
-        let ob = self.obligation_base();
-        let mut v = self.ws.var[var].clone();
-        if var >= ob {
-            for &a in &self.implied_by[var - ob] {
-                v = v.or(&self.ws.var[ob + a])?;
+    /// The number of obligation `(f, kind)`, added if new: checked for implications against
+    /// the others, and, once sealed, given a variable at the bottom of the order (and, if it
+    /// brought implications, the closed literals are made again and `implications_changed`
+    /// set).
+    fn register(&mut self, f: Formula, kind: Kind) -> Res<usize> {
+        if let Some(&i) = self.obligation_index.get(&(f, kind)) {
+            return Ok(i);
+        }
+        let i = self.obligations.len();
+        self.obligations.push((f, kind));
+        self.obligation_index.insert((f, kind), i);
+        let down = reach(self.arena, f, Side::Down);
+        let up = reach(self.arena, f, Side::Up);
+        let mut implications = std::mem::take(&mut self.implications);
+        let changed = implications.add(i, down, up, |a, b| self.obligation_implies(a, b));
+        self.implications = implications;
+        if self.sealed {
+            debug_assert_eq!(self.ws.var.len(), self.obligation_base() + i);
+            self.ws.add_vars(1)?;
+            let v = self.ws.var[self.obligation_base() + i].clone();
+            self.closed_of
+                .insert(v.with_manager_shared(|_, e| node_id(e)), i as u32);
+            self.closed.push(v);
+            if changed {
+                self.close()?;
+                self.implications_changed = true;
             }
         }
-        Ok(v)
+        Ok(i)
+    }
+
+    /// Lay out the variables of the obligations found so far (all that progression can make,
+    /// see [`Progress::discover`]) in the order of [`Implications::level_order`], renumbering
+    /// the obligations by level, and make their closed literals.
+    fn seal(&mut self) -> Res<()> {
+        let order = self.implications.level_order();
+        let mut new_of = vec![0; order.len()];
+        for (level, &old) in order.iter().enumerate() {
+            new_of[old] = level;
+        }
+        self.implications.renumber(&new_of);
+        self.obligations = order.iter().map(|&old| self.obligations[old]).collect();
+        for i in self.obligation_index.values_mut() {
+            *i = new_of[*i];
+        }
+        debug_assert_eq!(self.ws.var.len(), self.obligation_base());
+        self.ws.add_vars(self.obligations.len())?;
+        self.sealed = true;
+        self.close()
+    }
+
+    /// Make the closed literal of every obligation: its variable or'ed with the obligations
+    /// known, transitively, to imply it. Since implication is closed transitively, a function
+    /// built from such literals is unchanged when each of its variables is replaced by its
+    /// closed literal, so two states that agree on every assignment consistent with the
+    /// implications (the only ones that occur) are the same BDD and so one state — nested
+    /// untils would otherwise give 2^n propositionally distinct states. It also keeps
+    /// transition BDDs small. Each group of obligations that imply one another gets the
+    /// disjunction of its variables and of the closed literals of the groups implying it
+    /// (made before it: [`Implications::groups`]), one disjunction per implication found.
+    fn close(&mut self) -> Res<()> {
+        let ob = self.obligation_base();
+        let (groups, group_of) = self.implications.groups();
+        let mut literal: Vec<Dd> = Vec::with_capacity(groups.len());
+        for (g, members) in groups.iter().enumerate() {
+            let mut lit = self.ff.clone();
+            for &m in members.iter().rev() {
+                lit = self.ws.var[ob + m].or(&lit)?;
+            }
+            for &m in members {
+                for &a in &self.implications.implied_by[m] {
+                    if group_of[a] != g {
+                        lit = lit.or(&literal[group_of[a]])?;
+                    }
+                }
+            }
+            literal.push(lit);
+        }
+        self.closed = group_of.iter().map(|&g| literal[g].clone()).collect();
+        self.closed_of.clear();
+        for (i, lit) in self.closed.iter().enumerate() {
+            self.closed_of
+                .insert(lit.with_manager_shared(|_, e| node_id(e)), i as u32);
+        }
+        Ok(())
     }
 
     /// Does obligation `a` imply obligation `b` (checked syntactically, soundly)?
     fn obligation_implies(&mut self, a: usize, b: usize) -> bool {
         let ((fa, ka), (fb, kb)) = (self.obligations[a], self.obligations[b]);
-        let letters = || implies_at_letters(self.arena, fa, fb, IMPLICATION_DEPTH);
+        let letters = |p: &Self| implies_at_letters(p.arena, fa, fb, IMPLICATION_DEPTH);
         match (ka, kb) {
-            (Kind::Strong, _) | (Kind::Weak, Kind::Weak) | (Kind::Plain, Kind::Weak) => letters(),
+            (Kind::Strong, _) | (Kind::Weak, Kind::Weak) | (Kind::Plain, Kind::Weak) => {
+                letters(self)
+            }
             (Kind::Plain, Kind::Plain) => {
-                letters()
-                    && !self.arena.has_past(fa)
-                    && !self.arena.has_past(fb)
+                letters(self)
+                    && !self.has_past(fa)
+                    && !self.has_past(fb)
                     && (!self.at_end(fa) || self.at_end(fb))
             }
             _ => false,
         }
     }
 
-    /// Make `implied_by` transitive, so that closing up (below) is idempotent and canonical.
-    fn close_implications(&mut self) {
-        loop {
-            let mut changed = false;
-            for b in 0..self.implied_by.len() {
-                let mut add = Vec::new();
-                for &a in &self.implied_by[b] {
-                    for &c in &self.implied_by[a] {
-                        if c != b && !self.implied_by[b].contains(&c) && !add.contains(&c) {
-                            add.push(c);
-                        }
-                    }
-                }
-                if !add.is_empty() {
-                    self.implied_by[b].extend(add);
-                    changed = true;
-                }
-            }
-            if !changed {
-                return;
-            }
-        }
+    fn has_past(&mut self, f: Formula) -> bool {
+        let arena = &*self.arena;
+        *self.past.entry(f).or_insert_with(|| arena.has_past(f))
     }
 
     fn remembered(&self, f: Formula) -> bool {
@@ -304,30 +405,12 @@ impl Progress<'_> {
             Node::Xor(a, b) => self.delta(a)?.xor(&self.delta(b)?)?,
             Node::Next(a) => self.obligation(a, Kind::Strong)?,
             Node::WeakNext(a) => self.obligation(a, Kind::Weak)?,
-            Node::Until(a, b) => {
-                let again = self.obligation(f, Kind::Strong)?;
-                self.delta(b)?.or(&self.delta(a)?.and(&again)?)?
-            }
-            Node::WeakUntil(a, b) => {
-                let again = self.obligation(f, Kind::Weak)?;
-                self.delta(b)?.or(&self.delta(a)?.and(&again)?)?
-            }
-            Node::Release(a, b) => {
-                let again = self.obligation(f, Kind::Weak)?;
-                self.delta(b)?.and(&self.delta(a)?.or(&again)?)?
-            }
-            Node::StrongRelease(a, b) => {
-                let again = self.obligation(f, Kind::Strong)?;
-                self.delta(b)?.and(&self.delta(a)?.or(&again)?)?
-            }
-            Node::Eventually(a) => {
-                let again = self.obligation(f, Kind::Strong)?;
-                self.delta(a)?.or(&again)?
-            }
-            Node::Always(a) => {
-                let again = self.obligation(f, Kind::Weak)?;
-                self.delta(a)?.and(&again)?
-            }
+            Node::Until(a, b) => self.unfold(f, Kind::Strong, Some(a), b, true)?,
+            Node::WeakUntil(a, b) => self.unfold(f, Kind::Weak, Some(a), b, true)?,
+            Node::Release(a, b) => self.unfold(f, Kind::Weak, Some(a), b, false)?,
+            Node::StrongRelease(a, b) => self.unfold(f, Kind::Strong, Some(a), b, false)?,
+            Node::Eventually(a) => self.unfold(f, Kind::Strong, None, a, true)?,
+            Node::Always(a) => self.unfold(f, Kind::Weak, None, a, false)?,
             Node::Diamond(r, a) => self.diamond(r, a)?,
             Node::Box(r, a) => {
                 let na = self.arena.not(a);
@@ -352,6 +435,174 @@ impl Progress<'_> {
             self.cache.insert(f, b.clone());
         }
         Ok(b)
+    }
+
+    /// `δ(f)` for a fixpoint `f` (obligation `(f, kind)`, the "again" literal `o`):
+    /// `δ(b) ∨ (δ(a) ∧ o)` for `a U b` and `a W b` (`or`; `F b` without `a`), `δ(b) ∧ (δ(a) ∨ o)`
+    /// for `a R b` and `a M b` (`G b` without `a`).
+    ///
+    /// When every obligation `δ(b)` mentions implies `f` (`or`), `δ(b) ∨ o` is `δ(b)⁰ ∨ o`,
+    /// `δ(b)` with every obligation false ([`Progress::restrict`]): where `o` is false so are the
+    /// obligations implying it, the only ones `δ(b)` reads. Dually, when `f` implies every
+    /// obligation `δ(b)` mentions, `δ(b) ∧ o` is `δ(b)¹ ∧ o`. Then `f` is unfolded as
+    /// `ite(δ(a), δ(b)⁰ ∨ o, δ(b))` (or `ite(δ(a), δ(b), δ(b)¹ ∧ o)`): in a chain of nested
+    /// untils or releases each obligation implies the next, and joining `δ(b)` with `o`
+    /// directly walks all of `δ(b)`, the n − i obligations below, only to find that they
+    /// vanish: n²/2 steps for the chain, most of its time (n = 1000: 0.8 s).
+    fn unfold(
+        &mut self,
+        f: Formula,
+        kind: Kind,
+        a: Option<Formula>,
+        b: Formula,
+        or: bool,
+    ) -> Res<Dd> {
+        let o = self.register(f, kind)?;
+        let again = self.closed[o].clone();
+        let db = self.delta(b)?;
+        let da = match a {
+            Some(a) => Some(self.delta(a)?),
+            None => None,
+        };
+        let m = self.mentions(b);
+        let absorbed = if or {
+            m.weakest.map(|w| self.implies_known(w, o))
+        } else {
+            m.strongest.map(|s| self.implies_known(o, s))
+        };
+        let joined = match (absorbed, m.any) {
+            (_, false) | (Some(true), _) => {
+                let r = if m.any {
+                    self.restrict(&db, !or)?
+                } else {
+                    db.clone()
+                };
+                if or { r.or(&again)? } else { r.and(&again)? }
+            }
+            _ => {
+                return Ok(match (da, or) {
+                    (Some(da), true) => db.or(&da.and(&again)?)?,
+                    (Some(da), false) => db.and(&da.or(&again)?)?,
+                    (None, true) => db.or(&again)?,
+                    (None, false) => db.and(&again)?,
+                });
+            }
+        };
+        Ok(match (da, or) {
+            (Some(da), true) => da.ite(&joined, &db)?,
+            (Some(da), false) => da.ite(&db, &joined)?,
+            (None, _) => joined,
+        })
+    }
+
+    /// Whether obligation `a` is known to imply obligation `b`: the same, or implied directly.
+    fn implies_known(&self, a: usize, b: usize) -> bool {
+        a == b || self.implications.implied_by[b].contains(&a)
+    }
+
+    /// What `δ(f)` can mention of the obligations (see [`Mentions`]), memoized.
+    fn mentions(&mut self, f: Formula) -> Mentions {
+        if let Some(&m) = self.mention_memo.get(&f) {
+            return m;
+        }
+        let own = |p: &Self, g: Formula, kind: Kind| match p.obligation_index.get(&(g, kind)) {
+            Some(&i) => Mentions::one(i),
+            None => Mentions::UNKNOWN,
+        };
+        let node = self.arena.node(f).clone();
+        let m = match node {
+            Node::Atom(_)
+            | Node::True
+            | Node::False
+            | Node::Tt
+            | Node::Ff
+            | Node::End
+            | Node::Start
+            | Node::Yesterday(_)
+            | Node::WeakYesterday(_) => Mentions::NONE,
+            Node::Last => {
+                let ff = self.arena.ff();
+                own(self, ff, Kind::Weak)
+            }
+            Node::Not(a) => self.mentions(a),
+            Node::And(cs) | Node::Or(cs) => {
+                let mut m = Mentions::NONE;
+                for &c in cs.iter() {
+                    let mc = self.mentions(c);
+                    m = self.join(m, mc);
+                }
+                m
+            }
+            Node::Implies(a, b) | Node::Equiv(a, b) | Node::Xor(a, b) | Node::Since(a, b) => {
+                let (ma, mb) = (self.mentions(a), self.mentions(b));
+                self.join(ma, mb)
+            }
+            Node::Once(a) | Node::Historically(a) => self.mentions(a),
+            Node::Next(a) => own(self, a, Kind::Strong),
+            Node::WeakNext(a) => own(self, a, Kind::Weak),
+            Node::Until(a, b)
+            | Node::StrongRelease(a, b)
+            | Node::WeakUntil(a, b)
+            | Node::Release(a, b) => {
+                let kind = match node {
+                    Node::Until(..) | Node::StrongRelease(..) => Kind::Strong,
+                    _ => Kind::Weak,
+                };
+                let o = own(self, f, kind);
+                let (ma, mb) = (self.mentions(a), self.mentions(b));
+                let m = self.join(ma, mb);
+                self.join(o, m)
+            }
+            Node::Eventually(a) | Node::Always(a) => {
+                let kind = if matches!(node, Node::Eventually(_)) {
+                    Kind::Strong
+                } else {
+                    Kind::Weak
+                };
+                let o = own(self, f, kind);
+                let m = self.mentions(a);
+                self.join(o, m)
+            }
+            Node::Diamond(..) | Node::Box(..) => Mentions::UNKNOWN,
+        };
+        self.mention_memo.insert(f, m);
+        m
+    }
+
+    /// The mentions of two formulas together.
+    fn join(&self, x: Mentions, y: Mentions) -> Mentions {
+        if !x.any {
+            return y;
+        }
+        if !y.any {
+            return x;
+        }
+        // The one of `a` and `b` that the other implies (`weaker`), or that implies the other.
+        let pick = |a: Option<usize>, b: Option<usize>, weaker: bool| {
+            let (a, b) = (a?, b?);
+            let (a_to_b, b_to_a) = (self.implies_known(a, b), self.implies_known(b, a));
+            match (a_to_b, b_to_a, weaker) {
+                (true, _, true) | (_, true, false) => Some(b),
+                (_, true, true) | (true, _, false) => Some(a),
+                _ => None,
+            }
+        };
+        Mentions {
+            any: true,
+            weakest: pick(x.weakest, y.weakest, true),
+            strongest: pick(x.strongest, y.strongest, false),
+        }
+    }
+
+    /// `f` with every obligation variable set to `value`, memoized per node (valid while the
+    /// progressions that hold the nodes are: cleared with them).
+    fn restrict(&mut self, f: &Dd, value: bool) -> Res<Dd> {
+        let ob = self.obligation_base() as u32;
+        let memo = &mut self.restricted[usize::from(value)];
+        f.with_manager_shared(|m, e| {
+            restrict_in(m, e, ob, value, memo)?;
+            Ok(memo[node_id(e)].clone())
+        })
     }
 
     /// `δ` of a conjunction (`or` false) or disjunction (`or` true) of `cs`. The operands are
@@ -380,10 +631,11 @@ impl Progress<'_> {
         Ok(acc)
     }
 
-    /// Create, ahead of progression, every obligation that progressing `f` can ever create (its
-    /// Fischer–Ladner closure), so that the implications between obligations are all known
-    /// before the first transition is built: built with missing implications, a transition BDD
-    /// can be exponentially larger than the closed one.
+    /// Register, ahead of progression, every obligation that progressing `f` can ever create
+    /// (its Fischer–Ladner closure), so that the implications between obligations are all
+    /// known when their variables are laid out ([`Progress::seal`]) and before the first
+    /// transition is built: built with missing implications, a transition BDD can be
+    /// exponentially larger than the closed one.
     fn discover(&mut self, f: Formula) -> Res<()> {
         let mut seen = rustc_hash::FxHashSet::default();
         let mut seen_diamonds = rustc_hash::FxHashSet::default();
@@ -396,19 +648,19 @@ impl Progress<'_> {
             match node {
                 Node::Last => {
                     let ff = self.arena.ff();
-                    self.obligation(ff, Kind::Weak)?;
+                    self.register(ff, Kind::Weak)?;
                 }
                 Node::Next(a) => {
-                    self.obligation(a, Kind::Strong)?;
+                    self.register(a, Kind::Strong)?;
                 }
                 Node::WeakNext(a) => {
-                    self.obligation(a, Kind::Weak)?;
+                    self.register(a, Kind::Weak)?;
                 }
                 Node::Until(..) | Node::StrongRelease(..) | Node::Eventually(_) => {
-                    self.obligation(g, Kind::Strong)?;
+                    self.register(g, Kind::Strong)?;
                 }
                 Node::Release(..) | Node::WeakUntil(..) | Node::Always(_) => {
-                    self.obligation(g, Kind::Weak)?;
+                    self.register(g, Kind::Weak)?;
                 }
                 Node::Diamond(r, a) => {
                     self.discover_diamond(r, a, &mut seen_diamonds, &mut stack)?
@@ -438,7 +690,7 @@ impl Progress<'_> {
         match self.arena.regex_node(r).clone() {
             RegexNode::Letter(p) => {
                 stack.push(p);
-                self.obligation(phi, Kind::Plain)?;
+                self.register(phi, Kind::Plain)?;
             }
             RegexNode::Test(psi) => stack.push(psi),
             RegexNode::Choice(x, y) => {
@@ -624,10 +876,10 @@ impl Progress<'_> {
         loop {
             self.refresh_if_implied(memos);
             let (ob, tt) = (self.obligation_base(), self.tt_id);
-            let replacement = &self.replacement;
+            let known = (&self.replacement[..], &self.closed_of);
             let memo = &mut memos.composed;
             let composed = obligations.with_manager_shared(|m, e| {
-                compose(m, e, memo, replacement, (ob, tt))?;
+                compose(m, e, memo, known, (ob, tt))?;
                 Ok(memo[node_id(e)].clone())
             });
             let mut t = match composed {
@@ -669,21 +921,19 @@ impl Progress<'_> {
     ) -> Res<Result<Ref, usize>> {
         let (k, ob, tt) = (self.ws.fluents, self.obligation_base(), self.tt_id);
         let replacement = &self.replacement;
-        let composed = |memos: &mut Memos, e| match compose(
-            m,
-            e,
-            &mut memos.composed,
-            replacement,
-            (ob, tt),
-        ) {
-            Ok(()) => Ok(Ok(())),
-            Err(Stop::Need(i)) => Ok(Err(i)),
-            Err(Stop::Full) => Err(Fail::Full),
-        };
+        let known = (&replacement[..], &self.closed_of);
+        let composed =
+            |memos: &mut Memos, e| match compose(m, e, &mut memos.composed, known, (ob, tt)) {
+                Ok(()) => Ok(Ok(())),
+                Err(Stop::Need(i)) => Ok(Err(i)),
+                Err(Stop::Full) => Err(Fail::Full),
+            };
+        let fresh = |id| !memos.composed.contains(id) && self.closed_of.get(id).is_none();
         let node = match m.get_node(e) {
-            DdNode::Inner(node) if !memos.composed.contains(node_id(e)) => node,
+            DdNode::Inner(node) if fresh(node_id(e)) => node,
             _ => {
-                // A constant, or the function of a node composed for an earlier state.
+                // A constant, a closed literal (composed to its progression), or the function
+                // of a node composed for an earlier state.
                 if let Err(i) = composed(memos, e)? {
                     return Ok(Err(i));
                 }
@@ -733,21 +983,39 @@ impl Progress<'_> {
     fn forget_progressions(&mut self) {
         self.cache.clear();
         self.replacement.clear();
+        self.mention_memo.clear();
+        self.restricted.iter_mut().for_each(NodeMap::clear);
     }
 }
 
 /// Replace every obligation variable of `e` (variable `ob + i` is obligation `i`) by its
 /// progression `replacement[i]`, all at once (composition): one if-then-else per node not
 /// already in `memo`, children first; `memo` then holds the result of `e`.
+///
+/// The closed literal of an obligation `b` (`closed_of` names its node) composes to `δ(b)`
+/// itself, with no if-then-else: it is `b` or'ed with the obligations `a` known to imply it,
+/// whose progressions lie below `δ(b)`. For every rule of [`implies_at_letters`] that proves
+/// `a ⇒ b`, `δ(a) ≤ δ(b)` follows from the same rule for the operands (`δ` is monotone in
+/// them) and, where it reaches an obligation (`X[!] x ⇒ X[!] y`, `a U b ⇒ c U d`, …), from
+/// the closed literals, which order the obligations' variables as their implications do.
+/// A state in a chain of n implications (nested untils, releases) is such a literal, and
+/// composing it or'ed n progressions of n nodes each.
 fn compose<'id>(
     m: &Mgr<'id>,
     e: DdRef<'_, DdEdge<'id>>,
     memo: &mut NodeMap<Dd>,
-    replacement: &[Option<Dd>],
+    (replacement, closed_of): (&[Option<Dd>], &NodeIndex),
     (ob, tt): (usize, u32),
 ) -> Result<(), Stop> {
     let id = node_id(e);
     if memo.contains(id) {
+        return Ok(());
+    }
+    if let Some(j) = closed_of.get(id) {
+        let Some(r) = replacement.get(j as usize).and_then(Option::as_ref) else {
+            return Err(Stop::Need(j as usize));
+        };
+        memo.insert(id, r.clone());
         return Ok(());
     }
     let DdNode::Inner(node) = m.get_node(e) else {
@@ -759,8 +1027,8 @@ fn compose<'id>(
         return Err(Stop::Need(i));
     };
     let (hi, lo) = Dd::cofactors_node((), node);
-    compose(m, hi, memo, replacement, (ob, tt))?;
-    compose(m, lo, memo, replacement, (ob, tt))?;
+    compose(m, hi, memo, (replacement, closed_of), (ob, tt))?;
+    compose(m, lo, memo, (replacement, closed_of), (ob, tt))?;
     let (h, l) = (&memo[node_id(hi)], &memo[node_id(lo)]);
     let edge = ite_above(m, [r, h, l].map(|d| d.as_edge(m)), tt, ITE_ABOVE_DEPTH)
         .map_err(|_| Stop::Full)?;
@@ -809,7 +1077,351 @@ fn ite_above<'id>(
         .get_or_insert(<Mgr<'id> as Manager>::InnerNode::new(x, [hi, lo]))
 }
 
+/// What the progression of a formula can mention of the obligations: whether any, and an
+/// obligation that all of them imply (`weakest`) and one that implies all of them
+/// (`strongest`), where one is known (through implications found directly, see
+/// [`Progress::implies_known`]).
+#[derive(Clone, Copy, Debug)]
+struct Mentions {
+    any: bool,
+    weakest: Option<usize>,
+    strongest: Option<usize>,
+}
+
+impl Mentions {
+    const NONE: Mentions = Mentions {
+        any: false,
+        weakest: None,
+        strongest: None,
+    };
+    const UNKNOWN: Mentions = Mentions {
+        any: true,
+        weakest: None,
+        strongest: None,
+    };
+    fn one(i: usize) -> Mentions {
+        Mentions {
+            any: true,
+            weakest: Some(i),
+            strongest: Some(i),
+        }
+    }
+}
+
+/// `e` with every variable at level `ob` or below set to `value`, into `memo` (children first,
+/// with an explicit stack: the depth is the number of fluents).
+fn restrict_in<'id>(
+    m: &Mgr<'id>,
+    root: DdRef<'_, DdEdge<'id>>,
+    ob: u32,
+    value: bool,
+    memo: &mut NodeMap<Dd>,
+) -> oxidd::util::AllocResult<()> {
+    let mut stack = vec![(root, false)];
+    while let Some((e, ready)) = stack.pop() {
+        let id = node_id(e);
+        if memo.contains(id) {
+            continue;
+        }
+        let DdNode::Inner(node) = m.get_node(e) else {
+            memo.insert(id, Dd::from_edge_ref(m, e));
+            continue;
+        };
+        let (hi, lo) = Dd::cofactors_node((), node);
+        let level = node.level();
+        let children: &[_] = if level >= ob {
+            if value { &[hi] } else { &[lo] }
+        } else {
+            &[hi, lo]
+        };
+        if !ready {
+            stack.push((e, true));
+            stack.extend(children.iter().map(|&c| (c, false)));
+            continue;
+        }
+        let result = if level >= ob {
+            memo[node_id(children[0])].clone()
+        } else {
+            let (h, l) = (&memo[node_id(hi)], &memo[node_id(lo)]);
+            if h == l {
+                h.clone()
+            } else {
+                let node = <Mgr<'id> as Manager>::InnerNode::new(
+                    level,
+                    [m.clone_edge(h.as_edge(m)), m.clone_edge(l.as_edge(m))],
+                );
+                Dd::from_edge(m, m.level(level).get_or_insert(node)?)
+            }
+        };
+        memo.insert(id, result);
+    }
+    Ok(())
+}
+
+/// How many steps down the two formulas [`implies_at_letters`] takes before it gives up.
 const IMPLICATION_DEPTH: u32 = 8;
+
+/// The implications known between obligations, and an index that finds the pairs worth
+/// checking without trying every pair.
+///
+/// A proof of `a ⇒ b` by [`implies_at_letters`] follows, in every rule, one premise down to a
+/// leaf (`a' = b'`, `b'` true or `a'` false): the successful operand of a conjunction or
+/// disjunction, and the second operand of a pair of untils. Along that path `a'` moves only by
+/// [`Side::Down`] steps and `b'` only by [`Side::Up`] steps, each at most
+/// [`IMPLICATION_DEPTH`] times. So `a ⇒ b` can be proved only if the nodes that `a` reaches
+/// down meet those that `b` reaches up (or one of them reaches its side's constant), and a new
+/// obligation is checked only against the obligations whose reach meets its own: in a chain of
+/// n untils about 17 each, where checking all pairs costs n²/2 proofs (a second at n = 1000).
+#[derive(Default)]
+struct Implications {
+    /// For each obligation, those found to imply it (directly: not closed transitively).
+    implied_by: Vec<Vec<usize>>,
+    /// For each node, the obligations that reach it down, and those that reach it up.
+    down: FxHashMap<Formula, Vec<usize>>,
+    up: FxHashMap<Formula, Vec<usize>>,
+    /// Obligations that reach false down (they may imply any obligation), or true up.
+    down_wild: Vec<usize>,
+    up_wild: Vec<usize>,
+    /// Per obligation, the last search (two per new obligation) that collected it as a
+    /// candidate, so that each is collected once without clearing the marks.
+    mark: Vec<usize>,
+}
+
+/// The state of Tarjan's algorithm ([`Implications::groups`]); `calls` is its explicit call
+/// stack, of vertices with the next edge to follow.
+struct Tarjan {
+    index: Vec<usize>,
+    low: Vec<usize>,
+    on_stack: Vec<bool>,
+    stack: Vec<usize>,
+    calls: Vec<(usize, usize)>,
+    counter: usize,
+}
+
+impl Tarjan {
+    fn visit(&mut self, v: usize) {
+        (self.index[v], self.low[v]) = (self.counter, self.counter);
+        self.counter += 1;
+        self.stack.push(v);
+        self.on_stack[v] = true;
+        self.calls.push((v, 0));
+    }
+}
+
+/// The two directions of [`Implications`]' reach.
+#[derive(Clone, Copy)]
+enum Side {
+    /// From the implying formula: into a conjunct, under `G`, `F`, `X[!]` and `WX`, to the
+    /// second operand of `U`, `R` and `M`.
+    Down,
+    /// From the implied formula: into a disjunct, under `F`, `G`, `X[!]` and `WX`, to the
+    /// second operand of `U` and `W`.
+    Up,
+}
+
+/// The nodes `f` reaches on `side` within [`IMPLICATION_DEPTH`] steps, and whether one of them
+/// is the constant a proof can end on there (false down, true up).
+fn reach(arena: &Arena, f: Formula, side: Side) -> (Vec<Formula>, bool) {
+    let mut seen = rustc_hash::FxHashSet::default();
+    seen.insert(f);
+    let mut all = vec![f];
+    let mut layer = 0..1;
+    for _ in 0..IMPLICATION_DEPTH {
+        for i in layer.clone() {
+            let g = all[i];
+            let mut step = |h: Formula| {
+                if seen.insert(h) {
+                    all.push(h);
+                }
+            };
+            match (side, arena.node(g)) {
+                (Side::Down, Node::And(cs)) | (Side::Up, Node::Or(cs)) => {
+                    cs.iter().for_each(|&c| step(c))
+                }
+                (_, Node::Always(x) | Node::Eventually(x) | Node::Next(x) | Node::WeakNext(x))
+                | (_, Node::Until(_, x))
+                | (Side::Down, Node::Release(_, x) | Node::StrongRelease(_, x))
+                | (Side::Up, Node::WeakUntil(_, x)) => step(*x),
+                _ => {}
+            }
+        }
+        layer = layer.end..all.len();
+    }
+    let constant = all.iter().any(|&g| match side {
+        Side::Down => matches!(arena.node(g), Node::Ff | Node::False),
+        Side::Up => matches!(arena.node(g), Node::Tt | Node::True),
+    });
+    (all, constant)
+}
+
+impl Implications {
+    /// Check obligation `i` (the newest) against the others whose reach meets its own, with
+    /// `implies(a, b)` deciding whether obligation `a` implies obligation `b`; record what
+    /// holds, index `i`, and say whether an implication was found.
+    fn add(
+        &mut self,
+        i: usize,
+        (down, down_wild): (Vec<Formula>, bool),
+        (up, up_wild): (Vec<Formula>, bool),
+        mut implies: impl FnMut(usize, usize) -> bool,
+    ) -> bool {
+        debug_assert_eq!(self.implied_by.len(), i);
+        self.implied_by.push(Vec::new());
+        self.mark.push(usize::MAX);
+        let mut changed = false;
+        // `i ⇒ j`: i's reach down meets j's reach up; then `j ⇒ i` the other way round.
+        for (search, mine, wild, theirs, their_wild, i_implies) in [
+            (2 * i, &down, down_wild, &self.up, &self.up_wild, true),
+            (2 * i + 1, &up, up_wild, &self.down, &self.down_wild, false),
+        ] {
+            let mut candidates: Vec<usize> = Vec::new();
+            let mut take = |j: usize, mark: &mut Vec<usize>| {
+                if mark[j] != search {
+                    mark[j] = search;
+                    candidates.push(j);
+                }
+            };
+            if wild {
+                (0..i).for_each(|j| take(j, &mut self.mark));
+            } else {
+                for x in mine {
+                    for &j in theirs.get(x).into_iter().flatten() {
+                        take(j, &mut self.mark);
+                    }
+                }
+                their_wild.iter().for_each(|&j| take(j, &mut self.mark));
+            }
+            for j in candidates {
+                let (a, b) = if i_implies { (i, j) } else { (j, i) };
+                if implies(a, b) {
+                    self.implied_by[b].push(a);
+                    changed = true;
+                }
+            }
+        }
+        for x in down {
+            self.down.entry(x).or_default().push(i);
+        }
+        for x in up {
+            self.up.entry(x).or_default().push(i);
+        }
+        if down_wild {
+            self.down_wild.push(i);
+        }
+        if up_wild {
+            self.up_wild.push(i);
+        }
+        changed
+    }
+
+    /// The obligations in groups that imply one another (the strongly connected components of
+    /// "implied by"), each group after every group with a member implying one of its own
+    /// (Tarjan's algorithm, with an explicit stack); and the group of each obligation.
+    fn groups(&self) -> (Vec<Vec<usize>>, Vec<usize>) {
+        let n = self.implied_by.len();
+        let mut t = Tarjan {
+            index: vec![usize::MAX; n],
+            low: vec![0; n],
+            on_stack: vec![false; n],
+            stack: Vec::new(),
+            calls: Vec::new(),
+            counter: 0,
+        };
+        let mut groups = Vec::new();
+        let mut group_of = vec![0; n];
+        for root in 0..n {
+            if t.index[root] != usize::MAX {
+                continue;
+            }
+            t.visit(root);
+            while let Some(&mut (v, ref mut edge)) = t.calls.last_mut() {
+                if let Some(&w) = self.implied_by[v].get(*edge) {
+                    *edge += 1;
+                    if t.index[w] == usize::MAX {
+                        t.visit(w);
+                    } else if t.on_stack[w] {
+                        t.low[v] = t.low[v].min(t.index[w]);
+                    }
+                    continue;
+                }
+                t.calls.pop();
+                if let Some(&(u, _)) = t.calls.last() {
+                    t.low[u] = t.low[u].min(t.low[v]);
+                }
+                if t.low[v] == t.index[v] {
+                    let mut group = Vec::new();
+                    while let Some(w) = t.stack.pop() {
+                        t.on_stack[w] = false;
+                        group_of[w] = groups.len();
+                        group.push(w);
+                        if w == v {
+                            break;
+                        }
+                    }
+                    group.sort_unstable();
+                    groups.push(group);
+                }
+            }
+        }
+        (groups, group_of)
+    }
+
+    /// An order of the obligations' variables with every obligation above those that imply
+    /// it (the weaker above the stronger), otherwise in the order they were found: the closed
+    /// literal of an obligation (see [`Progress::close`]) is then its variable over the
+    /// closed literals of those that imply it, so in a chain of implications (nested untils
+    /// or releases) each closed literal is one node on top of the next one's, and the
+    /// composition of a state is one if-then-else on top of that of another state. In the
+    /// order found, the chain of releases `p1 R (p2 R … (pn R q))` has its strongest obligation
+    /// on top: every closed literal is a chain of its own and costs its state n compositions
+    /// (n = 200: 106 s). `order[level] = obligation`.
+    fn level_order(&self) -> Vec<usize> {
+        let (groups, group_of) = self.groups();
+        // Group g must come after the groups of the obligations its members imply.
+        let mut later: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
+        let mut waiting = vec![0usize; groups.len()];
+        for (b, by) in self.implied_by.iter().enumerate() {
+            for &a in by {
+                let (gb, ga) = (group_of[b], group_of[a]);
+                if ga != gb {
+                    later[gb].push(ga);
+                    waiting[ga] += 1;
+                }
+            }
+        }
+        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(usize, usize)>> = groups
+            .iter()
+            .enumerate()
+            .filter(|&(g, _)| waiting[g] == 0)
+            .map(|(g, members)| std::cmp::Reverse((members[0], g)))
+            .collect();
+        let mut order = Vec::with_capacity(self.implied_by.len());
+        while let Some(std::cmp::Reverse((_, g))) = ready.pop() {
+            order.extend_from_slice(&groups[g]);
+            for &h in &later[g] {
+                waiting[h] -= 1;
+                if waiting[h] == 0 {
+                    ready.push(std::cmp::Reverse((groups[h][0], h)));
+                }
+            }
+        }
+        order
+    }
+
+    /// Renumber the obligations: obligation `old` becomes `new_of[old]`.
+    fn renumber(&mut self, new_of: &[usize]) {
+        let mut implied_by = vec![Vec::new(); new_of.len()];
+        for (old, by) in std::mem::take(&mut self.implied_by).into_iter().enumerate() {
+            implied_by[new_of[old]] = by.into_iter().map(|a| new_of[a]).collect();
+        }
+        self.implied_by = implied_by;
+        let lists = self.down.values_mut().chain(self.up.values_mut());
+        for list in lists.chain([&mut self.down_wild, &mut self.up_wild]) {
+            list.iter_mut().for_each(|i| *i = new_of[*i]);
+        }
+        self.mark.iter_mut().for_each(|m| *m = usize::MAX);
+    }
+}
 
 /// Does `a` imply `b` at every position that has a letter (i < n)? A sound, incomplete
 /// syntactic check (monotonicity of the temporal operators and the unfolding laws), bounded in
@@ -1148,37 +1760,9 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn run(&self, ws: &mut Workspace, arena: &mut Arena) -> Res<(SharedDfa, Construction)> {
-        let (tt, ff, tt_id, nodes_before) = ws.constants()?;
-        let first_var = ws.var.len();
-        ws.add_vars(1 + self.memory.len())?;
-        let mut p = Progress {
-            arena,
-            ws,
-            tt,
-            ff,
-            fluent_var: self.fluent_var,
-            first_var,
-            memory: self.memory,
-            memory_index: self
-                .memory
-                .iter()
-                .enumerate()
-                .map(|(i, &m)| (m, i))
-                .collect(),
-            has_past: self.has_past,
-            obligations: Vec::new(),
-            obligation_index: FxHashMap::default(),
-            implied_by: Vec::new(),
-            implications_changed: false,
-            cache: FxHashMap::default(),
-            replacement: Vec::new(),
-            tt_id,
-            path: Vec::new(),
-            visiting: Vec::new(),
-            end_visiting: Vec::new(),
-            first: true,
-            mem: vec![false; self.memory.len()],
-        };
+        let (mut p, nodes_before) =
+            Progress::new(arena, ws, self.fluent_var, self.memory, self.has_past)?;
+        let first_var = p.first_var;
 
         // State 0 is the initial state, kept apart from every other state because it alone
         // decides the empty trace (a later state with the same obligations may accept where it
@@ -1192,8 +1776,10 @@ impl Run<'_> {
             (false, true) => Kind::Weak,
             (false, false) => Kind::Strong,
         };
-        let root_obligation = p.obligation(self.root, root_kind)?;
+        p.register(self.root, root_kind)?;
         p.discover(self.root)?;
+        p.seal()?;
+        let root_obligation = p.obligation(self.root, root_kind)?;
         let accepts_at_end = p.accepting(&root_obligation, &mut NodeMap::default());
         let initial_accepting = match self.config.empty_trace {
             EmptyTrace::Exclude => false,
@@ -1502,6 +2088,7 @@ fn rebuild(p: &mut Progress<'_>, portable: &Portable, old_first: u32) -> Res<(Ve
     (p.tt, p.ff, p.tt_id) = (tt, ff, tt_id);
     p.first_var = p.ws.var.len();
     p.ws.add_vars(1 + p.memory.len() + p.obligations.len())?;
+    p.close()?;
     let (fluents, first) = (p.ws.fluents as u32, p.first_var as u32);
     let level = |l: u32| {
         if l < fluents {
@@ -1741,6 +2328,204 @@ mod tests {
             made_above > 200,
             "the node-by-node case was met {made_above} times"
         );
+    }
+
+    /// A progression set up for `f` as a run sets it up: obligations registered from the root
+    /// and discovered, variables laid out.
+    fn with_progress<T>(text: &str, body: impl FnOnce(&mut Progress<'_>, Formula) -> T) -> T {
+        let (mut arena, f, alphabet, _) = parsed(text);
+        with_progress_of(&mut arena, f, &alphabet, body)
+    }
+
+    fn with_progress_of<T>(
+        arena: &mut Arena,
+        f: Formula,
+        alphabet: &Arc<Alphabet>,
+        body: impl FnOnce(&mut Progress<'_>, Formula) -> T,
+    ) -> T {
+        let fluent_var: FxHashMap<Atom, usize> = arena
+            .atoms(f)
+            .into_iter()
+            .map(|a| (a, alphabet.fluent(arena.atom_name(a)).unwrap().index()))
+            .collect();
+        let memory = memory_of(arena, f).unwrap();
+        let has_past = arena.has_past(f);
+        let mut ws = Workspace::new(alphabet);
+        let Ok((mut p, _)) = Progress::new(arena, &mut ws, &fluent_var, &memory, has_past) else {
+            panic!("a fresh manager holds the set-up");
+        };
+        let kind = if p.at_end(f) {
+            Kind::Weak
+        } else {
+            Kind::Strong
+        };
+        assert!(p.register(f, kind).is_ok());
+        assert!(p.discover(f).is_ok());
+        assert!(p.seal().is_ok());
+        body(&mut p, f)
+    }
+
+    /// The reach index finds exactly the implications that checking every ordered pair finds,
+    /// over the subformulas of random formulas (as if each were an obligation).
+    #[test]
+    fn the_reach_index_finds_every_implication_that_all_pairs_find() {
+        use crate::syntax::random::{RandomConfig, random_formula};
+        use rand::SeedableRng;
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+        let config = RandomConfig {
+            atoms: 2,
+            max_depth: 6,
+            ldlf: false,
+            ..RandomConfig::default()
+        };
+        let mut found = 0;
+        for _ in 0..300 {
+            let mut arena = Arena::new();
+            let f = random_formula(&mut arena, &mut rng, &config);
+            let subs = arena.subformulas(f);
+            let proves = |a: usize, b: usize| {
+                implies_at_letters(&arena, subs[a], subs[b], IMPLICATION_DEPTH)
+            };
+            let mut index = Implications::default();
+            for (i, &g) in subs.iter().enumerate() {
+                let (down, up) = (reach(&arena, g, Side::Down), reach(&arena, g, Side::Up));
+                index.add(i, down, up, proves);
+            }
+            for b in 0..subs.len() {
+                let mut by_index = index.implied_by[b].clone();
+                by_index.sort_unstable();
+                let all: Vec<usize> = (0..subs.len())
+                    .filter(|&a| a != b && proves(a, b))
+                    .collect();
+                assert_eq!(
+                    by_index,
+                    all,
+                    "{}",
+                    crate::syntax::print::to_string(&arena, f, crate::syntax::Dialect::Default)
+                );
+                found += all.len();
+            }
+        }
+        assert!(found > 500, "{found} implications found");
+    }
+
+    /// For every implication `a ⇒ b` recorded between obligations, `δ(a) ≤ δ(b)`: what lets a
+    /// closed literal compose to its own obligation's progression ([`compose`]).
+    #[test]
+    fn progressions_follow_the_implications_recorded() {
+        use crate::syntax::random::{RandomConfig, random_formula};
+        use rand::SeedableRng;
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(9);
+        let config = RandomConfig {
+            atoms: 2,
+            max_depth: 6,
+            past: false,
+            ..RandomConfig::default()
+        };
+        let mut checked = 0;
+        for _ in 0..300 {
+            let mut arena = Arena::new();
+            let f = random_formula(&mut arena, &mut rng, &config);
+            let alphabet = Arc::new(Alphabet::new(["p0", "p1"]).unwrap());
+            checked += with_progress_of(&mut arena, f, &alphabet, |p, _| {
+                let mut checked = 0;
+                for b in 0..p.obligations.len() {
+                    for a in p.implications.implied_by[b].clone() {
+                        let (da, db) = (p.delta(p.obligations[a].0), p.delta(p.obligations[b].0));
+                        let (Ok(da), Ok(db)) = (da, db) else {
+                            panic!("the manager holds small progressions");
+                        };
+                        assert!(da.imp(&db).unwrap() == p.tt, "{a} ⇒ {b}");
+                        checked += 1;
+                    }
+                }
+                checked
+            });
+        }
+        assert!(checked > 100, "{checked} implications checked");
+    }
+
+    /// The unfolding of a fixpoint through an absorbed literal gives the very function of the
+    /// plain unfolding, and chains of untils and releases take that path at every link.
+    #[test]
+    fn absorbed_unfoldings_equal_the_plain_ones() {
+        let chains = [
+            "p1 U (p2 U (p3 U (p4 U p5)))",
+            "p1 R (p2 R (p3 R (p4 R q)))",
+            "p1 W (p2 W (p3 M (p4 U p5)))",
+            "F(a & F(b & X[!] F c)) | G(a -> G(b | G c))",
+            "(a U (b U c)) & (b R (a R c)) & F(a U b)",
+        ];
+        for text in chains {
+            with_progress(text, |p, _| {
+                for i in 0..p.obligations.len() {
+                    let (f, _) = p.obligations[i];
+                    let node = p.arena.node(f).clone();
+                    let (a, b, or) = match node {
+                        Node::Until(a, b) | Node::WeakUntil(a, b) => (Some(a), b, true),
+                        Node::Release(a, b) | Node::StrongRelease(a, b) => (Some(a), b, false),
+                        Node::Eventually(b) => (None, b, true),
+                        Node::Always(b) => (None, b, false),
+                        _ => continue,
+                    };
+                    let got = p.delta(f).unwrap();
+                    let again = p.closed[i].clone();
+                    let db = p.delta(b).unwrap();
+                    let plain = match (a.map(|a| p.delta(a).unwrap()), or) {
+                        (Some(da), true) => db.or(&da.and(&again).unwrap()).unwrap(),
+                        (Some(da), false) => db.and(&da.or(&again).unwrap()).unwrap(),
+                        (None, true) => db.or(&again).unwrap(),
+                        (None, false) => db.and(&again).unwrap(),
+                    };
+                    assert!(got == plain, "{text}: obligation {i}");
+                }
+            });
+        }
+    }
+
+    /// In chains of n untils and of n releases every obligation implies the next, so each
+    /// state is a closed literal and each unfolding is absorbed: the nodes made stay linear in
+    /// n (quadratic when every pair of the chain's literals is joined).
+    #[test]
+    fn chains_of_untils_and_releases_make_linear_nodes() {
+        use crate::scale::Family;
+        for family in [Family::NestedUntil, Family::ReleaseChain] {
+            for n in [100, 400] {
+                let mut arena = Arena::new();
+                let f = family.build(&mut arena, n, 0);
+                let names: Vec<String> = arena
+                    .atoms(f)
+                    .into_iter()
+                    .map(|a| arena.atom_name(a).to_owned())
+                    .collect();
+                let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+                let (d, c) = fresh(&mut arena, f, &alphabet, &TranslateConfig::default());
+                assert_eq!(d.num_states() as u64, family.expected_states(n).unwrap());
+                assert!(
+                    c.peak_bdd_nodes < 16 * n,
+                    "{family:?} {n}: {}",
+                    c.peak_bdd_nodes
+                );
+                // Every link's unfolding is absorbed.
+                with_progress_of(&mut arena, f, &alphabet, |p, _| {
+                    for (i, &(g, _)) in p.obligations.clone().iter().enumerate() {
+                        let (or, b) = match *p.arena.node(g) {
+                            Node::Until(_, b) => (true, b),
+                            Node::Release(_, b) => (false, b),
+                            _ => continue,
+                        };
+                        let m = p.mentions(b);
+                        let absorbed = match (or, m.weakest, m.strongest) {
+                            _ if !m.any => true,
+                            (true, Some(w), _) => p.implies_known(w, i),
+                            (false, _, Some(s)) => p.implies_known(i, s),
+                            _ => false,
+                        };
+                        assert!(absorbed, "{family:?} {n}: obligation {i}");
+                    }
+                });
+            }
+        }
     }
 
     #[test]
