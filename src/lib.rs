@@ -38,7 +38,8 @@
 //! [`syntax`] (formulas, parsing, printing, NNF) → [`spec`] (spec documents) → [`semantics`]
 //! (the reference evaluator) → [`trace`] (trace files) → [`alphabet`] (fluents and guards) →
 //! [`automaton`] (the `Dfa` type) → [`minimize`], [`product`], [`translate`], [`export`] →
-//! [`monitor`] → [`env`], [`bolt`], [`agent`] → [`scale`] (scaling studies).
+//! [`monitor`] → [`env`], [`bolt`], [`agent`] → [`scale`] (scaling studies); [`platform`] (the
+//! operating system's controls) stands apart.
 
 pub mod agent;
 pub mod alphabet;
@@ -49,6 +50,7 @@ pub mod error;
 pub mod export;
 pub mod minimize;
 pub mod monitor;
+pub mod platform;
 pub mod product;
 pub mod scale;
 pub mod semantics;

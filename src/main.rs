@@ -37,9 +37,9 @@ enum Command {
 fn main() -> ExitCode {
     // Transparent huge pages are left to the system unless BOLT_HUGE_PAGES=0: on some virtual
     // machines their first touch is far slower than that of 4 KiB pages (see
-    // `translate::pages`). It changes speed only, so a system without the switch just goes on.
+    // `platform`). It changes speed only, so a system without the switch just goes on.
     if std::env::var_os("BOLT_HUGE_PAGES").is_some_and(|v| v == "0") {
-        let _ = bolt::translate::disable_huge_pages();
+        let _ = bolt::platform::disable_huge_pages();
     }
     let cli = Cli::parse();
     let outcome = match cli.command {

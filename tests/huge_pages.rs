@@ -54,8 +54,8 @@ fn huge_pages_are_off_where_bolt_says_so() {
     assert_eq!(bolt_thp(None), Some(inherited));
     assert_eq!(bolt_thp(Some("0")), Some(false));
 
-    assert!(bolt::translate::disable_huge_pages().unwrap());
-    assert!(bolt::translate::huge_pages_disabled());
+    assert!(bolt::platform::disable_huge_pages().unwrap());
+    assert!(bolt::platform::huge_pages_disabled());
     assert_eq!(thp_enabled("self"), Some(false));
     let child = Command::new("sh")
         .args(["-c", "grep THP_enabled /proc/self/status"])

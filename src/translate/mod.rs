@@ -2,7 +2,7 @@
 //!
 //! Two strategies that must agree (the tests compare them):
 //! - [`Strategy::Direct`]: progression of the whole formula, symbolic over all letters at once
-//!   (see `direct.rs`);
+//!   (see `direct/`);
 //! - [`Strategy::Compositional`]: the Boolean structure above the temporal operators is split,
 //!   each temporal part is translated directly and minimized, and the parts are combined by
 //!   products, smallest first, stopping early when a conjunction becomes empty.
@@ -13,9 +13,7 @@
 
 mod compositional;
 mod direct;
-mod node_map;
 mod order;
-mod pages;
 
 use std::sync::Arc;
 
@@ -26,7 +24,6 @@ use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula};
 
 pub use order::VariableOrder;
-pub use pages::{disable_huge_pages, huge_pages_disabled};
 
 /// How to build the DFA.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]

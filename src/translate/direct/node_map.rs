@@ -8,7 +8,7 @@
 //! every state (formulas with past) costs what it holds, not the table's size.
 //!
 //! Memory is what large translations pay for most (its first touch, see
-//! `translate::pages`), so the vectors grow by a quarter, not double (at nth_last n = 24 the
+//! `platform`), so the vectors grow by a quarter, not double (at nth_last n = 24 the
 //! ids end just past 2^26 and doubling gave the state index 2^27 slots, half of them never
 //! used), and the list of entries set stops being kept once it would be longer than an eighth
 //! of the slots: the next clear resets every slot, at most eight times the cost of the entries

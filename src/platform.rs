@@ -1,4 +1,5 @@
-//! Whether this process backs large tables with transparent huge pages.
+//! The operating system's controls that bolt uses: whether this process backs large tables with
+//! transparent huge pages.
 //!
 //! The direct translation's BDD manager (oxidd) asks the kernel for transparent huge pages on
 //! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). Whether that pays depends on the
@@ -21,7 +22,7 @@
 ///
 /// ```
 /// // Affects only speed: translations give the same automata either way.
-/// let switched = bolt::translate::disable_huge_pages().unwrap();
+/// let switched = bolt::platform::disable_huge_pages().unwrap();
 /// assert_eq!(switched, cfg!(target_os = "linux"));
 /// ```
 pub fn disable_huge_pages() -> std::io::Result<bool> {
@@ -41,8 +42,8 @@ pub fn disable_huge_pages() -> std::io::Result<bool> {
 /// Whether huge pages are off for this process (`false` where there is no switch).
 ///
 /// ```
-/// bolt::translate::disable_huge_pages().unwrap();
-/// assert_eq!(bolt::translate::huge_pages_disabled(), cfg!(target_os = "linux"));
+/// bolt::platform::disable_huge_pages().unwrap();
+/// assert_eq!(bolt::platform::huge_pages_disabled(), cfg!(target_os = "linux"));
 /// ```
 pub fn huge_pages_disabled() -> bool {
     #[cfg(target_os = "linux")]
