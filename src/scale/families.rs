@@ -24,6 +24,17 @@ pub enum Family {
     /// `p1 R (p2 R (… (pn R q)))`: n + 3 states (which release is the first still pending,
     /// the released and the failed sinks, and the initial state, which rejects the empty trace).
     ReleaseChain,
+    /// `F(p1 & X[!] F(p2 & X[!] F(… & X[!] F pn)))`: p1, …, pn occur in this order, each after
+    /// the previous one; n + 1 states in a chain (which is the next to occur, or all have).
+    Sequence,
+    /// A binary counter of n bits `c0 … c(n−1)`, 0 at the start and incremented at every step,
+    /// that reaches all ones: 2^(n+1) + 1 states (the value read, whether all ones was read,
+    /// the initial state and the sink; all ones is never read before it is reached).
+    Counter,
+    /// `<(true ; … ; true)*> end` (n letters in the loop): the trace's length is a multiple of n;
+    /// n + 1 states in a cycle (the length modulo n, and the initial state, which rejects the
+    /// empty trace).
+    LengthMod,
     /// `X[!] X[!] … X[!] p` (n strong nexts): n + 3 states.
     Xn,
     /// `F(p & X[!]^n last)`: p holds n positions before the end; 2^(n+1) states.
@@ -49,12 +60,15 @@ pub enum Family {
 
 impl Family {
     /// Every family.
-    pub const ALL: [Family; 14] = [
+    pub const ALL: [Family; 17] = [
         Family::ConjF,
         Family::GConjF,
         Family::GfResp,
         Family::NestedUntil,
         Family::ReleaseChain,
+        Family::Sequence,
+        Family::Counter,
+        Family::LengthMod,
         Family::Xn,
         Family::NthLast,
         Family::BreakoutR2,
@@ -74,6 +88,9 @@ impl Family {
             Family::GfResp => "gf_resp",
             Family::NestedUntil => "nested_until",
             Family::ReleaseChain => "release_chain",
+            Family::Sequence => "sequence",
+            Family::Counter => "counter",
+            Family::LengthMod => "length_mod",
             Family::Xn => "xn",
             Family::NthLast => "nth_last",
             Family::BreakoutR2 => "breakout_r2",
@@ -105,6 +122,8 @@ impl Family {
             Family::GfResp => pow(n).map(|p| p + 1),
             Family::NestedUntil => Some(if n == 1 { 3 } else { n as u64 + 1 }),
             Family::ReleaseChain | Family::Xn => Some(n as u64 + 3),
+            Family::Sequence | Family::LengthMod => Some(n as u64 + 1),
+            Family::Counter => pow(n + 1).map(|p| p + 1),
             Family::NthLast => pow(n + 1),
             Family::BreakoutR2 | Family::BreakoutR3 => Some(if n == 1 { 2 } else { 3 }),
             Family::BreakoutEvR2 => Some(if n == 1 { 4 } else { 3 * n as u64 + 2 }),
@@ -168,6 +187,29 @@ impl Family {
                 }
                 f
             }
+            Family::Sequence => {
+                let mut f = eventually_atom(arena, &format!("p{n}"));
+                for i in (1..n).rev() {
+                    let p = arena.atom_formula(&format!("p{i}"));
+                    let then = arena.next(f);
+                    let both = arena.and2(p, then);
+                    f = arena.eventually(both);
+                }
+                f
+            }
+            Family::Counter => counter(arena, n),
+            Family::LengthMod => {
+                use crate::syntax::RegexNode;
+                let any = arena.true_();
+                let letter = arena.intern_regex(RegexNode::Letter(any));
+                let mut lap = letter;
+                for _ in 1..n {
+                    lap = arena.intern_regex(RegexNode::Seq(lap, letter));
+                }
+                let laps = arena.intern_regex(RegexNode::Star(lap));
+                let end = arena.intern(crate::syntax::Node::End);
+                arena.diamond(laps, end)
+            }
             Family::Xn => {
                 let mut f = arena.atom_formula("p");
                 for _ in 0..n {
@@ -198,6 +240,36 @@ impl Family {
 fn eventually_atom(arena: &mut Arena, name: &str) -> Formula {
     let p = arena.atom_formula(name);
     arena.eventually(p)
+}
+
+/// `!c0 & … & !c(n−1) & G(X[!] true -> (c0 <-> X[!] !c0) & ((c1 <-> X[!] c1) <-> !c0) & …
+/// & ((ci <-> X[!] ci) <-> !(c0 & … & c(i−1))) & …) & F(c0 & … & c(n−1))`: bit i flips
+/// exactly when the bits below it are all ones.
+fn counter(arena: &mut Arena, n: usize) -> Formula {
+    let bits: Vec<Formula> = (0..n).map(|i| arena.atom_formula(&format!("c{i}"))).collect();
+    let mut parts: Vec<Formula> = bits.iter().map(|&c| arena.not(c)).collect();
+    let mut step = Vec::with_capacity(n);
+    for (i, &c) in bits.iter().enumerate() {
+        step.push(if i == 0 {
+            let flipped = arena.not(c);
+            let next = arena.next(flipped);
+            arena.equiv(c, next)
+        } else {
+            let next = arena.next(c);
+            let stays = arena.equiv(c, next);
+            let lower = arena.and(bits[..i].iter().copied());
+            let not_all = arena.not(lower);
+            arena.equiv(stays, not_all)
+        });
+    }
+    let truth = arena.true_();
+    let not_last = arena.next(truth);
+    let steps = arena.and(step);
+    let rule = arena.implies(not_last, steps);
+    parts.push(arena.always(rule));
+    let all = arena.and(bits.iter().copied());
+    parts.push(arena.eventually(all));
+    arena.and(parts)
 }
 
 fn brick(arena: &mut Arena, r: usize, c: usize) -> Formula {
