@@ -40,7 +40,7 @@
 //! [`automaton`] (the `Dfa` type) → [`minimize`], [`product`], [`translate`], [`export`] →
 //! [`monitor`] → [`env`], [`bolt`], [`agent`] → [`scale`] (scaling studies), [`picture`]
 //! (episodes as animated GIFs). [`plot`] (the bundled font, colours and legends of every
-//! picture) depends on none of them.
+//! picture) and [`platform`] (the operating system's controls) depend on none of them.
 
 pub mod agent;
 pub mod alphabet;
@@ -52,6 +52,7 @@ pub mod export;
 pub mod minimize;
 pub mod monitor;
 pub mod picture;
+pub mod platform;
 pub mod plot;
 pub mod product;
 pub mod scale;
