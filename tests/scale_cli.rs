@@ -81,7 +81,7 @@ fn csv_columns_units_and_plot() {
         assert_eq!(cell(row, "expected_states"), by_hand.to_string());
         let secs = |c: &str| cell(row, c).parse::<f64>().unwrap();
         // Seconds, not milliseconds: these members take far less than a second each.
-        for c in ["construct_s", "minimize_s", "total_s", "guards_s"] {
+        for c in ["construct_s", "minimize_s", "total_s"] {
             assert!((0.0..1.0).contains(&secs(c)), "{c} = {}", secs(c));
         }
         // KiB: a running bolt needs more than 100 KiB and (here) less than 4 GiB.

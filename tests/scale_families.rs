@@ -101,24 +101,19 @@ fn study_rows_carry_sizes_and_expected_sizes() {
 }
 
 #[test]
-fn guards_are_measured_unless_the_study_skips_them() {
-    let with = StudyConfig {
+fn edges_and_diagram_nodes_are_counted_on_the_diagram() {
+    let config = StudyConfig {
         repeat: 1,
         ..StudyConfig::default()
     };
-    let without = StudyConfig {
-        guards: false,
-        ..with.clone()
-    };
     let subject = Subject::Family(Family::ConjF);
-    let m = |config: &StudyConfig| measure(&subject, 3, config)[0].measurement.clone().unwrap();
-    let (a, b) = (m(&with), m(&without));
+    let m = measure(&subject, 3, &config)[0].measurement.clone().unwrap();
     // F p1 & F p2 & F p3: 8 states; from the state with k eventualities still open there is
-    // one edge per subset of them that the letter fulfils (2^k): 27 edges in all.
-    assert_eq!(a.edges, Some(27));
-    assert!(a.bdd_nodes.is_some_and(|n| n >= 27) && a.guards_seconds.is_some());
-    assert_eq!((b.edges, b.bdd_nodes, b.guards_seconds), (None, None, None));
-    assert_eq!(b.states, 8);
+    // one edge per subset of them that the letter fulfils (2^k): 27 edges in all. A diagram
+    // node testing p_j maps the rest of the letter to the set of fluents seen; it is fixed by
+    // which of the other two fluents are seen already, so the shared diagram has 3 · 2^2 = 12
+    // nodes.
+    assert_eq!((m.states, m.edges, m.diagram_nodes), (8, 27, 12));
 }
 
 #[test]

@@ -1,33 +1,49 @@
-//! The `Dfa` type: explicit states, transitions labelled by BDD guards over an [`Alphabet`].
+//! The `Dfa` type: explicit states whose transition function is one shared multi-terminal
+//! decision diagram over an [`Alphabet`].
 //!
-//! Invariants (checked by [`Dfa::validate`], which every test and debug build calls):
-//! - the DFA is complete and deterministic: the guards leaving a state are pairwise disjoint,
-//!   none is `false`, and their union is `true`;
-//! - at most one edge per (state, target) pair (guards to the same target are merged);
-//! - every state id on an edge is a state of the DFA.
+//! Each state has a root in one hash-consed table of decision nodes (the crate-internal
+//! `diagram` module); a node tests a fluent, and the leaves are target states. This is the only
+//! representation of transitions: translations and minimizations produce it directly,
+//! hand-built DFAs get it from a [`DfaBuilder`] (which checks and folds explicit guards), and
+//! every query, product, export and compiled stepping form reads it.
 //!
-//! A `Dfa` produced by translation or minimization also keeps the shared transition diagram it
-//! was built from (the crate-internal `diagram` module): `step`, [`Dfa::successors`] and
-//! [`Dfa::num_edges`] are answered from it, and a state's guards are extracted the first time
-//! [`Dfa::edges`] asks for them (so a DFA with millions of edges costs only its diagram until
-//! its guards are needed). Editing the edges builds every guard and drops the diagram.
+//! Invariants (checked by [`Dfa::validate`], which tests and debug builds call):
+//! - the DFA has a state, the initial state exists, and every leaf names a state;
+//! - the diagram is reduced (no node with equal children), shared (no two equal nodes), ordered
+//!   (variables increase along every path, and every variable is a fluent of the alphabet), and
+//!   stored children first;
+//! - hence the DFA is complete and deterministic: every letter leads from every state along one
+//!   path to one target.
+//!
+//! Costs: [`Dfa::step`] walks one root-to-leaf path (no BDD operation, no allocation);
+//! [`Dfa::successors`] walks one state's part of the diagram; [`Dfa::num_edges`] is computed once
+//! from the diagram without listing edges. Per-edge BDD guards ([`Dfa::edges`]) are an on-demand
+//! view, built per state on first use and costly for DFAs with many edges (one biodivine BDD
+//! each); nothing in the library asks for them.
 //!
 //! The state reached after reading a prefix is accepting iff the prefix is in the language; the
 //! initial state stands for the empty word. Queries that need graph algorithms (distances,
-//! reachability, sinks) run on the target graph and never look at individual letters, so their
-//! cost follows the number of states and edges, not 2^fluents.
+//! reachability, sinks) run on the diagram and never look at individual letters, so their
+//! cost follows the number of nodes and states, not 2^fluents.
 
+pub(crate) mod backing;
 pub(crate) mod bdd_util;
+mod builder;
 pub(crate) mod diagram;
+mod guards;
+pub(crate) mod labels;
 mod queries;
 
 use std::sync::{Arc, OnceLock};
 
 use biodivine_lib_bdd::Bdd;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::alphabet::Alphabet;
-use diagram::Backing;
+use backing::Backing;
+use diagram::{Diagram, Ref};
 
+pub use builder::DfaBuilder;
 pub use queries::Distances;
 
 /// A state of a [`Dfa`].
@@ -74,6 +90,20 @@ pub enum InvalidDfa {
     /// The DFA has no state.
     #[error("a DFA needs at least one state")]
     NoStates,
+    /// A guard of the state is a BDD over another number of variables than the alphabet has.
+    #[error("state {0}: a guard is not over the DFA's alphabet")]
+    ForeignGuard(u32),
+    /// A node of the transition diagram breaks an invariant.
+    #[error("transition diagram node {node}: {problem}")]
+    Diagram {
+        /// The node's index.
+        node: u32,
+        /// What is wrong with it.
+        problem: &'static str,
+    },
+    /// The root of a state is not a node of the diagram.
+    #[error("state {0}: its root is not a node of the transition diagram")]
+    BadRoot(u32),
 }
 
 /// A complete deterministic finite automaton over an alphabet of fluents.
@@ -85,107 +115,58 @@ pub enum InvalidDfa {
 /// // "some a has been read": state 0 waits, state 1 accepts forever.
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
 /// let a = ab.literal(ab.fluent("a").unwrap(), true);
-/// let mut dfa = Dfa::new(ab.clone(), 2, StateId(0));
-/// dfa.add_edge(StateId(0), a.not(), StateId(0));
-/// dfa.add_edge(StateId(0), a.clone(), StateId(1));
-/// dfa.add_edge(StateId(1), ab.tt(), StateId(1));
-/// dfa.set_accepting(StateId(1), true);
-/// dfa.validate().unwrap();
+/// let mut b = Dfa::builder(ab.clone(), 2, StateId(0));
+/// b.add_edge(StateId(0), a.not(), StateId(0));
+/// b.add_edge(StateId(0), a.clone(), StateId(1));
+/// b.add_edge(StateId(1), ab.tt(), StateId(1));
+/// b.set_accepting(StateId(1), true);
+/// let dfa = b.build().unwrap();
 /// assert!(dfa.accepts(&[vec![false], vec![true]]));
 /// assert!(!dfa.accepts(&[vec![false]]));
+/// assert_eq!(dfa.successors(StateId(0)), vec![StateId(0), StateId(1)]);
 /// ```
 #[derive(Clone, Debug)]
 pub struct Dfa {
     alphabet: Arc<Alphabet>,
     initial: StateId,
     accepting: Vec<bool>,
-    /// Each state's edges; built on first use from `diagram` when the DFA has one.
-    edges: Vec<OnceLock<Vec<Edge>>>,
-    /// The shared transition diagram this DFA was built from (translations and minimizations),
-    /// dropped as soon as edges are edited.
-    diagram: Option<Arc<Backing>>,
+    transitions: Arc<Backing>,
+    /// Each state's edges, built on first use (the outer table too).
+    guards: OnceLock<Box<[OnceLock<Vec<Edge>>]>>,
     names: Option<Vec<String>>,
 }
 
 impl Dfa {
-    /// A DFA with `states` states, none accepting and no edges yet (not valid until every state
-    /// has a complete set of edges).
-    pub fn new(alphabet: Arc<Alphabet>, states: usize, initial: StateId) -> Self {
-        Dfa {
-            alphabet,
-            initial,
-            accepting: vec![false; states],
-            edges: (0..states).map(|_| OnceLock::from(Vec::new())).collect(),
-            diagram: None,
-            names: None,
-        }
+    /// A builder for a DFA with `states` states (none accepting, no edges yet) and the given
+    /// initial state; see [`DfaBuilder`].
+    pub fn builder(alphabet: Arc<Alphabet>, states: usize, initial: StateId) -> DfaBuilder {
+        DfaBuilder::new(alphabet, states, initial)
     }
 
-    /// A DFA whose transitions are the diagram of `backing` (its leaves are state ids), with
-    /// guards extracted per state when first asked for.
-    pub(crate) fn from_backing(
+    /// A DFA over a diagram whose leaves are state ids; the caller guarantees the invariants.
+    pub(crate) fn from_parts(
         alphabet: Arc<Alphabet>,
-        backing: Backing,
+        diagram: Diagram,
+        roots: Vec<Ref>,
         accepting: Vec<bool>,
         initial: StateId,
-    ) -> Self {
-        Dfa {
+        names: Option<Vec<String>>,
+    ) -> Dfa {
+        debug_assert_eq!(roots.len(), accepting.len());
+        let backing = Backing::new(diagram, roots, alphabet.len() as u16);
+        let dfa = Dfa {
             alphabet,
             initial,
-            edges: (0..accepting.len()).map(|_| OnceLock::new()).collect(),
             accepting,
-            diagram: Some(Arc::new(backing)),
-            names: None,
-        }
+            transitions: Arc::new(backing),
+            guards: OnceLock::new(),
+            names,
+        };
+        debug_assert_eq!(dfa.validate(), Ok(()));
+        dfa
     }
 
-    /// Build every state's edges and drop the diagram, before an edit of the edges.
-    fn detach(&mut self) {
-        if self.diagram.is_some() {
-            for s in 0..self.num_states() {
-                self.edges(StateId(s as u32));
-            }
-            self.diagram = None;
-        }
-    }
-
-    /// Edges of `s`, mutable (the diagram is dropped).
-    fn edges_mut(&mut self, s: StateId) -> &mut Vec<Edge> {
-        self.detach();
-        let cell = &mut self.edges[s.index()];
-        if cell.get().is_none() {
-            *cell = OnceLock::from(Vec::new());
-        }
-        cell.get_mut().expect("initialized just above")
-    }
-
-    /// Add a state and return its id.
-    pub fn add_state(&mut self, accepting: bool) -> StateId {
-        self.detach();
-        self.accepting.push(accepting);
-        self.edges.push(OnceLock::from(Vec::new()));
-        StateId(self.accepting.len() as u32 - 1)
-    }
-
-    /// Add an edge; a guard to a target that already has an edge is merged into it.
-    pub fn add_edge(&mut self, from: StateId, guard: Bdd, to: StateId) {
-        if guard.is_false() {
-            return;
-        }
-        let out = self.edges_mut(from);
-        if let Some(e) = out.iter_mut().find(|e| e.target == to) {
-            e.guard = e.guard.or(&guard);
-        } else {
-            out.push(Edge { guard, target: to });
-        }
-    }
-
-    /// Replace all edges of a state.
-    pub fn set_edges(&mut self, from: StateId, edges: Vec<Edge>) {
-        *self.edges_mut(from) = edges;
-    }
-
-    /// Mark a state accepting or not.
+    /// Mark a state accepting or not (the transitions stay as they are).
     pub fn set_accepting(&mut self, s: StateId, accepting: bool) {
         self.accepting[s.index()] = accepting;
     }
@@ -206,6 +187,13 @@ impl Dfa {
             .as_ref()
             .and_then(|n| n.get(s.index()))
             .map(String::as_str)
+    }
+
+    /// True when every state has a name.
+    pub fn has_state_names(&self) -> bool {
+        self.names
+            .as_ref()
+            .is_some_and(|n| n.len() >= self.num_states())
     }
 
     /// The alphabet.
@@ -233,65 +221,67 @@ impl Dfa {
         self.accepting[s.index()]
     }
 
+    /// Per state, whether it is accepting.
+    pub(crate) fn acceptance(&self) -> &[bool] {
+        &self.accepting
+    }
+
     /// Number of accepting states.
     pub fn num_accepting(&self) -> usize {
         self.accepting.iter().filter(|&&a| a).count()
     }
 
-    /// The edges leaving `s` (for a translated DFA, built from its diagram on first use).
+    /// The edges leaving `s`, one per target with its guard as a biodivine BDD, targets in the
+    /// order of [`Dfa::successors`].
+    ///
+    /// An on-demand view: the guards of a state are read off the diagram the first time they
+    /// are asked for (O(nodes that reach each target) and one BDD allocation per edge) and kept.
+    /// For a DFA with millions of edges, asking for every state's guards costs far more than the
+    /// translation did; the exports, statistics and stepping forms never do.
     pub fn edges(&self, s: StateId) -> &[Edge] {
-        self.edges[s.index()].get_or_init(|| match &self.diagram {
-            Some(b) => b.edges(s, &self.alphabet),
-            None => Vec::new(),
-        })
+        let table = self.guards.get_or_init(|| {
+            (0..self.num_states())
+                .map(|_| OnceLock::new())
+                .collect::<Vec<_>>()
+                .into_boxed_slice()
+        });
+        table[s.index()].get_or_init(|| self.transitions.edges(s, &self.alphabet))
     }
 
-    /// The distinct targets of `s`, in edge order (without building guards when the DFA has a
-    /// diagram).
+    /// How many states' guards have been built from this DFA's diagram so far (by
+    /// [`Dfa::edges`]; clones share the count). Lets a caller check that some work built none.
+    pub fn guards_built(&self) -> usize {
+        self.transitions.guards_built()
+    }
+
+    /// The distinct targets of `s`, in the order a walk of its diagram meets them (false
+    /// branches first). O(nodes of the state's diagram).
     pub fn successors(&self, s: StateId) -> Vec<StateId> {
-        match (&self.diagram, self.edges[s.index()].get()) {
-            (Some(b), None) => b.targets(s),
-            _ => self.edges(s).iter().map(|e| e.target).collect(),
-        }
+        self.transitions.targets(s)
     }
 
-    /// Total number of edges.
+    /// Total number of edges (distinct targets summed over states), computed from the diagram
+    /// once and kept; no edge is listed.
     pub fn num_edges(&self) -> usize {
-        self.states().map(|s| self.successors(s).len()).sum()
+        self.transitions.num_edges()
     }
 
-    /// Total number of BDD nodes over all guards (terminals counted per guard, as biodivine does).
-    /// Builds every guard.
-    pub fn bdd_nodes(&self) -> usize {
-        self.states()
-            .flat_map(|s| self.edges(s))
-            .map(|e| e.guard.size())
-            .sum()
+    /// Nodes of the shared transition diagram (the measure MONA and Spot report for their
+    /// shared multi-terminal BDDs; leaves not counted).
+    pub fn diagram_nodes(&self) -> usize {
+        self.transitions.nodes()
     }
 
-    /// Nodes of the shared transition diagram the DFA was built from, when it has one (the
-    /// measure MONA and Spot report for their shared multi-terminal BDDs).
-    pub fn diagram_nodes(&self) -> Option<usize> {
-        self.diagram.as_ref().map(|b| b.nodes())
+    /// The shared transition diagram.
+    pub(crate) fn backing(&self) -> &Backing {
+        &self.transitions
     }
 
-    /// The shared transition diagram, when the DFA still has one.
-    pub(crate) fn backing(&self) -> Option<&Backing> {
-        self.diagram.as_deref()
-    }
-
-    /// The successor of `s` on a letter (one bool per fluent, in alphabet order).
+    /// The successor of `s` on a letter (one bool per fluent, in alphabet order; fluents past
+    /// the letter's end read as false).
+    #[inline]
     pub fn step(&self, s: StateId, letter: &[bool]) -> StateId {
-        if let (Some(b), None) = (&self.diagram, self.edges[s.index()].get()) {
-            return b.step(s, letter);
-        }
-        for e in self.edges(s) {
-            if crate::alphabet::eval_bdd(&e.guard, letter) {
-                return e.target;
-            }
-        }
-        // Unreachable on a valid DFA; staying put keeps `step` total on invalid ones.
-        s
+        self.transitions.step(s, letter)
     }
 
     /// The state reached from the initial state on a word.
@@ -305,7 +295,7 @@ impl Dfa {
         self.is_accepting(self.run(word))
     }
 
-    /// Check the invariants listed in the module documentation.
+    /// Check the invariants listed in the module documentation. O(nodes + states).
     pub fn validate(&self) -> Result<(), InvalidDfa> {
         let n = self.num_states();
         if n == 0 {
@@ -314,80 +304,210 @@ impl Dfa {
         if self.initial.index() >= n {
             return Err(InvalidDfa::NoSuchState(self.initial.0));
         }
-        for s in self.states() {
-            let out = self.edges(s);
-            let mut union = self.alphabet.ff();
-            for (i, e) in out.iter().enumerate() {
-                if e.target.index() >= n {
-                    return Err(InvalidDfa::NoSuchState(e.target.0));
-                }
-                if e.guard.is_false() {
-                    return Err(InvalidDfa::EmptyGuard(s.0));
-                }
-                for f in &out[..i] {
-                    if f.target == e.target {
-                        return Err(InvalidDfa::DuplicateTarget(s.0, e.target.0));
-                    }
-                    if !f.guard.and(&e.guard).is_false() {
-                        return Err(InvalidDfa::Overlap(s.0, f.target.0, e.target.0));
-                    }
-                }
-                union = union.or(&e.guard);
+        let b = &self.transitions;
+        let nodes = b.diagram.nodes();
+        let fault = |node: usize, problem| InvalidDfa::Diagram {
+            node: node as u32,
+            problem,
+        };
+        let mut seen = FxHashSet::default();
+        for (i, node) in nodes.iter().enumerate() {
+            if node.var as usize >= self.alphabet.len() {
+                return Err(fault(i, "tests a variable that is not a fluent"));
             }
-            if !union.is_true() {
-                return Err(InvalidDfa::Incomplete(s.0));
+            if node.lo == node.hi {
+                return Err(fault(i, "both children are equal"));
+            }
+            for c in [node.lo, node.hi] {
+                match c.target() {
+                    Some(t) if t as usize >= n => return Err(InvalidDfa::NoSuchState(t)),
+                    Some(_) => {}
+                    None if c.index() >= i => {
+                        return Err(fault(i, "a child is not stored before it"));
+                    }
+                    None if nodes[c.index()].var <= node.var => {
+                        return Err(fault(i, "a child does not test a later variable"));
+                    }
+                    None => {}
+                }
+            }
+            if !seen.insert((node.var, node.lo, node.hi)) {
+                return Err(fault(i, "repeats an earlier node"));
+            }
+        }
+        if b.roots.len() != n {
+            return Err(InvalidDfa::BadRoot(b.roots.len().min(n) as u32));
+        }
+        for (s, r) in b.roots.iter().enumerate() {
+            let ok = match r.target() {
+                Some(t) => (t as usize) < n,
+                None => r.index() < nodes.len(),
+            };
+            if !ok {
+                return Err(InvalidDfa::BadRoot(s as u32));
             }
         }
         Ok(())
     }
 
     /// Keep only the states reachable from the initial state, renumbered breadth-first from
-    /// the initial state (edges in their stored order), so printed artefacts are stable.
+    /// the initial state (each state's targets in [`Dfa::successors`] order), so printed
+    /// artefacts are stable. O(nodes + states).
     pub fn reachable_part(&self) -> Dfa {
-        let order = self.bfs_order();
-        if order.len() == self.num_states() && order.iter().enumerate().all(|(i, s)| s.index() == i)
-        {
+        let b = &self.transitions;
+        let (order, _, used) = diagram::bfs_numbering(&b.diagram, &b.roots, self.initial.0);
+        let identity = order.len() == self.num_states()
+            && order.iter().enumerate().all(|(i, &s)| s as usize == i)
+            && used.iter().all(|&u| u);
+        if identity {
             return self.clone();
         }
-        let mut new_id = vec![u32::MAX; self.num_states()];
-        for (i, s) in order.iter().enumerate() {
-            new_id[s.index()] = i as u32;
-        }
-        let mut out = Dfa::new(self.alphabet.clone(), order.len(), StateId(0));
-        for (i, &s) in order.iter().enumerate() {
-            out.accepting[i] = self.is_accepting(s);
-            out.edges[i] = OnceLock::from(
-                self.edges(s)
-                    .iter()
-                    .map(|e| Edge {
-                        guard: e.guard.clone(),
-                        target: StateId(new_id[e.target.index()]),
-                    })
-                    .collect::<Vec<_>>(),
-            );
-        }
-        if let Some(names) = &self.names {
-            out.names = Some(order.iter().map(|s| names[s.index()].clone()).collect());
-        }
-        out
+        diagram::SharedDfa::from_dfa(self).into_dfa(&self.alphabet)
     }
 
-    /// The states reachable from the initial state, in breadth-first order.
+    /// The states reachable from the initial state, in breadth-first order (each state's
+    /// targets in [`Dfa::successors`] order). O(nodes + states).
     pub fn bfs_order(&self) -> Vec<StateId> {
-        let mut seen = vec![false; self.num_states()];
-        let mut order = vec![self.initial];
-        seen[self.initial.index()] = true;
-        let mut head = 0;
-        while head < order.len() {
-            let s = order[head];
-            head += 1;
-            for t in self.successors(s) {
-                if !seen[t.index()] {
-                    seen[t.index()] = true;
-                    order.push(t);
+        let b = &self.transitions;
+        diagram::bfs_numbering(&b.diagram, &b.roots, self.initial.0)
+            .0
+            .into_iter()
+            .map(StateId)
+            .collect()
+    }
+}
+
+/// Two DFAs are equal when they have the same fluents in the same order, the same initial
+/// state, the same accepting states, the same state names (or both none), and every state has
+/// the same successor on every letter. Diagrams are reduced and ordered, so the last is a
+/// structural comparison of the two diagrams: O(nodes).
+impl PartialEq for Dfa {
+    fn eq(&self, other: &Dfa) -> bool {
+        if !self.alphabet.same_as(&other.alphabet)
+            || self.initial != other.initial
+            || self.accepting != other.accepting
+            || self.has_state_names() != other.has_state_names()
+        {
+            return false;
+        }
+        let names_equal = self
+            .states()
+            .all(|s| !self.has_state_names() || self.state_name(s) == other.state_name(s));
+        if !names_equal {
+            return false;
+        }
+        let (x, y) = (self.backing(), other.backing());
+        let mut same: FxHashMap<Ref, Ref> = FxHashMap::default();
+        let mut stack: Vec<(Ref, Ref)> = x.roots.iter().copied().zip(y.roots.iter().copied()).collect();
+        while let Some((a, b)) = stack.pop() {
+            match (a.target(), b.target()) {
+                (Some(s), Some(t)) if s == t => continue,
+                (None, None) => {}
+                _ => return false,
+            }
+            match same.get(&a) {
+                Some(&known) if known == b => continue,
+                Some(_) => return false,
+                None => {
+                    same.insert(a, b);
                 }
             }
+            let (na, nb) = (x.diagram.node(a), y.diagram.node(b));
+            if na.var != nb.var {
+                return false;
+            }
+            stack.push((na.lo, nb.lo));
+            stack.push((na.hi, nb.hi));
         }
-        order
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{Dialect, parse_formula};
+    use crate::translate::{TranslateConfig, translate};
+
+    fn translated(text: &str) -> Dfa {
+        let mut arena = crate::syntax::Arena::new();
+        let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+        translate(&arena, f, &TranslateConfig::default()).unwrap()
+    }
+
+    fn letters(n: usize) -> Vec<Vec<bool>> {
+        (0..1u32 << n)
+            .map(|bits| (0..n).map(|i| bits >> i & 1 == 1).collect())
+            .collect()
+    }
+
+    /// The guards built on demand agree with the diagram's `step` and `successors` on every
+    /// letter, and are counted.
+    #[test]
+    fn guards_agree_with_the_diagram() {
+        let d = translated("G(a -> F b) & (c U (a & X[!] b)) & F(c & !a)");
+        d.validate().unwrap();
+        let n = d.alphabet().len();
+        assert_eq!(d.guards_built(), 0);
+        let edges: usize = d.states().map(|s| d.successors(s).len()).sum();
+        assert_eq!(d.num_edges(), edges);
+        assert_eq!(d.guards_built(), 0, "counting edges builds no guard");
+        for s in d.states() {
+            let targets: Vec<StateId> = d.edges(s).iter().map(|e| e.target).collect();
+            assert_eq!(targets, d.successors(s));
+            for l in letters(n) {
+                let by_guard = d
+                    .edges(s)
+                    .iter()
+                    .find(|e| crate::alphabet::eval_bdd(&e.guard, &l))
+                    .map(|e| e.target);
+                assert_eq!(by_guard, Some(d.step(s, &l)));
+            }
+        }
+        assert_eq!(d.guards_built(), d.num_states());
+    }
+
+    /// Equality compares transition functions, not node numbers: a DFA rebuilt from its own
+    /// guards is equal to it, and changing one target or one acceptance makes it differ.
+    #[test]
+    fn equality_is_by_function() {
+        let d = translated("(a U b) & F(c & X[!] a)");
+        let rebuild = |retarget: Option<StateId>| {
+            let mut b = Dfa::builder(d.alphabet().clone(), d.num_states(), d.initial());
+            for s in d.states() {
+                let mut edges = d.edges(s).to_vec();
+                if let (Some(t), true) = (retarget, s == d.initial()) {
+                    edges = vec![Edge {
+                        guard: d.alphabet().tt(),
+                        target: t,
+                    }];
+                }
+                b.set_edges(s, edges);
+                b.set_accepting(s, d.is_accepting(s));
+            }
+            b.build().unwrap()
+        };
+        assert_eq!(rebuild(None), d);
+        assert_ne!(rebuild(Some(d.initial())), d);
+        let mut flipped = d.clone();
+        flipped.set_accepting(StateId(0), !d.is_accepting(StateId(0)));
+        assert_ne!(flipped, d);
+    }
+
+    /// Moving the initial state leaves unreachable states; the reachable part drops them and
+    /// their nodes, and keeps the language.
+    #[test]
+    fn reachable_part_drops_unreachable_states_and_nodes() {
+        let d = translated("G(a -> F b) & F(c & X[!] a)");
+        for s in d.states() {
+            let mut moved = d.clone();
+            moved.set_initial(s);
+            let r = moved.reachable_part();
+            r.validate().unwrap();
+            assert_eq!(r.num_states(), moved.bfs_order().len());
+            assert!(r.diagram_nodes() <= d.diagram_nodes());
+            assert!(crate::product::equivalent(&r, &moved).unwrap().is_none());
+        }
+        assert_eq!(d.reachable_part(), d);
     }
 }

@@ -32,9 +32,13 @@
 //! other combination of DFA states on the same letters, in terms of learner states and
 //! rewards only: learner code never sees a fluent.
 //!
-//! Costs: DFAs whose guards test at most [`TABLE_MAX_FLUENTS`] fluents are compiled to
-//! transition tables at construction (states × 2^fluents entries), so a step costs one table
-//! read per DFA; others step by walking BDD guards. Stepping allocates nothing.
+//! Costs: every DFA is compiled once into the monitor's stepping form ([`CompiledDfa`], with the
+//! default [`CompileConfig`] limits): a DFA whose diagram tests few enough fluents gets a dense
+//! table, so a step costs one table read per DFA (the table index is gathered from the sensed
+//! fluents once per step, and counterfactual replay reuses it for every combination of DFA
+//! states); others step by walking their decision diagram. A DFA state "cannot reach
+//! acceptance" exactly when its monitor verdict is permanently violated. Stepping allocates
+//! nothing.
 
 use std::sync::Arc;
 
@@ -44,11 +48,7 @@ pub use spec::rules_from_spec;
 
 use crate::automaton::{Dfa, InvalidDfa, StateId};
 use crate::env::{Environment, FluentView, Observation, StepResult};
-
-/// DFAs over at most this many fluents are compiled to transition tables.
-pub const TABLE_MAX_FLUENTS: usize = 12;
-/// And only when their table has at most this many entries.
-const TABLE_MAX_ENTRIES: usize = 1 << 22;
+use crate::monitor::{CompileConfig, CompileError, CompiledDfa, Verdict};
 
 /// One restraining specification: a DFA and the reward for satisfying it.
 #[derive(Clone, Debug)]
@@ -134,6 +134,14 @@ pub enum BoltError {
         /// The broken invariant.
         source: InvalidDfa,
     },
+    /// A DFA could not be compiled for stepping.
+    #[error("rule `{rule}`: {source}")]
+    Compile {
+        /// The rule.
+        rule: String,
+        /// Why.
+        source: CompileError,
+    },
     /// A reward or scale is not a finite number.
     #[error("rule `{0}`: the reward must be a finite number")]
     BadReward(String),
@@ -189,10 +197,11 @@ pub struct Experience {
 
 struct Machine {
     rule: Rule,
+    compiled: CompiledDfa,
+    /// The sensor index of each fluent of the DFA's alphabet.
     fluent_map: Vec<usize>,
-    table_fluents: Vec<usize>,
-    bits: u32,
-    table: Option<Vec<u32>>,
+    /// With a table: the sensor index of each bit of the table index.
+    table_fluents: Option<Vec<usize>>,
     accepting: Vec<bool>,
     dead: Vec<bool>,
     potential: Vec<f64>,
@@ -200,10 +209,11 @@ struct Machine {
 }
 
 impl Machine {
+    #[inline]
     fn next(&self, q: StateId, i: usize, exp: &Experience) -> StateId {
-        match &self.table {
-            Some(t) => StateId(t[((q.index()) << self.bits) | exp.codes[i] as usize]),
-            None => self.rule.dfa.step(q, &exp.letters[i]),
+        match self.table_fluents {
+            Some(_) => self.compiled.step_table(q, exp.codes[i] as usize).0,
+            None => self.compiled.step(q, &exp.letters[i]),
         }
     }
 }
@@ -404,9 +414,9 @@ impl Bolt {
     ) -> BoltStep {
         sensor.sense(&mut self.exp.sensed);
         for (i, m) in self.machines.iter().enumerate() {
-            if m.table.is_some() {
+            if let Some(table_fluents) = &m.table_fluents {
                 let mut code = 0u32;
-                for (bit, &f) in m.table_fluents.iter().enumerate() {
+                for (bit, &f) in table_fluents.iter().enumerate() {
                     code |= u32::from(self.exp.sensed[f]) << bit;
                 }
                 self.exp.codes[i] = code;
@@ -661,32 +671,18 @@ impl Machine {
                 }
             }
         }
-        // Tables range over the fluents some guard actually tests, which for DFAs translated
+        let compiled =
+            CompiledDfa::new(dfa, &CompileConfig::default()).map_err(|source| {
+                BoltError::Compile {
+                    rule: rule.name.clone(),
+                    source,
+                }
+            })?;
+        // Tables range over the fluents the diagram actually tests, which for DFAs translated
         // over a whole spec's alphabet is often far fewer than the alphabet.
-        let mut support: Vec<usize> = dfa
-            .states()
-            .flat_map(|q| dfa.edges(q).iter())
-            .flat_map(|e| e.guard.support_set())
-            .map(|v| v.to_index())
-            .collect();
-        support.sort_unstable();
-        support.dedup();
-        let n = dfa.num_states();
-        let k = support.len();
-        let table = (k <= TABLE_MAX_FLUENTS && n << k <= TABLE_MAX_ENTRIES).then(|| {
-            let mut t = vec![0u32; n << k];
-            let mut letter = vec![false; fluent_map.len()];
-            for code in 0..1usize << k {
-                for (b, &v) in support.iter().enumerate() {
-                    letter[v] = code >> b & 1 == 1;
-                }
-                for q in dfa.states() {
-                    t[(q.index() << k) | code] = dfa.step(q, &letter).0;
-                }
-            }
-            t
-        });
-        let table_fluents = support.iter().map(|&v| fluent_map[v]).collect();
+        let table_fluents = compiled
+            .table_fluents()
+            .map(|fs| fs.iter().map(|f| fluent_map[f.index()]).collect());
         let distance = dfa.distances_to_acceptance().0;
         let max_finite = distance.iter().flatten().copied().max().unwrap_or(0);
         let level = |d: Option<u32>| f64::from(d.unwrap_or(max_finite + 1));
@@ -697,13 +693,15 @@ impl Machine {
             .map(|&d| scale * rule.reward * (l0 - level(d)) / start)
             .collect();
         let accepting = dfa.states().map(|q| dfa.is_accepting(q)).collect();
-        let dead = distance.iter().map(Option::is_none).collect();
+        let dead = dfa
+            .states()
+            .map(|q| compiled.verdict_of(q) == Verdict::PermanentlyViolated)
+            .collect();
         let reachable = dfa.bfs_order();
         Ok(Machine {
+            compiled,
             fluent_map,
             table_fluents,
-            bits: k as u32,
-            table,
             accepting,
             dead,
             potential,
@@ -725,7 +723,7 @@ impl Machine {
 /// assert!(!d.accepts(&[vec![false, true], vec![true, false]]));
 /// ```
 pub fn sequence_dfa(alphabet: &Arc<crate::alphabet::Alphabet>, order: &[&str]) -> Option<Dfa> {
-    let mut dfa = Dfa::new(alphabet.clone(), order.len() + 1, StateId(0));
+    let mut dfa = Dfa::builder(alphabet.clone(), order.len() + 1, StateId(0));
     for (i, name) in order.iter().enumerate() {
         let g = alphabet.literal(alphabet.fluent(name)?, true);
         dfa.add_edge(StateId(i as u32), g.not(), StateId(i as u32));
@@ -734,7 +732,7 @@ pub fn sequence_dfa(alphabet: &Arc<crate::alphabet::Alphabet>, order: &[&str]) -
     let last = StateId(order.len() as u32);
     dfa.add_edge(last, alphabet.tt(), last);
     dfa.set_accepting(last, true);
-    Some(dfa)
+    dfa.build().ok()
 }
 
 /// Built-in bolts for environments whose spec documents cannot be compiled yet: `rgb` is the

@@ -3,7 +3,7 @@
 //!
 //! Translating over the full list (rather than each formula's own fluents) puts every DFA on
 //! one alphabet, so they all read the same letters; the bolt's tables only range over the
-//! fluents a DFA's guards test, so the wider alphabet costs nothing per step. Cost: one
+//! fluents a DFA's diagram tests, so the wider alphabet costs nothing per step. Cost: one
 //! translation per formula (see [`crate::translate`] for its limits).
 
 use std::sync::Arc;

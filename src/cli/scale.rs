@@ -66,10 +66,9 @@ pub struct Args {
     /// Stop a member with an error past this many states (before minimization).
     #[arg(long, default_value_t = 4_000_000)]
     pub max_states: usize,
-    /// Do not count edges nor build the per-edge guard BDDs after the translation (`edges`,
-    /// `bdd_nodes` and `guards_s` stay empty): for DFAs with too many edges to list, such as
-    /// conj_f past 14 (3^n edges).
-    #[arg(long)]
+    /// Accepted for scripts and has no effect: a study builds no per-edge guard (`edges` and
+    /// `diagram_nodes` are counted on the shared transition diagram).
+    #[arg(long, hide = true)]
     pub no_guards: bool,
     /// Measure in this process (worker threads) instead of one child process per member.
     #[arg(long)]
@@ -116,7 +115,6 @@ fn config(args: &Args) -> anyhow::Result<StudyConfig> {
         repeat: args.repeat.max(1),
         timeout: (args.timeout > 0.0).then(|| Duration::from_secs_f64(args.timeout)),
         seed: args.seed,
-        guards: !args.no_guards,
     })
 }
 
@@ -289,9 +287,6 @@ fn measure_in_child(
     cmd.arg("--seed").arg(config.seed.to_string());
     cmd.arg("--max-states")
         .arg(config.translate.max_states.to_string());
-    if !config.guards {
-        cmd.arg("--no-guards");
-    }
     cmd.arg("--strategy").arg(match args.strategy {
         Strategy::Direct => "direct",
         Strategy::Compositional => "compositional",

@@ -30,138 +30,46 @@
 //! state, with status `0` and every letter leading to bolt's initial state; bolt's state `s` is
 //! MONA state `s + 1`. So MONA reads one arbitrary letter before the trace, as in LTLf2DFA.
 //!
-//! The multi-terminal BDD of a state is built by walking all its guard BDDs at once: a tuple of
-//! positions, one per edge, moves down on the smallest variable any of them tests; when one
-//! guard reaches `true` the node is a leaf for its target. Nodes are shared (hash-consed) across
-//! states. The cost is the size of the resulting MTBDD times the number of edges per state; no
-//! letter is enumerated. On an overlapping DFA the first edge wins, as in
-//! [`Dfa::step`](crate::automaton::Dfa::step); an incomplete state is an error.
+//! bolt's transition diagram is already such a shared multi-terminal BDD, so it is written as it
+//! is (renumbered in MONA's order, with one leaf node per state reached): O(nodes + states).
+//! MONA's format holds one automaton; a spec document's formulas go to one file each.
 
-use std::fmt::Write;
-
-use biodivine_lib_bdd::BddPointer;
-use rustc_hash::FxHashMap;
+use std::io::Write;
 
 use super::ExportError;
-use crate::automaton::{Dfa, InvalidDfa};
+use super::text::push_num;
+use crate::automaton::Dfa;
+use crate::automaton::diagram::Ref;
 
-/// A node of the shared multi-terminal BDD.
-#[derive(Clone, Copy, PartialEq, Eq, Hash)]
-enum Node {
-    /// A MONA state.
-    Leaf(u32),
-    /// Test variable `var`; indices of the false and true children.
-    Branch { var: u16, low: usize, high: usize },
-}
-
-/// Hash-consed multi-terminal BDD nodes.
-#[derive(Default)]
-struct Mtbdd {
-    nodes: Vec<Node>,
-    unique: FxHashMap<Node, usize>,
-}
-
-impl Mtbdd {
-    fn make(&mut self, node: Node) -> usize {
-        if let Node::Branch { low, high, .. } = node
-            && low == high
-        {
-            return low;
-        }
-        if let Some(&i) = self.unique.get(&node) {
-            return i;
-        }
-        self.nodes.push(node);
-        self.unique.insert(node, self.nodes.len() - 1);
-        self.nodes.len() - 1
-    }
-
-    /// The root of the MTBDD of one state of `dfa`, whose targets are shifted by one.
-    fn state_root(
-        &mut self,
-        dfa: &Dfa,
-        s: crate::automaton::StateId,
-    ) -> Result<usize, ExportError> {
-        let edges = dfa.edges(s);
-        let guards: Vec<_> = edges.iter().map(|e| &e.guard).collect();
-        let mut memo: FxHashMap<Vec<BddPointer>, usize> = FxHashMap::default();
-        let root: Vec<BddPointer> = guards.iter().map(|g| g.root_pointer()).collect();
-        // An explicit stack: the depth is the number of fluents, which may exceed what native
-        // recursion can hold.
-        let mut stack = vec![root.clone()];
-        while let Some(key) = stack.pop() {
-            if memo.contains_key(&key) {
-                continue;
-            }
-            if let Some(i) = key.iter().position(|p| p.is_one()) {
-                let leaf = self.make(Node::Leaf(edges[i].target.0 + 1));
-                memo.insert(key, leaf);
-                continue;
-            }
-            let top = key
-                .iter()
-                .zip(&guards)
-                .filter(|(p, _)| !p.is_terminal())
-                .map(|(&p, g)| g.var_of(p))
-                .min()
-                .ok_or(ExportError::Invalid(InvalidDfa::Incomplete(s.0)))?;
-            let child = |high: bool| -> Vec<BddPointer> {
-                key.iter()
-                    .zip(&guards)
-                    .map(|(&p, g)| {
-                        if p.is_terminal() || g.var_of(p) != top {
-                            p
-                        } else if high {
-                            g.high_link_of(p)
-                        } else {
-                            g.low_link_of(p)
-                        }
-                    })
-                    .collect()
-            };
-            let (low, high) = (child(false), child(true));
-            match (memo.get(&low), memo.get(&high)) {
-                (Some(&l), Some(&h)) => {
-                    let n = self.make(Node::Branch {
-                        var: top.to_index() as u16,
-                        low: l,
-                        high: h,
-                    });
-                    memo.insert(key, n);
-                }
-                (l, h) => {
-                    let (l_missing, h_missing) = (l.is_none(), h.is_none());
-                    stack.push(key);
-                    if l_missing {
-                        stack.push(low);
-                    }
-                    if h_missing {
-                        stack.push(high);
-                    }
-                }
-            }
-        }
-        memo.get(&root)
-            .copied()
-            .ok_or(ExportError::Invalid(InvalidDfa::Incomplete(s.0)))
-    }
-}
-
-/// The DFA in MONA's `.dfa` format, with MONA's dummy initial state (see the module
-/// documentation). Fails on fluent names MONA cannot read and on incomplete states.
+/// The DFA in MONA's `.dfa` format, as a string (see [`write_mona`]).
 ///
 /// ```
 /// use std::sync::Arc;
 /// use bolt::alphabet::Alphabet;
 /// use bolt::automaton::{Dfa, StateId};
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut d = Dfa::new(ab.clone(), 1, StateId(0));
+/// let mut d = Dfa::builder(ab.clone(), 1, StateId(0));
 /// d.add_edge(StateId(0), ab.tt(), StateId(0));
-/// let mona = bolt::export::to_mona(&d).unwrap();
+/// let mona = bolt::export::to_mona(&d.build().unwrap()).unwrap();
 /// assert!(mona.starts_with("MONA DFA\n"));
 /// assert!(mona.contains("final: 0 -1\n"));
 /// ```
 pub fn to_mona(dfa: &Dfa) -> Result<String, ExportError> {
+    let mut out = Vec::new();
+    write_mona(&mut out, dfa)?;
+    Ok(super::into_string(out))
+}
+
+/// A node of MONA's table: a leaf (MONA state) or one of bolt's diagram nodes.
+#[derive(Clone, Copy)]
+enum Entry {
+    Leaf(u32),
+    Node(u32),
+}
+
+/// Write the DFA in MONA's `.dfa` format, with MONA's dummy initial state (see the module
+/// documentation). Fails on fluent names MONA cannot read, before writing anything.
+pub fn write_mona<W: Write + ?Sized>(w: &mut W, dfa: &Dfa) -> Result<(), ExportError> {
     let ab = dfa.alphabet();
     if let Some(bad) = ab
         .names()
@@ -170,63 +78,95 @@ pub fn to_mona(dfa: &Dfa) -> Result<String, ExportError> {
     {
         return Err(ExportError::MonaName(bad.clone()));
     }
-    let mut mt = Mtbdd::default();
-    let mut roots = vec![mt.make(Node::Leaf(dfa.initial().0 + 1))];
-    for s in dfa.states() {
-        roots.push(mt.state_root(dfa, s)?);
-    }
-    // Renumber in MONA's export order: preorder, true child before false child.
-    let mut number = vec![usize::MAX; mt.nodes.len()];
-    let mut order = Vec::with_capacity(mt.nodes.len());
+    let b = dfa.backing();
+    // MONA's roots: the dummy state's leaf (bolt's initial state), then every state's root;
+    // leaves name MONA states (bolt's + 1).
+    let leaf = |t: u32| Ref::leaf(t + 1);
+    let roots: Vec<Ref> = std::iter::once(leaf(dfa.initial().0))
+        .chain(b.roots.iter().map(|&r| r.target().map_or(r, leaf)))
+        .collect();
+    let child = |r: Ref| r.target().map_or(r, leaf);
+    // Number in MONA's export order: preorder, true child before false child.
+    let mut node_number = vec![u32::MAX; b.diagram.len()];
+    let mut leaf_number = vec![u32::MAX; dfa.num_states() + 1];
+    let mut order: Vec<Entry> = Vec::with_capacity(b.diagram.len() + dfa.num_states() + 1);
+    let mut stack = Vec::new();
     for &r in &roots {
-        let mut stack = vec![r];
-        while let Some(i) = stack.pop() {
-            if number[i] != usize::MAX {
+        stack.push(r);
+        while let Some(r) = stack.pop() {
+            let slot = match r.target() {
+                Some(t) => &mut leaf_number[t as usize],
+                None => &mut node_number[r.index()],
+            };
+            if *slot != u32::MAX {
                 continue;
             }
-            number[i] = order.len();
-            order.push(i);
-            if let Node::Branch { low, high, .. } = mt.nodes[i] {
-                stack.push(low);
-                stack.push(high);
+            *slot = order.len() as u32;
+            match r.target() {
+                Some(t) => order.push(Entry::Leaf(t)),
+                None => {
+                    order.push(Entry::Node(r.index() as u32));
+                    let n = b.diagram.node(r);
+                    stack.push(child(n.lo));
+                    stack.push(child(n.hi));
+                }
             }
         }
     }
-    let mut out = String::new();
-    out.push_str("MONA DFA\n");
-    let _ = writeln!(out, "number of variables: {}", ab.len());
-    out.push_str("variables:");
+    let number = |r: Ref| match r.target() {
+        Some(t) => leaf_number[t as usize],
+        None => node_number[r.index()],
+    };
+    let mut buf = Vec::new();
+    buf.extend_from_slice(b"MONA DFA\nnumber of variables: ");
+    push_num(&mut buf, ab.len());
+    buf.extend_from_slice(b"\nvariables:");
     for name in ab.names() {
-        let _ = write!(out, " {name}");
+        buf.push(b' ');
+        buf.extend_from_slice(name.as_bytes());
     }
-    out.push_str("\norders:");
+    buf.extend_from_slice(b"\norders:");
     for _ in ab.names() {
-        out.push_str(" 2");
+        buf.extend_from_slice(b" 2");
     }
-    let _ = write!(
-        out,
-        "\nstates: {}\ninitial: 0\nbdd nodes: {}\nfinal: 0",
-        dfa.num_states() + 1,
-        order.len()
-    );
+    buf.extend_from_slice(b"\nstates: ");
+    push_num(&mut buf, dfa.num_states() + 1);
+    buf.extend_from_slice(b"\ninitial: 0\nbdd nodes: ");
+    push_num(&mut buf, order.len());
+    buf.extend_from_slice(b"\nfinal: 0");
     for s in dfa.states() {
-        out.push_str(if dfa.is_accepting(s) { " 1" } else { " -1" });
+        buf.extend_from_slice(if dfa.is_accepting(s) { b" 1" } else { b" -1" });
     }
-    out.push_str("\nbehaviour:");
+    buf.extend_from_slice(b"\nbehaviour:");
     for &r in &roots {
-        let _ = write!(out, " {}", number[r]);
+        buf.push(b' ');
+        push_num(&mut buf, number(r));
     }
-    out.push_str("\nbdd:\n");
-    for &i in &order {
-        match mt.nodes[i] {
-            Node::Leaf(s) => {
-                let _ = writeln!(out, " -1 {s} 0");
+    buf.extend_from_slice(b"\nbdd:\n");
+    for e in &order {
+        match *e {
+            Entry::Leaf(s) => {
+                buf.extend_from_slice(b" -1 ");
+                push_num(&mut buf, s);
+                buf.extend_from_slice(b" 0\n");
             }
-            Node::Branch { var, low, high } => {
-                let _ = writeln!(out, " {var} {} {}", number[low], number[high]);
+            Entry::Node(i) => {
+                let n = b.diagram.node(Ref::node(i));
+                buf.push(b' ');
+                push_num(&mut buf, n.var);
+                buf.push(b' ');
+                push_num(&mut buf, number(child(n.lo)));
+                buf.push(b' ');
+                push_num(&mut buf, number(child(n.hi)));
+                buf.push(b'\n');
             }
         }
+        if buf.len() > 1 << 16 {
+            w.write_all(&buf)?;
+            buf.clear();
+        }
     }
-    out.push_str("end\n");
-    Ok(out)
+    buf.extend_from_slice(b"end\n");
+    w.write_all(&buf)?;
+    Ok(())
 }

@@ -1,5 +1,6 @@
 //! Size statistics of a DFA, printed as one JSON object per line (easy to collect into CSV or
-//! JSON Lines in scaling studies).
+//! JSON Lines in scaling studies). Read off the transition diagram: no edge is listed and no
+//! guard built.
 
 use std::fmt;
 
@@ -14,35 +15,37 @@ pub struct Stats {
     pub states: usize,
     /// Number of accepting states.
     pub accepting: usize,
-    /// Number of edges (one per state and target).
+    /// Number of edges (one per state and target), counted on the diagram
+    /// ([`Dfa::num_edges`]).
     pub edges: usize,
-    /// BDD nodes over all guards, each guard counted on its own, terminals included
-    /// ([`Dfa::bdd_nodes`]).
-    pub bdd_nodes: usize,
+    /// Inner nodes of the shared transition diagram ([`Dfa::diagram_nodes`]).
+    pub diagram_nodes: usize,
     /// Number of fluents of the alphabet.
     pub fluents: usize,
     /// Seconds spent building the DFA, as measured by the caller.
     pub seconds: f64,
 }
 
-/// The statistics of `dfa`, with the build time the caller measured. O(states + edges).
+/// The statistics of `dfa`, with the build time the caller measured. Cost: that of
+/// [`Dfa::num_edges`] (once per DFA), never listing edges.
 ///
 /// ```
 /// use std::sync::Arc;
 /// use bolt::alphabet::Alphabet;
 /// use bolt::automaton::{Dfa, StateId};
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut d = Dfa::new(ab.clone(), 1, StateId(0));
+/// let mut d = Dfa::builder(ab.clone(), 1, StateId(0));
 /// d.add_edge(StateId(0), ab.tt(), StateId(0));
+/// let d = d.build().unwrap();
 /// let s = bolt::export::stats(&d, 0.5);
-/// assert_eq!(s.to_string(), r#"{"states":1,"accepting":0,"edges":1,"bdd_nodes":2,"fluents":1,"seconds":0.5}"#);
+/// assert_eq!(s.to_string(), r#"{"states":1,"accepting":0,"edges":1,"diagram_nodes":0,"fluents":1,"seconds":0.5}"#);
 /// ```
 pub fn stats(dfa: &Dfa, seconds: f64) -> Stats {
     Stats {
         states: dfa.num_states(),
         accepting: dfa.num_accepting(),
         edges: dfa.num_edges(),
-        bdd_nodes: dfa.bdd_nodes(),
+        diagram_nodes: dfa.diagram_nodes(),
         fluents: dfa.alphabet().len(),
         seconds,
     }

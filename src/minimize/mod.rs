@@ -57,12 +57,13 @@ impl std::str::FromStr for Algorithm {
 /// use bolt::minimize::{minimize, Algorithm};
 /// // Two accepting states that behave alike collapse into one.
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut d = Dfa::new(ab.clone(), 3, StateId(0));
+/// let mut d = Dfa::builder(ab.clone(), 3, StateId(0));
 /// d.add_edge(StateId(0), ab.tt(), StateId(1));
 /// d.add_edge(StateId(1), ab.tt(), StateId(2));
 /// d.add_edge(StateId(2), ab.tt(), StateId(1));
 /// d.set_accepting(StateId(1), true);
 /// d.set_accepting(StateId(2), true);
+/// let d = d.build().unwrap();
 /// assert_eq!(minimize(&d, Algorithm::Moore).num_states(), 2);
 /// assert_eq!(minimize(&d, Algorithm::Hopcroft).num_states(), 2);
 /// ```

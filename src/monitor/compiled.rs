@@ -1,30 +1,24 @@
-//! A DFA compiled for stepping: one multi-terminal decision diagram per state, and optionally a
-//! dense table.
+//! A DFA compiled for stepping: its shared decision diagram in a compact stepping layout, the
+//! verdict class of every state, and optionally a dense table.
 //!
-//! [`Dfa::step`] tries the BDD guards of a state one after the other. A [`CompiledDfa`] instead
-//! merges all guards of a state into one ordered decision diagram whose inner nodes test a fluent
-//! and whose leaves are target states (a multi-terminal BDD). All diagrams of a DFA live in one
-//! node array with shared, hash-consed nodes. Stepping walks one root-to-leaf path: at most one
-//! test per fluent of the state's guards, no BDD operation, no allocation, and a cost that does
-//! not depend on the number of states.
+//! A [`Dfa`]'s transition function is one shared multi-terminal decision diagram (inner nodes
+//! test a fluent, leaves are target states). A [`CompiledDfa`] copies that diagram into a node
+//! array laid out for stepping (`next[value of the tested fluent]`, the same references: a node
+//! index, or a leaf flag and a state id), so stepping walks one root-to-leaf path: at most one
+//! test per fluent of the support, no BDD operation, no allocation, and a cost that does not
+//! depend on the number of states. No guard is built: compiling costs one pass over the nodes
+//! and, for the verdict classes, two backward passes over the diagram.
 //!
-//! When the support of the DFA (the fluents its guards mention) is small, stepping can also use
-//! a dense table indexed by the state and the support bits of the letter: branch-free, which beats
-//! the diagram on random letters. [`CompileConfig`] bounds both the support size and the table size.
+//! When the support of the DFA (the fluents its diagram tests) is small, stepping can also use
+//! a dense table indexed by the state and the support bits of the letter: branch-free, which
+//! beats the diagram on random letters. [`CompileConfig`] bounds the support size and the table
+//! size (and the diagram size). The table is filled by walking the diagram once per entry.
 //!
 //! Invariants: every root and every child is either a node index or a leaf (`LEAF` bit set, the
 //! low bits a state id); the variables strictly increase along every path, so a walk takes at most
-//! `support().len()` tests. On any DFA, valid or not, the compiled step agrees with
-//! [`Dfa::step`] (first matching edge in stored order, staying put when no edge matches).
-//!
-//! Cost of compiling: the diagram of a state is the product of its guards' BDDs, built by walking
-//! tuples of BDD pointers; it is linear in the guards for the usual disjoint guards, and the
-//! explicit limit [`CompileConfig::max_nodes`] stops pathological blow-ups.
+//! `support().len()` tests. The compiled step agrees with [`Dfa::step`] on every letter.
 
 use std::sync::Arc;
-
-use biodivine_lib_bdd::BddPointer;
-use rustc_hash::FxHashMap;
 
 use crate::alphabet::{Alphabet, FluentId};
 use crate::automaton::{Dfa, StateId};
@@ -89,7 +83,7 @@ impl CompileConfig {
         self
     }
 
-    /// Fail with [`CompileError::TooLarge`] when the decision diagrams need more than `n` nodes.
+    /// Fail with [`CompileError::TooLarge`] when the decision diagram has more than `n` nodes.
     pub fn max_nodes(mut self, n: usize) -> Self {
         self.max_nodes = n;
         self
@@ -110,11 +104,11 @@ impl CompileConfig {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum CompileError {
-    /// The decision diagrams grew past [`CompileConfig::max_nodes`].
-    #[error("the decision diagram of state {state} needs more than {limit} nodes")]
+    /// The decision diagram has more nodes than [`CompileConfig::max_nodes`] allows.
+    #[error("the decision diagram has {nodes} nodes, more than the limit {limit}")]
     TooLarge {
-        /// The state being compiled when the limit was hit.
-        state: u32,
+        /// The diagram's nodes.
+        nodes: usize,
         /// The limit.
         limit: usize,
     },
@@ -124,7 +118,7 @@ pub enum CompileError {
 }
 
 /// One test of the decision diagram: `next[value of fluent var]`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Node {
     var: u32,
     next: [u32; 2],
@@ -151,11 +145,12 @@ struct Table {
 /// // "some a has been read"
 /// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
 /// let a = ab.literal(ab.fluent("a").unwrap(), true);
-/// let mut dfa = Dfa::new(ab.clone(), 2, StateId(0));
-/// dfa.add_edge(StateId(0), a.not(), StateId(0));
-/// dfa.add_edge(StateId(0), a, StateId(1));
-/// dfa.add_edge(StateId(1), ab.tt(), StateId(1));
-/// dfa.set_accepting(StateId(1), true);
+/// let mut b = Dfa::builder(ab.clone(), 2, StateId(0));
+/// b.add_edge(StateId(0), a.not(), StateId(0));
+/// b.add_edge(StateId(0), a, StateId(1));
+/// b.add_edge(StateId(1), ab.tt(), StateId(1));
+/// b.set_accepting(StateId(1), true);
+/// let dfa = b.build().unwrap();
 /// let c = CompiledDfa::new(&dfa, &CompileConfig::default()).unwrap();
 /// assert_eq!(c.step(StateId(0), &[true, false]), StateId(1));
 /// assert_eq!(c.verdict_of(StateId(0)), Verdict::CurrentlyViolated);
@@ -173,33 +168,33 @@ pub struct CompiledDfa {
     state_names: Option<Vec<String>>,
 }
 
-/// The live edges of a state restricted to a sub-cube: (edge index, pointer into its guard),
-/// in edge order, `false` pointers dropped.
-type Key = Vec<(u32, BddPointer)>;
-
-/// A sub-cube that is not decided yet: the fluent to test and the keys of its two cofactors.
-type Split = (u32, Key, Key);
-
 impl CompiledDfa {
-    /// Compile `dfa`: one decision diagram per state, the verdict class of every state, and a
-    /// dense table when the config allows one. Cost: O(states + edges) graph work for the
-    /// verdict classes, plus the diagrams (see the module documentation).
+    /// Compile `dfa`: its diagram in the stepping layout, the verdict class of every state, and
+    /// a dense table when the config allows one. Cost: O(nodes + states), plus the table's
+    /// entries times the support size.
     pub fn new(dfa: &Dfa, config: &CompileConfig) -> Result<CompiledDfa, CompileError> {
         let n = dfa.num_states();
         if n >= LEAF as usize {
             return Err(CompileError::TooManyStates(n));
         }
-        let mut builder = Builder {
-            dfa,
-            nodes: Vec::new(),
-            unique: FxHashMap::default(),
-            limit: config.max_nodes,
-        };
-        let mut roots = Vec::with_capacity(n);
-        for s in dfa.states() {
-            roots.push(builder.state_root(s)?);
+        let b = dfa.backing();
+        if b.diagram.len() > config.max_nodes {
+            return Err(CompileError::TooLarge {
+                nodes: b.diagram.len(),
+                limit: config.max_nodes,
+            });
         }
-        let nodes = builder.nodes;
+        // The diagram's references are node indices or flagged state ids, as here.
+        let nodes: Vec<Node> = b
+            .diagram
+            .nodes()
+            .iter()
+            .map(|node| Node {
+                var: u32::from(node.var),
+                next: [node.lo.to_bits(), node.hi.to_bits()],
+            })
+            .collect();
+        let roots = b.roots.iter().map(|r| r.to_bits()).collect();
 
         let mut used = vec![false; dfa.alphabet().len()];
         for node in &nodes {
@@ -212,19 +207,13 @@ impl CompiledDfa {
             .map(|(i, _)| FluentId(i as u16))
             .collect();
 
-        let accepting_sinks = dfa.accepting_sinks();
-        let rejecting = dfa.rejecting_sinks();
-        let mut sink = vec![false; n];
-        let mut region = vec![false; n];
-        for s in accepting_sinks {
-            sink[s.index()] = true;
-        }
-        for s in rejecting {
-            region[s.index()] = true;
-        }
+        let decided = dfa.decided_verdicts();
         let class = dfa
             .states()
-            .map(|s| Verdict::of_state(dfa.is_accepting(s), sink[s.index()], region[s.index()]))
+            .map(|s| {
+                let d = decided[s.index()];
+                Verdict::of_state(dfa.is_accepting(s), d == Some(true), d == Some(false))
+            })
             .collect();
 
         let state_names = dfa.state_name(dfa.initial()).map(|_| {
@@ -312,6 +301,30 @@ impl CompiledDfa {
                 (t, self.class[t.index()])
             }
         }
+    }
+
+    /// When stepping uses a dense table, the fluents whose values make up a table index (bit
+    /// `j` is the value of fluent `j` of this list, which is the support); `None` without one.
+    /// A caller stepping many states on one letter computes the index once and steps each
+    /// state with [`Self::step_table`].
+    pub fn table_fluents(&self) -> Option<&[FluentId]> {
+        self.table.as_ref().map(|_| self.support.as_slice())
+    }
+
+    /// The successor of `s` and its verdict for a table index (see [`Self::table_fluents`]):
+    /// one lookup. Panics when there is no table or the index is out of range.
+    #[inline]
+    pub fn step_table(&self, s: StateId, index: usize) -> (StateId, Verdict) {
+        let t = self
+            .table
+            .as_ref()
+            .expect("step_table needs a compiled table (see table_fluents)");
+        assert!(index >> t.bits == 0, "table index out of range");
+        let entry = t.entries[(s.index() << t.bits) | index];
+        (
+            StateId(entry & TARGET_MASK),
+            VERDICTS[(entry >> 30) as usize],
+        )
     }
 
     /// The successor of `s` by walking the decision diagram, never the table.
@@ -423,128 +436,6 @@ impl CompiledDfa {
     }
 }
 
-struct Builder<'a> {
-    dfa: &'a Dfa,
-    nodes: Vec<Node>,
-    unique: FxHashMap<Node, u32>,
-    limit: usize,
-}
-
-/// A step of the iterative depth-first construction (an explicit stack: the depth is the support
-/// size, which may be large).
-enum Frame {
-    Enter(Key),
-    Exit {
-        key: Key,
-        var: u32,
-        low: Key,
-        high: Key,
-    },
-}
-
-impl Builder<'_> {
-    fn state_root(&mut self, s: StateId) -> Result<u32, CompileError> {
-        let edges = self.dfa.edges(s);
-        let start: Key = edges
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| !e.guard.is_false())
-            .map(|(i, e)| (i as u32, e.guard.root_pointer()))
-            .collect();
-        let mut memo: FxHashMap<Key, u32> = FxHashMap::default();
-        let mut stack = vec![Frame::Enter(start.clone())];
-        while let Some(frame) = stack.pop() {
-            match frame {
-                Frame::Enter(key) => {
-                    if memo.contains_key(&key) {
-                        continue;
-                    }
-                    match self.split(s, &key) {
-                        Ok(leaf) => {
-                            memo.insert(key, leaf);
-                        }
-                        Err((var, low, high)) => {
-                            stack.push(Frame::Exit {
-                                key,
-                                var,
-                                low: low.clone(),
-                                high: high.clone(),
-                            });
-                            stack.push(Frame::Enter(high));
-                            stack.push(Frame::Enter(low));
-                        }
-                    }
-                }
-                Frame::Exit {
-                    key,
-                    var,
-                    low,
-                    high,
-                } => {
-                    let next = [memo[&low], memo[&high]];
-                    let r = self.node(s, Node { var, next })?;
-                    memo.insert(key, r);
-                }
-            }
-        }
-        Ok(memo[&start])
-    }
-
-    /// Either the leaf this sub-cube decides (`Ok`), or the variable to test next and the two
-    /// restricted keys (`Err`). The first live edge wins, as in [`Dfa::step`].
-    fn split(&self, s: StateId, key: &Key) -> Result<u32, Split> {
-        let edges = self.dfa.edges(s);
-        let Some(&(first, ptr)) = key.first() else {
-            return Ok(LEAF | s.0);
-        };
-        if ptr.is_one() {
-            return Ok(LEAF | edges[first as usize].target.0);
-        }
-        let var = key
-            .iter()
-            .filter(|(_, p)| !p.is_terminal())
-            .map(|&(i, p)| edges[i as usize].guard.var_of(p).to_index() as u32)
-            .min()
-            .unwrap_or(0);
-        let mut low = Key::with_capacity(key.len());
-        let mut high = Key::with_capacity(key.len());
-        for &(i, p) in key {
-            let g = &edges[i as usize].guard;
-            let (lo, hi) = if !p.is_terminal() && g.var_of(p).to_index() as u32 == var {
-                (g.low_link_of(p), g.high_link_of(p))
-            } else {
-                (p, p)
-            };
-            if !lo.is_zero() {
-                low.push((i, lo));
-            }
-            if !hi.is_zero() {
-                high.push((i, hi));
-            }
-        }
-        Err((var, low, high))
-    }
-
-    fn node(&mut self, s: StateId, node: Node) -> Result<u32, CompileError> {
-        if node.next[0] == node.next[1] {
-            return Ok(node.next[0]);
-        }
-        if let Some(&r) = self.unique.get(&node) {
-            return Ok(r);
-        }
-        if self.nodes.len() >= self.limit.min(LEAF as usize) {
-            return Err(CompileError::TooLarge {
-                state: s.0,
-                limit: self.limit,
-            });
-        }
-        let r = self.nodes.len() as u32;
-        self.nodes.push(node);
-        self.unique.insert(node, r);
-        Ok(r)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -555,22 +446,23 @@ mod tests {
 
     #[test]
     fn three_way_split_tests_each_fluent_once() {
-        // q0 --a--> q1, --!a&b--> q2, --!a&!b--> q0: the merged diagram tests a, then b only
-        // when a is false, so it has exactly two inner nodes.
+        // q0 --a--> q1, --!a&b--> q2, --!a&!b--> q0: the diagram tests a, then b only when a
+        // is false, so it has exactly two inner nodes.
         let ab = ab(&["a", "b"]);
         let a = ab.literal(FluentId(0), true);
         let b = ab.literal(FluentId(1), true);
-        let mut d = Dfa::new(ab.clone(), 3, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 3, StateId(0));
         d.add_edge(StateId(0), a.clone(), StateId(1));
         d.add_edge(StateId(0), a.not().and(&b), StateId(2));
         d.add_edge(StateId(0), a.not().and(&b.not()), StateId(0));
         for s in [1, 2] {
             d.add_edge(StateId(s), ab.tt(), StateId(s));
         }
-        d.validate().unwrap();
+        let d = d.build().unwrap();
         let c = CompiledDfa::new(&d, &CompileConfig::default().table_max_fluents(0)).unwrap();
         assert_eq!(c.num_nodes(), 2);
         assert!(!c.has_table());
+        assert_eq!(c.table_fluents(), None);
         let mut tested = Vec::new();
         assert_eq!(
             c.step_explained(StateId(0), &[true, true], &mut tested),
@@ -587,6 +479,21 @@ mod tests {
             StateId(1)
         );
         assert!(tested.is_empty());
+        // With a table, an index built from the table's fluents steps like the letter.
+        let t = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
+        let fluents = t.table_fluents().unwrap().to_vec();
+        for bits in 0..4usize {
+            let letter = [bits & 1 == 1, bits & 2 == 2];
+            let index = fluents
+                .iter()
+                .enumerate()
+                .map(|(j, f)| usize::from(letter[f.index()]) << j)
+                .sum();
+            for s in d.states() {
+                assert_eq!(t.step_table(s, index), t.step_with_verdict(s, &letter));
+                assert_eq!(t.step_table(s, index).0, d.step(s, &letter));
+            }
+        }
     }
 
     #[test]
@@ -598,11 +505,11 @@ mod tests {
         let g = ab
             .literal(FluentId(0), true)
             .and(&ab.literal(FluentId(1), true));
-        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
         d.add_edge(StateId(0), g.clone(), StateId(1));
         d.add_edge(StateId(0), g.not(), StateId(0));
         d.add_edge(StateId(1), ab.tt(), StateId(1));
-        let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
+        let c = CompiledDfa::new(&d.build().unwrap(), &CompileConfig::default()).unwrap();
         let (mut tested, mut out) = (Vec::new(), Vec::new());
         let cases = [
             ([true, true], vec![(FluentId(0), true), (FluentId(1), true)]),
@@ -622,20 +529,13 @@ mod tests {
     fn node_limit_is_a_typed_error() {
         let ab = ab(&["a"]);
         let a = ab.literal(FluentId(0), true);
-        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
         d.add_edge(StateId(0), a.clone(), StateId(1));
         d.add_edge(StateId(0), a.not(), StateId(0));
         d.add_edge(StateId(1), ab.tt(), StateId(1));
+        let d = d.build().unwrap();
         let err = CompiledDfa::new(&d, &CompileConfig::default().max_nodes(0)).unwrap_err();
-        assert_eq!(err, CompileError::TooLarge { state: 0, limit: 0 });
-    }
-
-    #[test]
-    fn state_without_edges_stays_put_like_dfa_step() {
-        let ab = ab(&["a"]);
-        let d = Dfa::new(ab, 1, StateId(0));
-        let c = CompiledDfa::new(&d, &CompileConfig::default()).unwrap();
-        assert_eq!(c.step(StateId(0), &[true]), d.step(StateId(0), &[true]));
-        assert_eq!(c.step_diagram(StateId(0), &[false]), StateId(0));
+        assert_eq!(err, CompileError::TooLarge { nodes: 1, limit: 0 });
+        assert!(CompiledDfa::new(&d, &CompileConfig::default().max_nodes(1)).is_ok());
     }
 }

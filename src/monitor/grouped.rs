@@ -368,7 +368,7 @@ mod tests {
     /// state in five is a self-looping sink, so verdicts turn permanent and units settle.
     fn random_dfa(rng: &mut Pcg64, ab: &Arc<Alphabet>, support: &[FluentId]) -> Dfa {
         let n = rng.random_range(1..5u32);
-        let mut d = Dfa::new(ab.clone(), n as usize, StateId(rng.random_range(0..n)));
+        let mut d = Dfa::builder(ab.clone(), n as usize, StateId(rng.random_range(0..n)));
         for s in 0..n {
             d.set_accepting(StateId(s), rng.random_bool(0.5));
             if rng.random_bool(0.2) {
@@ -387,7 +387,7 @@ mod tests {
                 d.add_edge(StateId(s), guard, StateId(rng.random_range(0..n)));
             }
         }
-        d
+        d.build().unwrap()
     }
 
     #[test]

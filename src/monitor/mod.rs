@@ -258,11 +258,12 @@ struct Recorder {
 /// // G !a over fluents a, b: q0 (accepting) until an a, then the rejecting sink q1.
 /// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
 /// let a = ab.literal(ab.fluent("a").unwrap(), true);
-/// let mut dfa = Dfa::new(ab.clone(), 2, StateId(0));
+/// let mut dfa = Dfa::builder(ab.clone(), 2, StateId(0));
 /// dfa.add_edge(StateId(0), a.not(), StateId(0));
 /// dfa.add_edge(StateId(0), a, StateId(1));
 /// dfa.add_edge(StateId(1), ab.tt(), StateId(1));
 /// dfa.set_accepting(StateId(0), true);
+/// let dfa = dfa.build().unwrap();
 /// let mut m = Monitor::new([&dfa], &MonitorConfig::default().explain(true)).unwrap();
 /// m.step(&[false, true]);
 /// assert_eq!(m.verdicts(), &[Verdict::CurrentlySatisfied]);
@@ -563,12 +564,12 @@ mod tests {
     fn eventually_a() -> Dfa {
         let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
         let a = ab.literal(FluentId(0), true);
-        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
         d.add_edge(StateId(0), a.not(), StateId(0));
         d.add_edge(StateId(0), a, StateId(1));
         d.add_edge(StateId(1), ab.tt(), StateId(1));
         d.set_accepting(StateId(1), true);
-        d
+        d.build().unwrap()
     }
 
     #[test]
@@ -628,12 +629,13 @@ mod tests {
         // position each; with room for 3, the first 4 are elided.
         let ab = Arc::new(Alphabet::new(["a"]).unwrap());
         let a = ab.literal(FluentId(0), true);
-        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
         d.add_edge(StateId(0), a.clone(), StateId(1));
         d.add_edge(StateId(0), a.not(), StateId(0));
         d.add_edge(StateId(1), a.clone(), StateId(0));
         d.add_edge(StateId(1), a.not(), StateId(1));
         d.set_accepting(StateId(1), true);
+        let d = d.build().unwrap();
         let mut m =
             Monitor::new([&d], &MonitorConfig::default().explain(true).path_limit(3)).unwrap();
         m.run(&[[true]; 6]);
@@ -652,7 +654,10 @@ mod tests {
     #[test]
     fn mismatched_alphabets_and_no_formulas_are_errors() {
         let d = eventually_a();
-        let other = Dfa::new(Arc::new(Alphabet::new(["b", "a"]).unwrap()), 1, StateId(0));
+        let ba = Arc::new(Alphabet::new(["b", "a"]).unwrap());
+        let mut other = Dfa::builder(ba.clone(), 1, StateId(0));
+        other.add_edge(StateId(0), ba.tt(), StateId(0));
+        let other = other.build().unwrap();
         assert_eq!(
             Monitor::new([&d, &other], &MonitorConfig::default()).unwrap_err(),
             MonitorError::AlphabetMismatch { index: 1 }

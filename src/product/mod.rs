@@ -3,10 +3,9 @@
 //!
 //! A product state is a pair (state of `a`, state of `b`); only pairs reachable from the initial
 //! pair are built, breadth-first, so the numbering is stable (state 0 is the initial pair, then
-//! pairs in the order they are first reached, edges of `a` outer, edges of `b` inner). For every
-//! pair of edges whose guards intersect there is one edge, labelled by the intersection; each
-//! pair of edges leads to a distinct target pair, so the result is complete and deterministic
-//! without further work.
+//! pairs in the order they are first reached; within one pair, in the order a simultaneous walk
+//! of the two states' diagrams, false branches first, meets them). The diagram of a pair is that
+//! walk (see `shared`), so the result is complete and deterministic by construction.
 //!
 //! *Sink collapsing* (on by default, [`ProductConfig::collapse_sinks`]): a pair whose verdict can
 //! no longer change is replaced by one shared sink of that verdict. A side is "decided" when it
@@ -16,22 +15,22 @@
 //! such a pair, and every extension of it, gets the same verdict, so the language is unchanged
 //! and the exploration stops early there.
 //!
-//! Costs: O(P · e_a · e_b) BDD conjunctions for P reachable pairs with at most e_a and e_b edges
-//! per state, plus O(states + edges) per operand for the sink analysis. No letter is ever
-//! enumerated. [`equivalent`] explores the xor product lazily and stops at the first pair on
-//! which the operands disagree.
+//! Costs: O(pairs of operand nodes met) for the product's diagram (memoized across the whole
+//! product), plus O(nodes + states) per operand for the sink analysis. No BDD operation runs
+//! and no letter is enumerated. [`equivalent`] explores the pairs lazily and stops at the first
+//! pair on which the operands disagree.
 
 mod pair_map;
 pub(crate) mod shared;
 
 use std::collections::VecDeque;
-use std::sync::Arc;
 
-use biodivine_lib_bdd::Bdd;
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::alphabet::Alphabet;
+use crate::automaton::diagram::Ref;
 use crate::automaton::{Dfa, StateId};
+use shared::Operand;
 
 /// A binary Boolean operator on languages: the product accepts a word iff `op(a accepts it,
 /// b accepts it)`.
@@ -160,13 +159,13 @@ impl ProductConfig {
 /// // "the last letter has fluent f"
 /// let last = |f: &str| {
 ///     let g = ab.literal(ab.fluent(f).unwrap(), true);
-///     let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+///     let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
 ///     for s in [StateId(0), StateId(1)] {
 ///         d.add_edge(s, g.clone(), StateId(1));
 ///         d.add_edge(s, g.not(), StateId(0));
 ///     }
 ///     d.set_accepting(StateId(1), true);
-///     d
+///     d.build().unwrap()
 /// };
 /// let both = product(&last("a"), &last("b"), BoolOp::And).unwrap();
 /// both.validate().unwrap();
@@ -187,28 +186,6 @@ pub fn product_with_limit(
     product_with_config(a, b, op, &ProductConfig::default().max_states(max_states))
 }
 
-/// The verdict every continuation of a state gets, when it cannot change any more.
-fn sink_verdicts(d: &Dfa) -> Vec<Option<bool>> {
-    let mut v = vec![None; d.num_states()];
-    for s in d.rejecting_sinks() {
-        v[s.index()] = Some(false);
-    }
-    for s in d.accepting_sinks() {
-        v[s.index()] = Some(true);
-    }
-    v
-}
-
-/// The verdict of a pair when `op` makes it independent of every continuation.
-fn decided(op: BoolOp, x: Option<bool>, y: Option<bool>) -> Option<bool> {
-    match (x, y) {
-        (Some(x), Some(y)) => Some(op.apply(x, y)),
-        (Some(x), None) if op.apply(x, true) == op.apply(x, false) => Some(op.apply(x, true)),
-        (None, Some(y)) if op.apply(true, y) == op.apply(false, y) => Some(op.apply(true, y)),
-        _ => None,
-    }
-}
-
 fn check_alphabets(a: &Dfa, b: &Dfa) -> Result<(), ProductError> {
     if a.alphabet().same_as(b.alphabet()) {
         Ok(())
@@ -217,37 +194,6 @@ fn check_alphabets(a: &Dfa, b: &Dfa) -> Result<(), ProductError> {
             left: a.alphabet().names().to_vec(),
             right: b.alphabet().names().to_vec(),
         })
-    }
-}
-
-/// What a product state stands for.
-#[derive(Clone, Copy, PartialEq, Eq, Hash)]
-enum Key {
-    Pair(StateId, StateId),
-    Sink(bool),
-}
-
-/// Numbers product states in the order they are first reached, within a state limit.
-struct Numbering {
-    ids: FxHashMap<Key, StateId>,
-    order: Vec<Key>,
-    limit: Option<usize>,
-}
-
-impl Numbering {
-    fn id(&mut self, key: Key) -> Result<StateId, ProductError> {
-        if let Some(&id) = self.ids.get(&key) {
-            return Ok(id);
-        }
-        if let Some(limit) = self.limit
-            && self.order.len() >= limit
-        {
-            return Err(ProductError::TooManyStates { limit });
-        }
-        let id = StateId(self.order.len() as u32);
-        self.ids.insert(key, id);
-        self.order.push(key);
-        Ok(id)
     }
 }
 
@@ -260,65 +206,32 @@ pub fn product_with_config(
 ) -> Result<Dfa, ProductError> {
     check_alphabets(a, b)?;
     let (va, vb) = if config.collapse_sinks {
-        (sink_verdicts(a), sink_verdicts(b))
+        (a.decided_verdicts(), b.decided_verdicts())
     } else {
         (vec![None; a.num_states()], vec![None; b.num_states()])
     };
-    // Without collapsing no side is decided, so every pair stays a pair.
-    let classify = |p: StateId, q: StateId| match decided(op, va[p.index()], vb[q.index()]) {
-        Some(v) => Key::Sink(v),
-        None => Key::Pair(p, q),
-    };
-    let alphabet: Arc<Alphabet> = a.alphabet().clone();
-    let mut numbering = Numbering {
-        ids: FxHashMap::default(),
-        order: Vec::new(),
-        limit: config.max_states,
-    };
-    numbering.id(classify(a.initial(), b.initial()))?;
-    let mut edges: Vec<Vec<(Bdd, StateId)>> = Vec::new();
-    let mut head = 0;
-    while head < numbering.order.len() {
-        let key = numbering.order[head];
-        head += 1;
-        let mut out = Vec::new();
-        match key {
-            Key::Sink(_) => out.push((alphabet.tt(), StateId(head as u32 - 1))),
-            Key::Pair(p, q) => {
-                for e1 in a.edges(p) {
-                    for e2 in b.edges(q) {
-                        let g = e1.guard.and(&e2.guard);
-                        if !g.is_false() {
-                            out.push((g, numbering.id(classify(e1.target, e2.target))?));
-                        }
-                    }
-                }
-            }
-        }
-        edges.push(out);
-    }
-    let mut dfa = Dfa::new(alphabet, numbering.order.len(), StateId(0));
-    for (i, (key, out)) in numbering.order.iter().zip(edges).enumerate() {
-        let s = StateId(i as u32);
-        let accepting = match *key {
-            Key::Sink(v) => v,
-            Key::Pair(p, q) => op.apply(a.is_accepting(p), b.is_accepting(q)),
-        };
-        dfa.set_accepting(s, accepting);
-        for (g, t) in out {
-            dfa.add_edge(s, g, t);
-        }
-    }
-    Ok(dfa)
+    let max_states = config.max_states.unwrap_or(usize::MAX);
+    let p = shared::product_of(
+        Operand::dfa(a),
+        Operand::dfa(b),
+        op,
+        max_states,
+        va,
+        vb,
+    )?;
+    Ok(p.into_dfa(a.alphabet()))
 }
 
 /// Are the languages of `a` and `b` equal? `None` when they are; otherwise a shortest word that
 /// exactly one of them accepts (one valuation per letter).
 ///
-/// The xor product is explored breadth-first without being stored as a DFA, stopping at the
+/// The pairs of states are explored breadth-first without building the product, stopping at the
 /// first pair on which the verdicts differ, so the witness is shortest; pairs where both sides
-/// are sinks of the same verdict are not expanded. Cost: O(P · e_a · e_b) BDD conjunctions for
-/// the P pairs reached before the answer.
+/// can no longer change their (equal) verdict are not expanded. The successors of a pair are
+/// the leaf pairs of a simultaneous walk of the two states' diagrams; a pair of nodes walked
+/// once (from any pair of states) is not walked again, since every leaf pair below it has been
+/// reached already. Cost: O(pairs of nodes and leaves met) time and memory; no letter is
+/// enumerated.
 ///
 /// ```
 /// use std::sync::Arc;
@@ -326,61 +239,93 @@ pub fn product_with_config(
 /// use bolt::automaton::{Dfa, StateId};
 /// use bolt::product::equivalent;
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut all = Dfa::new(ab.clone(), 1, StateId(0));
-/// all.add_edge(StateId(0), ab.tt(), StateId(0));
-/// all.set_accepting(StateId(0), true);
+/// let mut b = Dfa::builder(ab.clone(), 1, StateId(0));
+/// b.add_edge(StateId(0), ab.tt(), StateId(0));
+/// b.set_accepting(StateId(0), true);
+/// let all = b.build().unwrap();
 /// assert_eq!(equivalent(&all, &all).unwrap(), None);
 /// // The complement differs already on the empty word.
 /// assert_eq!(equivalent(&all, &all.complement()).unwrap(), Some(vec![]));
 /// ```
 pub fn equivalent(a: &Dfa, b: &Dfa) -> Result<Option<Vec<Vec<bool>>>, ProductError> {
     check_alphabets(a, b)?;
-    let (va, vb) = (sink_verdicts(a), sink_verdicts(b));
-    let alphabet = a.alphabet();
-    // Each reached pair remembers its parent pair and the guard read from it.
-    let mut parent: Vec<Option<(usize, Bdd)>> = vec![None];
-    let mut pairs = vec![(a.initial(), b.initial())];
-    let mut seen: FxHashMap<(StateId, StateId), usize> = FxHashMap::default();
+    let (va, vb) = (a.decided_verdicts(), b.decided_verdicts());
+    let (xa, xb) = (a.backing(), b.backing());
+    // Each reached pair remembers its parent pair and the literals of the path read from it.
+    let mut pairs = vec![(a.initial().0, b.initial().0)];
+    let mut parent: Vec<(u32, u32, u32)> = vec![(u32::MAX, 0, 0)];
+    let mut literals: Vec<(u16, bool)> = Vec::new();
+    let mut seen: FxHashMap<(u32, u32), u32> = FxHashMap::default();
     seen.insert(pairs[0], 0);
+    let mut walked: FxHashSet<(Ref, Ref)> = FxHashSet::default();
     let mut queue = VecDeque::from([0usize]);
+    let mut path: Vec<(u16, bool)> = Vec::new();
+    let mut stack: Vec<(Ref, Ref, usize, Option<(u16, bool)>)> = Vec::new();
     while let Some(i) = queue.pop_front() {
         let (p, q) = pairs[i];
-        if a.is_accepting(p) != b.is_accepting(q) {
-            return Ok(Some(witness(alphabet, &parent, i)));
+        if a.is_accepting(StateId(p)) != b.is_accepting(StateId(q)) {
+            return Ok(Some(witness(a.alphabet(), &parent, &literals, i)));
         }
-        if let (Some(x), Some(y)) = (va[p.index()], vb[q.index()])
+        if let (Some(x), Some(y)) = (va[p as usize], vb[q as usize])
             && x == y
         {
             continue;
         }
-        for e1 in a.edges(p) {
-            for e2 in b.edges(q) {
-                let pair = (e1.target, e2.target);
-                if seen.contains_key(&pair) {
-                    continue;
+        stack.push((xa.roots[p as usize], xb.roots[q as usize], 0, None));
+        while let Some((ra, rb, depth, literal)) = stack.pop() {
+            path.truncate(depth);
+            path.extend(literal);
+            if let (Some(t), Some(u)) = (ra.target(), rb.target()) {
+                if let std::collections::hash_map::Entry::Vacant(e) = seen.entry((t, u)) {
+                    let j = pairs.len();
+                    e.insert(j as u32);
+                    pairs.push((t, u));
+                    let start = literals.len() as u32;
+                    literals.extend_from_slice(&path);
+                    parent.push((i as u32, start, literals.len() as u32));
+                    queue.push_back(j);
                 }
-                let g = e1.guard.and(&e2.guard);
-                if g.is_false() {
-                    continue;
-                }
-                let j = pairs.len();
-                seen.insert(pair, j);
-                pairs.push(pair);
-                parent.push(Some((i, g)));
-                queue.push_back(j);
+                continue;
             }
+            if !walked.insert((ra, rb)) {
+                continue;
+            }
+            let node = |d: &crate::automaton::backing::Backing, r: Ref| {
+                r.target().is_none().then(|| d.diagram.node(r))
+            };
+            let (na, nb) = (node(xa, ra), node(xb, rb));
+            let var = na
+                .map_or(u16::MAX, |n| n.var)
+                .min(nb.map_or(u16::MAX, |n| n.var));
+            let split = |n: Option<crate::automaton::diagram::Node>, r: Ref| match n {
+                Some(n) if n.var == var => (n.lo, n.hi),
+                _ => (r, r),
+            };
+            let ((a0, a1), (b0, b1)) = (split(na, ra), split(nb, rb));
+            stack.push((a1, b1, path.len(), Some((var, true))));
+            stack.push((a0, b0, path.len(), Some((var, false))));
         }
     }
     Ok(None)
 }
 
-/// The word leading to pair `i`, one letter per guard on the parent chain.
-fn witness(alphabet: &Alphabet, parent: &[Option<(usize, Bdd)>], mut i: usize) -> Vec<Vec<bool>> {
+/// The word leading to pair `i`, one letter per path on the parent chain (fluents a path does
+/// not test are false).
+fn witness(
+    alphabet: &Alphabet,
+    parent: &[(u32, u32, u32)],
+    literals: &[(u16, bool)],
+    mut i: usize,
+) -> Vec<Vec<bool>> {
     let mut word = Vec::new();
-    while let Some((p, g)) = &parent[i] {
-        // Guards on the chain are never false, so a letter always exists.
-        word.extend(alphabet.some_letter(g));
-        i = *p;
+    while parent[i].0 != u32::MAX {
+        let (p, start, end) = parent[i];
+        let mut letter = vec![false; alphabet.len()];
+        for &(v, value) in &literals[start as usize..end as usize] {
+            letter[v as usize] = value;
+        }
+        word.push(letter);
+        i = p as usize;
     }
     word.reverse();
     word
@@ -398,9 +343,10 @@ fn witness(alphabet: &Alphabet, parent: &[Option<(usize, Bdd)>], mut i: usize) -
 /// use bolt::automaton::{Dfa, StateId};
 /// use bolt::product::intersect_all;
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut all = Dfa::new(ab.clone(), 1, StateId(0));
-/// all.add_edge(StateId(0), ab.tt(), StateId(0));
-/// all.set_accepting(StateId(0), true);
+/// let mut b = Dfa::builder(ab.clone(), 1, StateId(0));
+/// b.add_edge(StateId(0), ab.tt(), StateId(0));
+/// b.set_accepting(StateId(0), true);
+/// let all = b.build().unwrap();
 /// let both = intersect_all(&[all.clone(), all.complement()]).unwrap();
 /// assert!(both.is_empty());
 /// ```

@@ -1,4 +1,5 @@
-//! Products of shared-diagram DFAs, the translator's compositional step.
+//! Products of shared-diagram DFAs: the translator's compositional step and the public
+//! [`super::product`].
 //!
 //! The product of two [`SharedDfa`]s is built pair by pair from the initial pair, breadth-first;
 //! the diagram of a pair is the simultaneous walk of the two operands' diagrams (one memo for the
@@ -19,7 +20,41 @@
 
 use super::pair_map::PairMap;
 use super::{BoolOp, ProductError};
-use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
+use crate::automaton::Dfa;
+use crate::automaton::diagram::{Diagram, Node, Ref, SharedDfa};
+
+/// An operand of a product, borrowed from a [`SharedDfa`] or a [`Dfa`].
+#[derive(Clone, Copy)]
+pub(crate) struct Operand<'a> {
+    diagram: &'a Diagram,
+    roots: &'a [Ref],
+    accepting: &'a [bool],
+    initial: u32,
+}
+
+impl<'a> Operand<'a> {
+    pub(crate) fn shared(d: &'a SharedDfa) -> Operand<'a> {
+        Operand {
+            diagram: &d.diagram,
+            roots: &d.roots,
+            accepting: &d.accepting,
+            initial: d.initial,
+        }
+    }
+
+    pub(crate) fn dfa(d: &'a Dfa) -> Operand<'a> {
+        Operand {
+            diagram: &d.backing().diagram,
+            roots: &d.backing().roots,
+            accepting: d.acceptance(),
+            initial: d.initial().0,
+        }
+    }
+
+    fn num_states(&self) -> usize {
+        self.roots.len()
+    }
+}
 
 /// A product state: a pair of operand states, or a decided sink.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -29,14 +64,14 @@ enum Key {
 }
 
 /// For each state, its acceptance if it is a sink (every letter loops back).
-fn sinks(d: &SharedDfa) -> Vec<Option<bool>> {
+fn sinks(d: &Operand<'_>) -> Vec<Option<bool>> {
     (0..d.num_states())
         .map(|s| (d.roots[s] == Ref::leaf(s as u32)).then_some(d.accepting[s]))
         .collect()
 }
 
 /// A reference of `d` as a dense coordinate: inner nodes first, then leaves.
-fn coordinate(d: &SharedDfa, r: Ref) -> u32 {
+fn coordinate(d: &Operand<'_>, r: Ref) -> u32 {
     match r.target() {
         Some(t) => d.diagram.len() as u32 + t,
         None => r.index() as u32,
@@ -44,7 +79,7 @@ fn coordinate(d: &SharedDfa, r: Ref) -> u32 {
 }
 
 /// The number of coordinates of `d`'s references.
-fn coordinates(d: &SharedDfa) -> usize {
+fn coordinates(d: &Operand<'_>) -> usize {
     d.diagram.len() + d.num_states()
 }
 
@@ -72,8 +107,8 @@ fn pairs_stay_apart(sink_a: &[Option<bool>], sink_b: &[Option<bool>], op: BoolOp
 }
 
 struct Builder<'a> {
-    a: &'a SharedDfa,
-    b: &'a SharedDfa,
+    a: Operand<'a>,
+    b: Operand<'a>,
     sink_a: Vec<Option<bool>>,
     sink_b: Vec<Option<bool>>,
     op: BoolOp,
@@ -129,16 +164,16 @@ impl Builder<'_> {
             let key = self.key(x, y);
             return Ok(Ref::leaf(self.state(key)?));
         }
-        let (ca, cb) = (coordinate(self.a, ra), coordinate(self.b, rb));
+        let (ca, cb) = (coordinate(&self.a, ra), coordinate(&self.b, rb));
         if let Some(bits) = self.memo.get(ca, cb) {
             return Ok(Ref::from_bits(bits));
         }
-        let node = |d: &SharedDfa, r: Ref| r.target().is_none().then(|| d.diagram.node(r));
-        let (na, nb) = (node(self.a, ra), node(self.b, rb));
+        let node = |d: &Operand<'_>, r: Ref| r.target().is_none().then(|| d.diagram.node(r));
+        let (na, nb) = (node(&self.a, ra), node(&self.b, rb));
         let var = na
             .map_or(u16::MAX, |n| n.var)
             .min(nb.map_or(u16::MAX, |n| n.var));
-        let split = |n: Option<crate::automaton::diagram::Node>, r: Ref| match n {
+        let split = |n: Option<Node>, r: Ref| match n {
             Some(n) if n.var == var => (n.lo, n.hi),
             _ => (r, r),
         };
@@ -163,14 +198,29 @@ pub(crate) fn product_shared(
     op: BoolOp,
     max_states: usize,
 ) -> Result<SharedDfa, ProductError> {
-    let (sink_a, sink_b) = (sinks(a), sinks(b));
+    let (a, b) = (Operand::shared(a), Operand::shared(b));
+    let (sink_a, sink_b) = (sinks(&a), sinks(&b));
+    product_of(a, b, op, max_states, sink_a, sink_b)
+}
+
+/// The product of `a` and `b` under `op` where `sink_a[s]` (`sink_b`) is the verdict that
+/// state `s` can no longer change, if so: pairs whose verdict that fixes become one sink per
+/// verdict. All `None` keeps every pair.
+pub(crate) fn product_of(
+    a: Operand<'_>,
+    b: Operand<'_>,
+    op: BoolOp,
+    max_states: usize,
+    sink_a: Vec<Option<bool>>,
+    sink_b: Vec<Option<bool>>,
+) -> Result<SharedDfa, ProductError> {
     let distinct = pairs_stay_apart(&sink_a, &sink_b, op);
     build(a, b, op, max_states, sink_a, sink_b, distinct)
 }
 
 fn build(
-    a: &SharedDfa,
-    b: &SharedDfa,
+    a: Operand<'_>,
+    b: Operand<'_>,
     op: BoolOp,
     max_states: usize,
     sink_a: Vec<Option<bool>>,
@@ -186,7 +236,7 @@ fn build(
         keys: Vec::new(),
         index: PairMap::new(a.num_states(), b.num_states()),
         sink_ids: [None; 2],
-        memo: PairMap::new(coordinates(a), coordinates(b)),
+        memo: PairMap::new(coordinates(&a), coordinates(&b)),
         diagram: Diagram::default(),
         distinct,
         max_states,
@@ -228,12 +278,12 @@ mod tests {
     /// "fluent i has been seen" over two fluents.
     fn seen(ab: &Arc<Alphabet>, i: u16) -> Dfa {
         let x = ab.literal(FluentId(i), true);
-        let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+        let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
         d.add_edge(StateId(0), x.not(), StateId(0));
         d.add_edge(StateId(0), x, StateId(1));
         d.add_edge(StateId(1), ab.tt(), StateId(1));
         d.set_accepting(StateId(1), true);
-        d
+        d.build().unwrap()
     }
 
     #[test]
@@ -300,7 +350,8 @@ mod tests {
         for a in &parts {
             for b in &parts {
                 for op in BoolOp::ALL {
-                    let (sa, sb) = (sinks(a), sinks(b));
+                    let (a, b) = (Operand::shared(a), Operand::shared(b));
+                    let (sa, sb) = (sinks(&a), sinks(&b));
                     let stay = pairs_stay_apart(&sa, &sb, op);
                     let hashed = build(a, b, op, 1000, sa.clone(), sb.clone(), false).unwrap();
                     assert_eq!(repeated_nodes(&hashed.diagram), 0);

@@ -10,13 +10,12 @@
 //! | `formula` | the formula's name in a spec document, empty for a family |
 //! | `n` | the member |
 //! | `status` | `ok`, `timeout` or `error: <message>` |
-//! | `states`, `accepting`, `edges`, `bdd_nodes` | the minimal DFA (complete, sinks counted); `bdd_nodes` counts the nodes of every per-edge guard; `edges` and `bdd_nodes` are empty with `--no-guards` |
+//! | `states`, `accepting`, `edges`, `diagram_nodes` | the minimal DFA (complete, sinks counted); `diagram_nodes` counts the inner nodes of its shared transition diagram; both counted on the diagram, without building per-edge guards |
 //! | `expected_states` | closed-form size, empty when unknown |
 //! | `raw_states` | states before minimization |
 //! | `peak_bdd_nodes` | BDD nodes created by progression (the largest temporal part's) |
 //! | `obligations` | temporal subformulas tracked by the construction |
 //! | `construct_s`, `minimize_s`, `total_s` | median wall times, seconds |
-//! | `guards_s` | median time to build every per-edge guard afterwards, seconds (empty with `--no-guards`) |
 //! | `peak_rss_kib` | peak resident memory of the measuring process, KiB |
 //! | `repeats` | runs combined into the medians |
 //! | `strategy` | `direct` or `compositional` |
@@ -36,7 +35,7 @@ use plotters::prelude::*;
 use super::study::{Measurement, ScaleError, StudyRow};
 
 /// The CSV header.
-pub const CSV_COLUMNS: [&str; 19] = [
+pub const CSV_COLUMNS: [&str; 18] = [
     "subject",
     "formula",
     "n",
@@ -45,14 +44,13 @@ pub const CSV_COLUMNS: [&str; 19] = [
     "expected_states",
     "accepting",
     "edges",
-    "bdd_nodes",
+    "diagram_nodes",
     "raw_states",
     "peak_bdd_nodes",
     "obligations",
     "construct_s",
     "minimize_s",
     "total_s",
-    "guards_s",
     "peak_rss_kib",
     "repeats",
     "strategy",
@@ -94,15 +92,14 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
             count(|m| m.states),
             opt(r.expected_states.map(|e| e.to_string())),
             count(|m| m.accepting),
-            opt(m.and_then(|m| m.edges).map(|e| e.to_string())),
-            opt(m.and_then(|m| m.bdd_nodes).map(|b| b.to_string())),
+            count(|m| m.edges),
+            count(|m| m.diagram_nodes),
             count(|m| m.raw_states),
             count(|m| m.peak_bdd_nodes),
             count(|m| m.obligations),
             secs(|m| m.construct_seconds),
             secs(|m| m.minimize_seconds),
             secs(|m| m.total_seconds),
-            opt(m.and_then(|m| m.guards_seconds).map(|g| format!("{g:.6}"))),
             opt(r.peak_rss_kib.map(|k| k.to_string())),
             r.repeats.to_string(),
             match r.strategy {

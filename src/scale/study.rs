@@ -149,9 +149,6 @@ pub struct StudyConfig {
     pub timeout: Option<Duration>,
     /// Seed of the random families.
     pub seed: u64,
-    /// Build every per-edge guard after each translation (measures `edges`, `bdd_nodes`,
-    /// `guards_s`).
-    pub guards: bool,
 }
 
 impl Default for StudyConfig {
@@ -161,7 +158,6 @@ impl Default for StudyConfig {
             repeat: 3,
             timeout: Some(Duration::from_secs(60)),
             seed: 0,
-            guards: true,
         }
     }
 }
@@ -195,12 +191,10 @@ pub struct Measurement {
     pub states: usize,
     /// Its accepting states.
     pub accepting: usize,
-    /// Its edges (one per pair of states with a non-false guard; `None` when the study did not
-    /// build guards: counting them walks every state's diagram on its own, which costs about
-    /// as much).
-    pub edges: Option<usize>,
-    /// BDD nodes of its guards (`None` when the study did not build them).
-    pub bdd_nodes: Option<usize>,
+    /// Its edges (one per pair of states with a non-false guard), counted on its diagram.
+    pub edges: usize,
+    /// Inner nodes of its shared transition diagram.
+    pub diagram_nodes: usize,
     /// States before minimization.
     pub raw_states: usize,
     /// BDD nodes created by progression (the largest part's, for the compositional strategy).
@@ -214,10 +208,6 @@ pub struct Measurement {
     /// Median time of the whole translation (alphabet, construction, minimization), seconds:
     /// up to the minimal DFA with its shared transition diagram.
     pub total_seconds: f64,
-    /// Median time to build every per-edge guard BDD of the result afterwards, seconds (a
-    /// translated [`crate::automaton::Dfa`] builds a state's guards when they are first used;
-    /// `None` when the study did not build them).
-    pub guards_seconds: Option<f64>,
 }
 
 /// One line of a study.
@@ -274,23 +264,19 @@ fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunRes
                 }
             })?;
         let total_seconds = start.elapsed().as_secs_f64();
-        let start = Instant::now();
-        let bdd_nodes = config.guards.then(|| dfa.bdd_nodes());
-        let guards_seconds = config.guards.then(|| start.elapsed().as_secs_f64());
         out.push((
             name,
             Measurement {
                 states: dfa.num_states(),
                 accepting: dfa.num_accepting(),
-                edges: config.guards.then(|| dfa.num_edges()),
-                bdd_nodes,
+                edges: dfa.num_edges(),
+                diagram_nodes: dfa.diagram_nodes(),
                 raw_states: stats.raw_states,
                 peak_bdd_nodes: stats.peak_bdd_nodes,
                 obligations: stats.obligations,
                 construct_seconds: stats.construct_seconds,
                 minimize_seconds: stats.minimize_seconds,
                 total_seconds,
-                guards_seconds,
             },
         ));
     }
@@ -387,9 +373,6 @@ pub fn measure(subject: &Subject, n: usize, config: &StudyConfig) -> Vec<StudyRo
                 construct_seconds: times(|m| m.construct_seconds),
                 minimize_seconds: times(|m| m.minimize_seconds),
                 total_seconds: times(|m| m.total_seconds),
-                guards_seconds: m
-                    .guards_seconds
-                    .map(|_| times(|m| m.guards_seconds.unwrap_or(0.0))),
                 ..m.clone()
             };
             row(name.clone(), Status::Ok, Some(m), repeats)

@@ -1,0 +1,238 @@
+//! The transition function of a [`Dfa`](super::Dfa): one frozen shared [`Diagram`] and one
+//! root per state, with the answers that need a pass over it.
+//!
+//! A `Backing` never changes once built, so it is shared between clones of a DFA (behind an
+//! `Arc`) and caches what it computes: the edge count, and reusable buffers for walking one
+//! state (behind locks, so a shared `Dfa` stays `Sync`).
+//!
+//! Costs: [`Backing::step`] walks one root-to-leaf path (at most one test per fluent);
+//! [`Backing::targets`] walks one state's part of the diagram; [`Backing::num_edges`] is
+//! O(min(Σ per-state diagram sizes, nodes × states / 64)) once, then cached; per-edge guards
+//! ([`Backing::edges`]) are built only when asked for, and counted ([`Backing::guards_built`]).
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, OnceLock};
+
+use super::diagram::{Diagram, Ref, Walk};
+use super::guards::Extractor;
+use super::{Edge, StateId};
+use crate::alphabet::Alphabet;
+
+/// The transitions of a [`Dfa`](super::Dfa); see the module documentation.
+pub(crate) struct Backing {
+    pub(crate) diagram: Diagram,
+    pub(crate) roots: Vec<Ref>,
+    num_vars: u16,
+    extractor: Mutex<Option<Extractor>>,
+    walk: Mutex<Option<Walk>>,
+    edges: OnceLock<usize>,
+    guards_built: AtomicUsize,
+}
+
+impl std::fmt::Debug for Backing {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Backing")
+            .field("nodes", &self.diagram.len())
+            .field("states", &self.roots.len())
+            .finish()
+    }
+}
+
+impl Backing {
+    /// `num_vars`: the alphabet's size (the terminals' variable in extracted guards).
+    pub(crate) fn new(diagram: Diagram, roots: Vec<Ref>, num_vars: u16) -> Backing {
+        Backing {
+            diagram,
+            roots,
+            num_vars,
+            extractor: Mutex::new(None),
+            walk: Mutex::new(None),
+            edges: OnceLock::new(),
+            guards_built: AtomicUsize::new(0),
+        }
+    }
+
+    /// Number of inner nodes.
+    pub(crate) fn nodes(&self) -> usize {
+        self.diagram.len()
+    }
+
+    /// The edges of state `s`: one canonical guard per target, targets in the order of
+    /// [`Backing::targets`].
+    pub(crate) fn edges(&self, s: StateId, alphabet: &Alphabet) -> Vec<Edge> {
+        let root = self.roots[s.index()];
+        self.guards_built.fetch_add(1, Ordering::Relaxed);
+        let mut lock = self.extractor.lock().unwrap_or_else(|e| e.into_inner());
+        let ex = lock.get_or_insert_with(|| Extractor::new(self.diagram.len(), self.num_vars));
+        ex.guards(&self.diagram, root, alphabet)
+            .into_iter()
+            .map(|(guard, t)| Edge {
+                guard,
+                target: StateId(t),
+            })
+            .collect()
+    }
+
+    /// How many states' guards have been built from this diagram.
+    pub(crate) fn guards_built(&self) -> usize {
+        self.guards_built.load(Ordering::Relaxed)
+    }
+
+    /// The distinct targets of `s`, in the order a low-first walk of its diagram meets them.
+    pub(crate) fn targets(&self, s: StateId) -> Vec<StateId> {
+        let root = self.roots[s.index()];
+        if let Some(t) = root.target() {
+            return vec![StateId(t)];
+        }
+        let mut lock = self.walk.lock().unwrap_or_else(|e| e.into_inner());
+        let walk = lock.get_or_insert_with(|| Walk::new(self.diagram.len()));
+        walk.walk(&self.diagram, root);
+        walk.leaves.iter().map(|&t| StateId(t)).collect()
+    }
+
+    /// The successor of `s` on a letter: one root-to-leaf path. Fluents past the letter's end
+    /// read as false.
+    #[inline]
+    pub(crate) fn step(&self, s: StateId, letter: &[bool]) -> StateId {
+        let mut r = self.roots[s.index()];
+        loop {
+            if let Some(t) = r.target() {
+                return StateId(t);
+            }
+            let n = self.diagram.node(r);
+            r = if letter.get(n.var as usize).copied().unwrap_or(false) {
+                n.hi
+            } else {
+                n.lo
+            };
+        }
+    }
+
+    /// Total number of edges (distinct targets summed over states), computed once.
+    pub(crate) fn num_edges(&self) -> usize {
+        *self
+            .edges
+            .get_or_init(|| count_edges(&self.diagram, &self.roots))
+    }
+}
+
+/// Σ over states of their distinct targets. Walking each state's diagram costs the sum of the
+/// states' diagram sizes, which sharing across states can make far larger than the table
+/// (G(p_i → F q_i): 10^5 nodes, 3·10^7 per-state visits); counting with one bit per state per
+/// node costs nodes × states / 64 words, which many states make larger (conj_f). The walks run
+/// first, and give way to the bits once they have cost as much as the bits would.
+fn count_edges(diagram: &Diagram, roots: &[Ref]) -> usize {
+    let bits_cost = diagram.len().saturating_mul(roots.len().div_ceil(64)).max(64);
+    let mut walk = Walk::new(diagram.len());
+    let (mut visits, mut total) = (0usize, 0usize);
+    for &r in roots {
+        walk.walk(diagram, r);
+        visits += walk.order.len() + walk.leaves.len();
+        total += walk.leaves.len();
+        if visits > bits_cost {
+            return count_edges_by_bits(diagram, roots);
+        }
+    }
+    total
+}
+
+/// Words of state bits per node in one pass of [`count_edges_by_bits`].
+const WORDS: usize = 4;
+
+/// [`count_edges`] by sets of reachable leaves as bits, `64 · WORDS` states per pass over the
+/// table (children first), so the memory is `WORDS` words per node whatever the state count.
+fn count_edges_by_bits(diagram: &Diagram, roots: &[Ref]) -> usize {
+    let nodes = diagram.nodes();
+    let mut bits = vec![0u64; nodes.len() * WORDS];
+    let mut total = 0usize;
+    let span = 64 * WORDS;
+    for base in (0..roots.len()).step_by(span) {
+        let leaf_word = |t: u32, k: usize| -> u64 {
+            let t = t as usize;
+            if t >= base + 64 * k && t < base + 64 * (k + 1) {
+                1u64 << (t - base - 64 * k)
+            } else {
+                0
+            }
+        };
+        for (i, n) in nodes.iter().enumerate() {
+            for k in 0..WORDS {
+                let word = |r: Ref, bits: &[u64]| match r.target() {
+                    Some(t) => leaf_word(t, k),
+                    None => bits[r.index() * WORDS + k],
+                };
+                bits[i * WORDS + k] = word(n.lo, &bits) | word(n.hi, &bits);
+            }
+        }
+        for &r in roots {
+            for k in 0..WORDS {
+                total += match r.target() {
+                    Some(t) => leaf_word(t, k),
+                    None => bits[r.index() * WORDS + k],
+                }
+                .count_ones() as usize;
+            }
+        }
+    }
+    total
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both ways of counting edges agree on random shared diagrams (many leaves, so that the
+    /// bit sets span several words and passes).
+    #[test]
+    fn edge_counts_by_walks_and_by_bits_agree() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+        for round in 0..30 {
+            let states = rng.random_range(1..700u32);
+            let vars = rng.random_range(1..8u16);
+            let mut d = Diagram::default();
+            let mut refs: Vec<Ref> = Vec::new();
+            let pick = |rng: &mut rand_pcg::Pcg64, refs: &[Ref], var: u16, d: &Diagram| loop {
+                if refs.is_empty() || rng.random_bool(0.3) {
+                    return Ref::leaf(rng.random_range(0..states));
+                }
+                let r = refs[rng.random_range(0..refs.len())];
+                if d.node(r).var > var {
+                    return r;
+                }
+                if rng.random_bool(0.2) {
+                    return Ref::leaf(rng.random_range(0..states));
+                }
+            };
+            for var in (0..vars).rev() {
+                for _ in 0..rng.random_range(1..40) {
+                    let lo = pick(&mut rng, &refs, var, &d);
+                    let hi = pick(&mut rng, &refs, var, &d);
+                    let r = d.mk(var, lo, hi);
+                    if r.target().is_none() {
+                        refs.push(r);
+                    }
+                }
+            }
+            let roots: Vec<Ref> = (0..states)
+                .map(|_| {
+                    if refs.is_empty() || rng.random_bool(0.1) {
+                        Ref::leaf(rng.random_range(0..states))
+                    } else {
+                        refs[rng.random_range(0..refs.len())]
+                    }
+                })
+                .collect();
+            let mut walk = Walk::new(d.len());
+            let by_walks: usize = roots
+                .iter()
+                .map(|&r| {
+                    walk.walk(&d, r);
+                    walk.leaves.len()
+                })
+                .sum();
+            assert_eq!(count_edges_by_bits(&d, &roots), by_walks, "round {round}");
+            assert_eq!(count_edges(&d, &roots), by_walks, "round {round}");
+        }
+    }
+}

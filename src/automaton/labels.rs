@@ -1,0 +1,456 @@
+//! Edge labels read off the shared diagram: for each (state, target), a list of cubes whose
+//! disjunction is the set of letters leading there. The exports print them; no BDD is built.
+//!
+//! A target reached by one path of the state's diagram gets that path's cube. Which targets
+//! those are follows from counting paths top-down through the state's nodes, and their cubes
+//! come from one walk of the nodes reached by a single path (a tree), so a state whose targets
+//! are all single paths (conj_f's) costs O(its nodes).
+//!
+//! A target reached by several paths gets a cover built bottom-up over the nodes that reach it
+//! (found upwards through parent lists): the cover of a node testing `v` is made from its
+//! children's covers `A` (false side) and `B` (true side) by pulling up what both sides share:
+//! cubes in both `A` and `B` are kept without `v`; when one side is the target itself (the cube
+//! `true`), every cube of the other side holds on both sides and is kept without `v` too; the
+//! rest get the literal `¬v` or `v`. The cover of a node is a function of the node's indicator
+//! function alone (nodes with equal indicators get equal covers, by induction from the leaves),
+//! so sub-covers shared by both children are found by comparing cubes, and a disjunction over
+//! independent parts stays one cube per part: the letters leading from `G(p_i → (q_i U r_i))`'s
+//! initial state to its rejecting sink are 12 cubes `p_i & !q_i & !r_i` for n = 12, where the
+//! paths are 5.6 million. Cubes of one label may overlap; labels of one state never do.
+//!
+//! Cost per multi-path target: O(its ancestors × cover sizes) (cubes are shared tails, so adding
+//! a literal is O(1)); nothing is kept between targets.
+
+use super::diagram::{Diagram, Ref, Walk};
+
+/// A literal: `var << 1 | value`.
+pub(crate) fn literal_var(lit: u32) -> u16 {
+    (lit >> 1) as u16
+}
+
+/// The value a literal requires.
+pub(crate) fn literal_value(lit: u32) -> bool {
+    lit & 1 == 1
+}
+
+/// The cubes of one label: cube `i` is `lits[ends[i - 1] .. ends[i]]` (variables increasing);
+/// an empty cube is `true`.
+pub(crate) struct Cubes<'a> {
+    lits: &'a [u32],
+    ends: &'a [u32],
+}
+
+impl<'a> Cubes<'a> {
+    /// Each cube's literals.
+    pub(crate) fn iter(&self) -> impl Iterator<Item = &'a [u32]> + '_ {
+        let lits = self.lits;
+        self.ends.iter().scan(0usize, move |start, &end| {
+            let cube = &lits[*start..end as usize];
+            *start = end as usize;
+            Some(cube)
+        })
+    }
+}
+
+/// A cube as a chain: its first literal and the rest; [`TRUE`] ends every chain.
+#[derive(Clone, Copy)]
+struct Cell {
+    lit: u32,
+    tail: u32,
+    hash: u64,
+}
+
+/// The empty cube.
+const TRUE: u32 = 0;
+
+/// How many paths reach a node: none, one, or several.
+const MANY: u8 = 2;
+
+/// Reusable buffers for labelling the states of one diagram.
+pub(crate) struct Labeller {
+    walk: Walk,
+    paths: Vec<u8>,
+    leaf_paths: Vec<u8>,
+    /// Per leaf position: its cube's start and end in `single` (single-path leaves only).
+    single_span: Vec<(u32, u32)>,
+    single: Vec<u32>,
+    path: Vec<u32>,
+    stack: Vec<(u32, u32, u32)>,
+    // Multi-path targets:
+    parent_start: Vec<u32>,
+    parents: Vec<u32>,
+    leaf_start: Vec<u32>,
+    leaf_parent: Vec<u32>,
+    mark: Vec<u32>,
+    generation: u32,
+    ancestors: Vec<u32>,
+    cover: Vec<(u32, u32)>,
+    ids: Vec<u32>,
+    cells: Vec<Cell>,
+    keyed: Vec<(u64, u32)>,
+    common: Vec<bool>,
+    lits: Vec<u32>,
+    ends: Vec<u32>,
+}
+
+impl Labeller {
+    /// Buffers for a diagram of `nodes` inner nodes.
+    pub(crate) fn new(nodes: usize) -> Labeller {
+        Labeller {
+            walk: Walk::new(nodes),
+            paths: Vec::new(),
+            leaf_paths: Vec::new(),
+            single_span: Vec::new(),
+            single: Vec::new(),
+            path: Vec::new(),
+            stack: Vec::new(),
+            parent_start: Vec::new(),
+            parents: Vec::new(),
+            leaf_start: Vec::new(),
+            leaf_parent: Vec::new(),
+            mark: Vec::new(),
+            generation: 0,
+            ancestors: Vec::new(),
+            cover: Vec::new(),
+            ids: Vec::new(),
+            cells: Vec::new(),
+            keyed: Vec::new(),
+            common: Vec::new(),
+            lits: Vec::new(),
+            ends: Vec::new(),
+        }
+    }
+
+    /// Call `emit(target, cubes)` for every target of the state whose diagram is rooted at
+    /// `root`, in the order a low-first walk meets the targets.
+    pub(crate) fn state<E>(
+        &mut self,
+        diagram: &Diagram,
+        root: Ref,
+        mut emit: impl FnMut(u32, Cubes<'_>) -> Result<(), E>,
+    ) -> Result<(), E> {
+        if let Some(t) = root.target() {
+            return emit(
+                t,
+                Cubes {
+                    lits: &[],
+                    ends: &[0],
+                },
+            );
+        }
+        self.walk.walk(diagram, root);
+        self.count_paths(diagram);
+        self.single_paths(diagram);
+        let multi = self.leaf_paths.iter().any(|&p| p == MANY);
+        if multi {
+            self.parent_lists(diagram);
+        }
+        for leaf in 0..self.walk.leaves.len() {
+            let target = self.walk.leaves[leaf];
+            if self.leaf_paths[leaf] == 1 {
+                let (start, end) = self.single_span[leaf];
+                let end = end - start;
+                emit(
+                    target,
+                    Cubes {
+                        lits: &self.single[start as usize..],
+                        ends: &[end],
+                    },
+                )?;
+            } else {
+                self.multi_path_cover(diagram, leaf, target);
+                emit(
+                    target,
+                    Cubes {
+                        lits: &self.lits,
+                        ends: &self.ends,
+                    },
+                )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Paths from the root to each local node and leaf (0, 1 or [`MANY`]), parents first.
+    fn count_paths(&mut self, diagram: &Diagram) {
+        let n = self.walk.order.len();
+        self.paths.clear();
+        self.paths.resize(n, 0);
+        self.leaf_paths.clear();
+        self.leaf_paths.resize(self.walk.leaves.len(), 0);
+        self.paths[n - 1] = 1;
+        for i in (0..n).rev() {
+            let p = self.paths[i];
+            let node = diagram.node(Ref::node(self.walk.order[i]));
+            for c in [node.lo, node.hi] {
+                let slot = match c.target() {
+                    Some(t) => &mut self.leaf_paths[self.walk.leaf_pos[t as usize] as usize],
+                    None => &mut self.paths[self.walk.local[c.index()] as usize],
+                };
+                *slot = (*slot + p).min(MANY);
+            }
+        }
+    }
+
+    /// The cube of every leaf reached by one path, from a walk of the nodes reached by one path
+    /// (they form a tree, so each is entered once).
+    fn single_paths(&mut self, diagram: &Diagram) {
+        self.single.clear();
+        self.single_span.clear();
+        self.single_span.resize(self.walk.leaves.len(), (0, 0));
+        self.path.clear();
+        self.stack.clear();
+        // (local node, path length before it, literal leading into it)
+        self.stack
+            .push((self.walk.order.len() as u32 - 1, 0, u32::MAX));
+        while let Some((a, depth, into)) = self.stack.pop() {
+            self.path.truncate(depth as usize);
+            if into != u32::MAX {
+                self.path.push(into);
+            }
+            let node = diagram.node(Ref::node(self.walk.order[a as usize]));
+            for (c, value) in [(node.hi, 1u32), (node.lo, 0)] {
+                let lit = u32::from(node.var) << 1 | value;
+                match c.target() {
+                    Some(t) => {
+                        let leaf = self.walk.leaf_pos[t as usize] as usize;
+                        if self.leaf_paths[leaf] == 1 {
+                            let start = self.single.len() as u32;
+                            self.single.extend_from_slice(&self.path);
+                            self.single.push(lit);
+                            self.single_span[leaf] = (start, self.single.len() as u32);
+                        }
+                    }
+                    None => {
+                        let local = self.walk.local[c.index()];
+                        if self.paths[local as usize] == 1 {
+                            self.stack.push((local, self.path.len() as u32, lit));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Parent lists of the local nodes and of the leaves of the last walk.
+    fn parent_lists(&mut self, diagram: &Diagram) {
+        let n = self.walk.order.len();
+        let leaves = self.walk.leaves.len();
+        let mut count = vec![0u32; n + 1];
+        self.leaf_start.clear();
+        self.leaf_start.resize(leaves + 1, 0);
+        for &id in &self.walk.order {
+            let node = diagram.node(Ref::node(id));
+            for c in [node.lo, node.hi] {
+                match c.target() {
+                    Some(t) => self.leaf_start[self.walk.leaf_pos[t as usize] as usize + 1] += 1,
+                    None => count[self.walk.local[c.index()] as usize + 1] += 1,
+                }
+            }
+        }
+        for l in 0..leaves {
+            self.leaf_start[l + 1] += self.leaf_start[l];
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        self.leaf_parent.clear();
+        self.leaf_parent.resize(self.leaf_start[leaves] as usize, 0);
+        self.parents.clear();
+        self.parents.resize(count[n] as usize, 0);
+        let mut leaf_fill = self.leaf_start.clone();
+        let mut fill = count.clone();
+        for (i, &id) in self.walk.order.iter().enumerate() {
+            let node = diagram.node(Ref::node(id));
+            for c in [node.lo, node.hi] {
+                match c.target() {
+                    Some(t) => {
+                        let l = self.walk.leaf_pos[t as usize] as usize;
+                        self.leaf_parent[leaf_fill[l] as usize] = i as u32;
+                        leaf_fill[l] += 1;
+                    }
+                    None => {
+                        let c = self.walk.local[c.index()] as usize;
+                        self.parents[fill[c] as usize] = i as u32;
+                        fill[c] += 1;
+                    }
+                }
+            }
+        }
+        self.parent_start = count;
+        self.mark.clear();
+        self.mark.resize(n, 0);
+        self.generation = 0;
+        self.cover.clear();
+        self.cover.resize(n, (0, 0));
+    }
+
+    /// The cover of the leaf at position `leaf` (see the module documentation), into `lits`
+    /// and `ends`.
+    fn multi_path_cover(&mut self, diagram: &Diagram, leaf: usize, target: u32) {
+        self.generation += 1;
+        let g = self.generation;
+        self.ancestors.clear();
+        for k in self.leaf_start[leaf]..self.leaf_start[leaf + 1] {
+            let p = self.leaf_parent[k as usize];
+            if self.mark[p as usize] != g {
+                self.mark[p as usize] = g;
+                self.ancestors.push(p);
+            }
+        }
+        let mut head = 0;
+        while head < self.ancestors.len() {
+            let a = self.ancestors[head] as usize;
+            head += 1;
+            for k in self.parent_start[a]..self.parent_start[a + 1] {
+                let p = self.parents[k as usize];
+                if self.mark[p as usize] != g {
+                    self.mark[p as usize] = g;
+                    self.ancestors.push(p);
+                }
+            }
+        }
+        // Children before parents: the walk's post-order.
+        self.ancestors.sort_unstable();
+        self.cells.clear();
+        self.cells.push(Cell {
+            lit: u32::MAX,
+            tail: u32::MAX,
+            hash: 0x9e37_79b9_7f4a_7c15,
+        });
+        self.ids.clear();
+        let ancestors = std::mem::take(&mut self.ancestors);
+        for &a in &ancestors {
+            let node = diagram.node(Ref::node(self.walk.order[a as usize]));
+            let side = |c: Ref, this: &Labeller| -> (u32, u32, bool) {
+                match c.target() {
+                    Some(t) if t == target => (0, 0, true),
+                    Some(_) => (0, 0, false),
+                    None => {
+                        let local = this.walk.local[c.index()] as usize;
+                        if this.mark[local] == g {
+                            let (s, e) = this.cover[local];
+                            (s, e, false)
+                        } else {
+                            (0, 0, false)
+                        }
+                    }
+                }
+            };
+            let lo = side(node.lo, self);
+            let hi = side(node.hi, self);
+            let start = self.ids.len() as u32;
+            self.combine(node.var, lo, hi);
+            self.cover[a as usize] = (start, self.ids.len() as u32);
+        }
+        self.ancestors = ancestors;
+        let root = self.walk.order.len() - 1;
+        let (s, e) = self.cover[root];
+        self.lits.clear();
+        self.ends.clear();
+        for k in s..e {
+            let mut c = self.ids[k as usize];
+            while c != TRUE {
+                let cell = self.cells[c as usize];
+                self.lits.push(cell.lit);
+                c = cell.tail;
+            }
+            self.ends.push(self.lits.len() as u32);
+        }
+    }
+
+    fn cell(&mut self, lit: u32, tail: u32) -> u32 {
+        let mut h = (self.cells[tail as usize].hash ^ u64::from(lit)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h ^= h >> 31;
+        self.cells.push(Cell { lit, tail, hash: h });
+        self.cells.len() as u32 - 1
+    }
+
+    fn same_cube(&self, mut x: u32, mut y: u32) -> bool {
+        loop {
+            if x == y {
+                return true;
+            }
+            if x == TRUE || y == TRUE {
+                return false;
+            }
+            let (a, b) = (self.cells[x as usize], self.cells[y as usize]);
+            if a.hash != b.hash || a.lit != b.lit {
+                return false;
+            }
+            x = a.tail;
+            y = b.tail;
+        }
+    }
+
+    /// Append to `ids` the cover of a node testing `var` whose false side has cover
+    /// `ids[lo.0 .. lo.1]` (or is the target itself when `lo.2`) and true side likewise.
+    fn combine(&mut self, var: u16, lo: (u32, u32, bool), hi: (u32, u32, bool)) {
+        let neg = u32::from(var) << 1;
+        let pos = neg | 1;
+        match (lo, hi) {
+            ((_, _, true), (s, e, _)) => {
+                let c = self.cell(neg, TRUE);
+                self.ids.push(c);
+                for k in s..e {
+                    let id = self.ids[k as usize];
+                    self.ids.push(id);
+                }
+            }
+            ((s, e, _), (_, _, true)) => {
+                for k in s..e {
+                    let id = self.ids[k as usize];
+                    self.ids.push(id);
+                }
+                let c = self.cell(pos, TRUE);
+                self.ids.push(c);
+            }
+            ((ls, le, _), (hs, he, _)) => {
+                // Cubes on both sides, found by hash and then compared.
+                self.keyed.clear();
+                for k in ls..le {
+                    let id = self.ids[k as usize];
+                    self.keyed.push((self.cells[id as usize].hash, k));
+                }
+                self.keyed.sort_unstable();
+                self.common.clear();
+                self.common.resize((le - ls + he - hs) as usize, false);
+                if ls < le && hs < he {
+                    for k in hs..he {
+                        let id = self.ids[k as usize];
+                        let h = self.cells[id as usize].hash;
+                        let from = self.keyed.partition_point(|&(kh, _)| kh < h);
+                        let found = self.keyed[from..]
+                            .iter()
+                            .take_while(|&&(kh, _)| kh == h)
+                            .find(|&&(_, j)| {
+                                !self.common[(j - ls) as usize]
+                                    && self.same_cube(self.ids[j as usize], id)
+                            })
+                            .map(|&(_, j)| j);
+                        if let Some(j) = found {
+                            self.common[(j - ls) as usize] = true;
+                            self.common[(le - ls + k - hs) as usize] = true;
+                        }
+                    }
+                }
+                for k in ls..le {
+                    let id = self.ids[k as usize];
+                    if self.common[(k - ls) as usize] {
+                        self.ids.push(id);
+                    } else {
+                        let c = self.cell(neg, id);
+                        self.ids.push(c);
+                    }
+                }
+                for k in hs..he {
+                    if !self.common[(le - ls + k - hs) as usize] {
+                        let id = self.ids[k as usize];
+                        let c = self.cell(pos, id);
+                        self.ids.push(c);
+                    }
+                }
+            }
+        }
+    }
+}
