@@ -84,11 +84,12 @@ fn dfas() -> (Dfa, Dfa) {
     let ab = Arc::new(Alphabet::new(FLUENTS).unwrap());
     let seq = sequence_dfa(&ab, &["a", "b"]).unwrap();
     let trap = ab.literal(ab.fluent("trap").unwrap(), true);
-    let mut safe = Dfa::new(ab.clone(), 2, StateId(0));
+    let mut safe = Dfa::builder(ab.clone(), 2, StateId(0));
     safe.add_edge(StateId(0), trap.not(), StateId(0));
     safe.add_edge(StateId(0), trap, StateId(1));
     safe.add_edge(StateId(1), ab.tt(), StateId(1));
     safe.set_accepting(StateId(0), true);
+    let safe = safe.build().unwrap();
     (seq, safe)
 }
 

@@ -66,12 +66,12 @@ fn letter(fluents: &[&str], true_ones: &[&str]) -> Vec<bool> {
 /// "never c": state 0 accepting, c leads to the rejecting sink 1.
 fn never(ab: &Arc<Alphabet>, name: &str) -> Dfa {
     let c = ab.literal(ab.fluent(name).unwrap(), true);
-    let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
     d.add_edge(StateId(0), c.not(), StateId(0));
     d.add_edge(StateId(0), c, StateId(1));
     d.add_edge(StateId(1), ab.tt(), StateId(1));
     d.set_accepting(StateId(0), true);
-    d
+    d.build().unwrap()
 }
 
 const ABC: [&str; 3] = ["a", "b", "c"];
@@ -221,7 +221,7 @@ fn unknown_fluents_are_rejected() {
 fn counter(ab: &Arc<Alphabet>) -> Dfa {
     let k = ab.len();
     let last = ab.literal(bolt::alphabet::FluentId(k as u16 - 1), true);
-    let mut d = Dfa::new(ab.clone(), 5, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 5, StateId(0));
     for q in 0..5u32 {
         let f = ab
             .literal(bolt::alphabet::FluentId(q as u16), true)
@@ -231,8 +231,7 @@ fn counter(ab: &Arc<Alphabet>) -> Dfa {
         d.add_edge(StateId(q), f.or(&last).not(), StateId(q));
     }
     d.set_accepting(StateId(4), true);
-    d.validate().unwrap();
-    d
+    d.build().unwrap()
 }
 
 #[test]

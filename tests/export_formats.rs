@@ -1,12 +1,17 @@
-//! Exports: golden DOT / HOA / MONA / stats text written by hand from the format descriptions,
-//! JSON round trips on random DFAs, and test-side readers for HOA and MONA that run the
-//! exported automata and compare them with the DFA on every letter of tiny alphabets.
+//! Exports: golden DOT / HOA / MONA / JSON / stats text written by hand from the format
+//! descriptions (edges in the order a low-first walk of each state's diagram meets them), JSON
+//! round trips on random DFAs, the test-side readers of `common` on random DFAs, and the typed
+//! errors of reading JSON (versions 1 and 2).
+
+mod common;
 
 use std::sync::Arc;
 
 use bolt::alphabet::{Alphabet, FluentId};
 use bolt::automaton::{Dfa, InvalidDfa, StateId};
 use bolt::export::{ExportError, from_json, stats, to_dot, to_hoa, to_json, to_mona};
+use bolt::product::equivalent;
+use common::{read_hoa, read_mona};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -15,12 +20,12 @@ use rand_pcg::Pcg64;
 fn eventually_a() -> Dfa {
     let ab = Arc::new(Alphabet::new(["a"]).unwrap());
     let a = ab.literal(ab.fluent("a").unwrap(), true);
-    let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
     d.add_edge(StateId(0), a.not(), StateId(0));
     d.add_edge(StateId(0), a, StateId(1));
     d.add_edge(StateId(1), ab.tt(), StateId(1));
     d.set_accepting(StateId(1), true);
-    d
+    d.build().unwrap()
 }
 
 /// Three named states over a, b: 0 goes to 2 on `a & b`, to 1 on `a & !b`, stays on `!a`;
@@ -30,7 +35,7 @@ fn three_states() -> Dfa {
     let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let a = ab.literal(ab.fluent("a").unwrap(), true);
     let b = ab.literal(ab.fluent("b").unwrap(), true);
-    let mut d = Dfa::new(ab.clone(), 3, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 3, StateId(0));
     d.add_edge(StateId(0), a.and(&b), StateId(2));
     d.add_edge(StateId(0), a.and_not(&b), StateId(1));
     d.add_edge(StateId(0), a.not(), StateId(0));
@@ -39,13 +44,13 @@ fn three_states() -> Dfa {
     d.add_edge(StateId(2), ab.tt(), StateId(2));
     d.set_accepting(StateId(1), true);
     d.set_state_names(vec!["p".into(), "q".into(), "say \"hi\"".into()]);
-    d.validate().unwrap();
+    let d = d.build().unwrap();
     d
 }
 
 fn random_dfa(ab: &Arc<Alphabet>, rng: &mut Pcg64, max_states: usize) -> Dfa {
     let n = rng.random_range(1..=max_states);
-    let mut d = Dfa::new(ab.clone(), n, StateId(rng.random_range(0..n) as u32));
+    let mut d = Dfa::builder(ab.clone(), n, StateId(rng.random_range(0..n) as u32));
     for s in 0..n {
         let mut parts = vec![ab.tt()];
         for _ in 0..rng.random_range(0..6) {
@@ -74,15 +79,8 @@ fn random_dfa(ab: &Arc<Alphabet>, rng: &mut Pcg64, max_states: usize) -> Dfa {
     if rng.random_bool(0.5) {
         d.set_state_names((0..n).map(|i| format!("q{i} \"x\" \\ y")).collect());
     }
-    d.validate()
-        .expect("the generator builds complete deterministic DFAs");
-    d
-}
-
-fn letters(fluents: usize) -> Vec<Vec<bool>> {
-    (0..1u32 << fluents)
-        .map(|bits| (0..fluents).map(|i| bits >> i & 1 == 1).collect())
-        .collect()
+    d.build()
+        .expect("the generator builds complete deterministic DFAs")
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -106,8 +104,9 @@ digraph \"dfa\" {
     assert_eq!(to_dot(&eventually_a()), expected);
 }
 
-// The guard `!a | b` is printed with its cubes in the order of biodivine's optimized DNF,
-// `b | !a`: checked by hand to be a minimal cover of the guard, so either order is right.
+// State 0's diagram tests a (false: 0) and then b (false: 1, true: 2); state 1's tests a
+// (false: 2) and then the same b node. Target 2 of state 1 is reached by two paths, `!a` and
+// `a & b`; its label keeps `b` without `a` since `!a` already covers the other half.
 #[test]
 fn dot_of_three_named_states() {
     let expected = r#"digraph "dfa" {
@@ -118,10 +117,10 @@ fn dot_of_three_named_states() {
   0 [label="0", tooltip="p"];
   1 [label="1", shape=doublecircle, tooltip="q"];
   2 [label="2", tooltip="say \"hi\""];
-  0 -> 2 [label="a & b"];
-  0 -> 1 [label="a & !b"];
   0 -> 0 [label="!a"];
-  1 -> 2 [label="b | !a"];
+  0 -> 1 [label="a & !b"];
+  0 -> 2 [label="a & b"];
+  1 -> 2 [label="!a | b"];
   1 -> 1 [label="a & !b"];
   2 -> 2 [label="true"];
 }
@@ -133,16 +132,34 @@ fn dot_of_three_named_states() {
 fn dot_escapes_names() {
     let ab = Arc::new(Alphabet::new(["x\"y\\z"]).unwrap());
     let f = ab.literal(FluentId(0), true);
-    let mut d = Dfa::new(ab.clone(), 2, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 2, StateId(0));
     d.add_edge(StateId(0), f.clone(), StateId(1));
     d.add_edge(StateId(0), f.not(), StateId(0));
     d.add_edge(StateId(1), ab.tt(), StateId(1));
     d.set_state_names(vec!["line\nbreak".into(), "tab\t".into()]);
-    let dot = to_dot(&d);
+    let dot = to_dot(&d.build().unwrap());
     // DOT double-quoted strings escape `"` and `\`; a newline becomes the escape `\n`.
     assert!(dot.contains(r#"0 -> 1 [label="x\"y\\z"];"#), "{dot}");
     assert!(dot.contains(r#"0 -> 0 [label="!x\"y\\z"];"#), "{dot}");
     assert!(dot.contains(r#"tooltip="line\nbreak""#), "{dot}");
+}
+
+#[test]
+fn dot_reads_back_to_the_same_language() {
+    let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
+    let mut rng = Pcg64::seed_from_u64(19);
+    for _ in 0..40 {
+        let d = random_dfa(&ab, &mut rng, 6);
+        let back = common::read_dot(&to_dot(&d), &ab, None);
+        assert_eq!(equivalent(&back, &d).unwrap(), None);
+        assert_eq!(back.initial(), d.initial());
+        for s in d.states() {
+            assert_eq!(back.is_accepting(s), d.is_accepting(s));
+            for l in common::letters(3) {
+                assert_eq!(back.step(s, &l), d.step(s, &l));
+            }
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -170,7 +187,7 @@ State: 1 {0}
     assert_eq!(to_hoa(&eventually_a()), expected);
 }
 
-// Cube order of `!a | b` as in `dot_of_three_named_states`.
+// Edge order and labels as in `dot_of_three_named_states`.
 #[test]
 fn hoa_of_three_named_states() {
     let expected = r#"HOA: v1
@@ -184,11 +201,11 @@ Acceptance: 1 Inf(0)
 properties: trans-labels explicit-labels state-acc deterministic complete
 --BODY--
 State: 0 "p"
-[0&1] 2
-[0&!1] 1
 [!0] 0
+[0&!1] 1
+[0&1] 2
 State: 1 "q" {0}
-[1 | !0] 2
+[!0 | 1] 2
 [0&!1] 1
 State: 2 "say \"hi\""
 [t] 2
@@ -197,150 +214,19 @@ State: 2 "say \"hi\""
     assert_eq!(to_hoa(&three_states()), expected);
 }
 
-/// A label expression of HOA: `t`, `f`, AP numbers, `!`, `&`, `|`, parentheses.
-struct LabelParser<'a> {
-    chars: Vec<char>,
-    pos: usize,
-    letter: &'a [bool],
-}
-
-impl LabelParser<'_> {
-    fn peek(&mut self) -> Option<char> {
-        while self.chars.get(self.pos) == Some(&' ') {
-            self.pos += 1;
-        }
-        self.chars.get(self.pos).copied()
-    }
-    fn expr(&mut self) -> bool {
-        let mut v = self.term();
-        while self.peek() == Some('|') {
-            self.pos += 1;
-            v |= self.term();
-        }
-        v
-    }
-    fn term(&mut self) -> bool {
-        let mut v = self.factor();
-        while self.peek() == Some('&') {
-            self.pos += 1;
-            v &= self.factor();
-        }
-        v
-    }
-    fn factor(&mut self) -> bool {
-        match self.peek() {
-            Some('!') => {
-                self.pos += 1;
-                !self.factor()
-            }
-            Some('(') => {
-                self.pos += 1;
-                let v = self.expr();
-                assert_eq!(self.peek(), Some(')'));
-                self.pos += 1;
-                v
-            }
-            Some('t') => {
-                self.pos += 1;
-                true
-            }
-            Some('f') => {
-                self.pos += 1;
-                false
-            }
-            Some(c) if c.is_ascii_digit() => {
-                let start = self.pos;
-                while self.chars.get(self.pos).is_some_and(char::is_ascii_digit) {
-                    self.pos += 1;
-                }
-                let n: usize = self.chars[start..self.pos]
-                    .iter()
-                    .collect::<String>()
-                    .parse()
-                    .unwrap();
-                self.letter[n]
-            }
-            other => panic!("unexpected {other:?} in label"),
-        }
-    }
-}
-
-fn eval_label(label: &str, letter: &[bool]) -> bool {
-    let mut p = LabelParser {
-        chars: label.chars().collect(),
-        pos: 0,
-        letter,
-    };
-    let v = p.expr();
-    assert_eq!(p.peek(), None, "trailing text in label {label}");
-    v
-}
-
-/// A parsed HOA automaton: start, AP count, per state (accepting, [(label, target)]).
-struct Hoa {
-    start: usize,
-    aps: usize,
-    states: Vec<(bool, Vec<(String, usize)>)>,
-}
-
-fn read_hoa(text: &str) -> Hoa {
-    let (header, body) = text.split_once("--BODY--\n").expect("a body");
-    let body = body.strip_suffix("--END--\n").expect("an end");
-    let field = |name: &str| {
-        header
-            .lines()
-            .find_map(|l| l.strip_prefix(name))
-            .unwrap_or_else(|| panic!("no {name}"))
-            .trim()
-            .to_owned()
-    };
-    let n: usize = field("States:").parse().unwrap();
-    let start: usize = field("Start:").parse().unwrap();
-    let aps: usize = field("AP:").split(' ').next().unwrap().parse().unwrap();
-    assert_eq!(field("Acceptance:"), "1 Inf(0)");
-    let mut states: Vec<(bool, Vec<(String, usize)>)> = Vec::new();
-    for line in body.lines() {
-        if let Some(rest) = line.strip_prefix("State: ") {
-            let id: usize = rest.split(' ').next().unwrap().parse().unwrap();
-            assert_eq!(id, states.len(), "states in order");
-            states.push((rest.ends_with("{0}"), Vec::new()));
-        } else {
-            let (label, target) = line.strip_prefix('[').unwrap().split_once("] ").unwrap();
-            states
-                .last_mut()
-                .unwrap()
-                .1
-                .push((label.to_owned(), target.parse().unwrap()));
-        }
-    }
-    assert_eq!(states.len(), n);
-    Hoa { start, aps, states }
-}
-
 #[test]
 fn hoa_reads_back_to_the_same_automaton() {
     let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
     let mut rng = Pcg64::seed_from_u64(23);
     for _ in 0..40 {
         let d = random_dfa(&ab, &mut rng, 6);
-        let hoa = read_hoa(&to_hoa(&d));
-        assert_eq!(hoa.start, d.initial().index());
-        assert_eq!(hoa.aps, 3);
+        let back = read_hoa(&to_hoa(&d), &ab);
+        assert_eq!(equivalent(&back, &d).unwrap(), None);
+        assert_eq!(back.initial(), d.initial());
         for s in d.states() {
-            let (acc, edges) = &hoa.states[s.index()];
-            assert_eq!(*acc, d.is_accepting(s));
-            for l in letters(3) {
-                let targets: Vec<usize> = edges
-                    .iter()
-                    .filter(|(g, _)| eval_label(g, &l))
-                    .map(|&(_, t)| t)
-                    .collect();
-                assert_eq!(
-                    targets,
-                    vec![d.step(s, &l).index()],
-                    "state {} letter {l:?}",
-                    s.0
-                );
+            assert_eq!(back.is_accepting(s), d.is_accepting(s));
+            for l in common::letters(3) {
+                assert_eq!(back.step(s, &l), d.step(s, &l), "state {} letter {l:?}", s.0);
             }
         }
     }
@@ -400,103 +286,20 @@ end
     assert_eq!(to_mona(&three_states()).unwrap(), expected);
 }
 
-/// A MONA DFA read back: statuses, roots, nodes `(var, lo, hi)` with var -1 for leaves.
-struct Mona {
-    statuses: Vec<i32>,
-    roots: Vec<usize>,
-    nodes: Vec<(i64, usize, usize)>,
-}
-
-fn read_mona(text: &str) -> Mona {
-    let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("MONA DFA"));
-    let mut field = |name: &str| {
-        lines
-            .next()
-            .unwrap()
-            .strip_prefix(name)
-            .unwrap()
-            .trim()
-            .to_owned()
-    };
-    let nvars: usize = field("number of variables:").parse().unwrap();
-    assert_eq!(field("variables:").split_whitespace().count(), nvars);
-    assert!(field("orders:").split_whitespace().all(|o| o == "2"));
-    let ns: usize = field("states:").parse().unwrap();
-    assert_eq!(field("initial:"), "0");
-    let nodes: usize = field("bdd nodes:").parse().unwrap();
-    let statuses: Vec<i32> = field("final:")
-        .split_whitespace()
-        .map(|x| x.parse().unwrap())
-        .collect();
-    let roots: Vec<usize> = field("behaviour:")
-        .split_whitespace()
-        .map(|x| x.parse().unwrap())
-        .collect();
-    assert_eq!(lines.next(), Some("bdd:"));
-    let mut table = Vec::new();
-    for _ in 0..nodes {
-        let line = lines.next().unwrap();
-        assert!(line.starts_with(' '), "MONA node lines start with a space");
-        let v: Vec<i64> = line
-            .split_whitespace()
-            .map(|x| x.parse().unwrap())
-            .collect();
-        table.push((v[0], v[1] as usize, v[2] as usize));
-    }
-    assert_eq!(lines.next(), Some("end"));
-    assert_eq!(lines.next(), None);
-    assert_eq!((statuses.len(), roots.len()), (ns, ns));
-    Mona {
-        statuses,
-        roots,
-        nodes: table,
-    }
-}
-
-impl Mona {
-    fn step(&self, state: usize, letter: &[bool]) -> usize {
-        let mut n = self.roots[state];
-        let mut last_var = -1;
-        loop {
-            let (var, lo, hi) = self.nodes[n];
-            if var == -1 {
-                return lo;
-            }
-            assert!(var > last_var, "variables increase along paths");
-            last_var = var;
-            n = if letter[var as usize] { hi } else { lo };
-        }
-    }
-}
-
 #[test]
 fn mona_output_runs_like_the_dfa() {
     let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
     let mut rng = Pcg64::seed_from_u64(29);
     for _ in 0..40 {
         let d = random_dfa(&ab, &mut rng, 6);
-        let m = read_mona(&to_mona(&d).unwrap());
-        assert_eq!(m.statuses.len(), d.num_states() + 1);
-        assert_eq!(m.statuses[0], 0);
-        // Reduced and shared: no redundant test, no duplicate node.
-        let mut seen = std::collections::HashSet::new();
-        for &(var, lo, hi) in &m.nodes {
-            assert!(var == -1 || lo != hi);
-            assert!(seen.insert((var, lo, hi)), "duplicate node");
-        }
-        for l in letters(3) {
-            // The dummy state ignores its letter and leads to bolt's initial state.
-            assert_eq!(m.step(0, &l), d.initial().index() + 1);
-            for s in d.states() {
-                assert_eq!(m.step(s.index() + 1, &l), d.step(s, &l).index() + 1);
-            }
-        }
+        let back = read_mona(&to_mona(&d).unwrap(), &ab);
+        assert_eq!(equivalent(&back, &d).unwrap(), None);
+        assert_eq!(back.initial(), d.initial());
         for s in d.states() {
-            assert_eq!(
-                m.statuses[s.index() + 1],
-                if d.is_accepting(s) { 1 } else { -1 }
-            );
+            assert_eq!(back.is_accepting(s), d.is_accepting(s));
+            for l in common::letters(3) {
+                assert_eq!(back.step(s, &l), d.step(s, &l));
+            }
         }
     }
 }
@@ -504,22 +307,11 @@ fn mona_output_runs_like_the_dfa() {
 #[test]
 fn mona_rejects_names_it_cannot_write() {
     let ab = Arc::new(Alphabet::new(["a b"]).unwrap());
-    let mut d = Dfa::new(ab.clone(), 1, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), 1, StateId(0));
     d.add_edge(StateId(0), ab.tt(), StateId(0));
     assert_eq!(
-        to_mona(&d).unwrap_err(),
+        to_mona(&d.build().unwrap()).unwrap_err(),
         ExportError::MonaName("a b".into())
-    );
-}
-
-#[test]
-fn mona_rejects_incomplete_states() {
-    let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-    let mut d = Dfa::new(ab.clone(), 1, StateId(0));
-    d.add_edge(StateId(0), ab.literal(FluentId(0), true), StateId(0));
-    assert_eq!(
-        to_mona(&d).unwrap_err(),
-        ExportError::Invalid(InvalidDfa::Incomplete(0))
     );
 }
 
@@ -528,53 +320,43 @@ fn mona_rejects_incomplete_states() {
 
 #[test]
 fn stats_of_eventually_a() {
-    // Guards !a and a have one decision node and two terminals each, true has two terminals.
-    let s = stats(&eventually_a(), 0.25);
+    // Three edges (0 → 0, 0 → 1, 1 → 1); the diagram is one test of a, in state 0.
+    let d = eventually_a();
+    let s = stats(&d, 0.25);
     assert_eq!(
-        (s.states, s.accepting, s.edges, s.bdd_nodes, s.fluents),
-        (2, 1, 3, 8, 1)
+        (s.states, s.accepting, s.edges, s.diagram_nodes, s.fluents),
+        (2, 1, 3, 1, 1)
     );
     assert_eq!(
         s.to_string(),
-        r#"{"states":2,"accepting":1,"edges":3,"bdd_nodes":8,"fluents":1,"seconds":0.25}"#
+        r#"{"states":2,"accepting":1,"edges":3,"diagram_nodes":1,"fluents":1,"seconds":0.25}"#
     );
+    assert_eq!(d.guards_built(), 0, "statistics build no guard");
 }
 
 // ---------------------------------------------------------------------------------------------
 // JSON
 
-fn assert_same_dfa(x: &Dfa, y: &Dfa) {
-    assert_eq!(x.alphabet().names(), y.alphabet().names());
-    assert_eq!(x.num_states(), y.num_states());
-    assert_eq!(x.initial(), y.initial());
-    for s in x.states() {
-        assert_eq!(x.is_accepting(s), y.is_accepting(s));
-        assert_eq!(x.state_name(s), y.state_name(s));
-        let (ex, ey) = (x.edges(s), y.edges(s));
-        assert_eq!(ex.len(), ey.len());
-        for (a, b) in ex.iter().zip(ey) {
-            assert_eq!(a.target, b.target);
-            assert!(a.guard.iff(&b.guard).is_true(), "same function");
-            assert_eq!(a.guard, b.guard, "same BDD");
-        }
-    }
-}
-
 #[test]
 fn json_of_eventually_a_has_the_documented_shape() {
-    let value: serde_json::Value = serde_json::from_str(&to_json(&eventually_a())).unwrap();
-    let expected = serde_json::json!({
-        "format": "bolt-dfa",
-        "version": 1,
-        "fluents": ["a"],
-        "initial": 0,
-        "accepting": [1],
-        "states": [
-            {"id": 0, "edges": [{"target": 0, "guard": [{"a": false}]}, {"target": 1, "guard": [{"a": true}]}]},
-            {"id": 1, "edges": [{"target": 1, "guard": [{}]}]}
-        ]
-    });
-    assert_eq!(value, expected);
+    // State 0's root is node 0 (a: false to state 0, reference -1; true to state 1, -2);
+    // state 1's root is state 1 itself (-2).
+    let expected = r#"{
+  "format": "bolt-dfa",
+  "version": 2,
+  "fluents": ["a"],
+  "initial": 0,
+  "accepting": [false, true],
+  "roots": [0, -2],
+  "nodes": [
+    [0, -1, -2]
+  ]
+}
+"#;
+    assert_eq!(to_json(&eventually_a()), expected);
+    let names = three_states();
+    let text = to_json(&names);
+    assert!(text.contains(r#""names": ["p", "q", "say \"hi\""],"#), "{text}");
 }
 
 #[test]
@@ -590,14 +372,39 @@ fn json_round_trips_random_dfas() {
             let d = random_dfa(&ab, &mut rng, 7);
             let text = to_json(&d);
             let back = from_json(&text).unwrap();
-            assert_same_dfa(&d, &back);
+            assert_eq!(back, d);
+            assert_eq!(back.diagram_nodes(), d.diagram_nodes());
+            for s in d.states() {
+                assert_eq!(back.state_name(s), d.state_name(s));
+                assert_eq!(back.edges(s), d.edges(s), "same guards, same order");
+            }
             assert_eq!(to_json(&back), text, "writing is deterministic");
         }
     }
-    assert_same_dfa(
-        &three_states(),
-        &from_json(&to_json(&three_states())).unwrap(),
+    assert_eq!(from_json(&to_json(&three_states())).unwrap(), three_states());
+}
+
+/// A version-2 document with these fields (as JSON texts).
+fn doc2(fluents: &str, initial: &str, accepting: &str, roots: &str, nodes: &str) -> String {
+    format!(
+        r#"{{"format": "bolt-dfa", "version": 2, "fluents": {fluents}, "initial": {initial},
+            "accepting": {accepting}, "roots": {roots}, "nodes": {nodes}}}"#
+    )
+}
+
+#[test]
+fn json_version_2_reduces_and_shares_what_it_reads() {
+    // Node 1 repeats node 0 and node 2 tests a with equal children: reading gives the one
+    // node of `eventually_a` (roots 0 and 1 both name it), and node 2 is dropped.
+    let text = doc2(
+        r#"["a"]"#,
+        "0",
+        "[false, true]",
+        "[1, -2]",
+        "[[0, -1, -2], [0, -1, -2], [0, -1, -1]]",
     );
+    assert_eq!(from_json(&text).unwrap(), eventually_a());
+    assert_eq!(from_json(&text).unwrap().diagram_nodes(), 1);
 }
 
 fn doc(fluents: &str, initial: &str, accepting: &str, states: &str) -> String {
@@ -608,9 +415,22 @@ fn doc(fluents: &str, initial: &str, accepting: &str, states: &str) -> String {
 }
 
 #[test]
+fn json_version_1_is_still_read() {
+    let text = doc(
+        r#"["a"]"#,
+        "0",
+        "[1]",
+        r#"[{"id": 0, "edges": [{"target": 0, "guard": [{"a": false}]}, {"target": 1, "guard": [{"a": true}]}]},
+            {"id": 1, "edges": [{"target": 1, "guard": [{}]}]}]"#,
+    );
+    assert_eq!(from_json(&text).unwrap(), eventually_a());
+}
+
+#[test]
 fn json_errors_are_typed() {
     let ok_states = r#"[{"id": 0, "edges": [{"target": 0, "guard": [{}]}]}]"#;
     assert!(from_json(&doc(r#"["a"]"#, "0", "[0]", ok_states)).is_ok());
+    assert!(from_json(&doc2(r#"["a"]"#, "0", "[true]", "[-1]", "[]")).is_ok());
     let cases: Vec<(String, ExportError)> = vec![
         (
             doc(
@@ -700,8 +520,66 @@ fn json_errors_are_typed() {
             ExportError::Format("hoa".into()),
         ),
         (
-            r#"{"format": "bolt-dfa", "version": 2}"#.into(),
-            ExportError::Version(2),
+            r#"{"format": "bolt-dfa", "version": 3}"#.into(),
+            ExportError::Version(3),
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[]", "[]", "[]"),
+            ExportError::Invalid(InvalidDfa::NoStates),
+        ),
+        (
+            doc2(r#"["a"]"#, "2", "[true]", "[-1]", "[]"),
+            ExportError::BadState(2),
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[-1, -1]", "[]"),
+            ExportError::Length {
+                field: "roots",
+                found: 2,
+                states: 1,
+            },
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[-2]", "[]"),
+            ExportError::BadRoot { state: 0, root: -2 },
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[1]", "[[0, -1, -1]]"),
+            ExportError::BadRoot { state: 0, root: 1 },
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[0]", "[[1, -1, -1]]"),
+            ExportError::BadNode {
+                node: 0,
+                problem: "tests a variable that is not a fluent",
+            },
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[0]", "[[0, 0, -1]]"),
+            ExportError::BadNode {
+                node: 0,
+                problem: "a child names neither an earlier node nor a state",
+            },
+        ),
+        (
+            doc2(r#"["a"]"#, "0", "[true]", "[0]", "[[0, -3, -1]]"),
+            ExportError::BadNode {
+                node: 0,
+                problem: "a child names neither an earlier node nor a state",
+            },
+        ),
+        (
+            doc2(
+                r#"["a", "b"]"#,
+                "0",
+                "[true, false]",
+                "[1, -1]",
+                "[[0, -1, -2], [1, 0, -1]]",
+            ),
+            ExportError::BadNode {
+                node: 1,
+                problem: "a child does not test a later fluent",
+            },
         ),
     ];
     for (text, expected) in cases {
@@ -714,6 +592,7 @@ fn json_errors_are_typed() {
         r#"{"version": 1}"#,
         r#"{"format": "bolt-dfa"}"#,
         r#"{"format": "bolt-dfa", "version": 1}"#,
+        r#"{"format": "bolt-dfa", "version": 2}"#,
         &doc(r#"["a"]"#, "-1", "[]", ok_states),
         &doc(
             r#"["a"]"#,
@@ -727,6 +606,8 @@ fn json_errors_are_typed() {
             "[]",
             r#"[{"id": 0, "edges": [{"target": 0, "guard": [{"a": 1}]}]}]"#,
         ),
+        &doc2(r#"["a"]"#, "0", "[1]", "[-1]", "[]"),
+        &doc2(r#"["a"]"#, "0", "[true]", "[-1]", "[[0, -1]]"),
     ] {
         assert!(matches!(from_json(bad), Err(ExportError::Json(_))), "{bad}");
     }
@@ -736,6 +617,7 @@ proptest! {
     #[test]
     fn from_json_never_panics_on_arbitrary_text(text in "\\PC*") {
         let _ = from_json(&text);
+        let _ = bolt::export::read_automata(&text);
     }
 
     #[test]

@@ -24,7 +24,7 @@ fn letter_of(bits: u32, k: usize) -> Vec<bool> {
 /// fluents (so guards have varied supports), each leaf sent to a random target. Some states are
 /// made self-looping sinks so that both kinds of permanence occur.
 fn random_dfa(rng: &mut Pcg64, ab: &Arc<Alphabet>, states: usize) -> Dfa {
-    let mut d = Dfa::new(
+    let mut d = Dfa::builder(
         ab.clone(),
         states,
         StateId(rng.random_range(0..states as u32)),
@@ -41,9 +41,8 @@ fn random_dfa(rng: &mut Pcg64, ab: &Arc<Alphabet>, states: usize) -> Dfa {
             d.add_edge(StateId(s), g, StateId(rng.random_range(0..states as u32)));
         }
     }
-    d.validate()
-        .expect("random DFAs are complete and deterministic by construction");
-    d
+    d.build()
+        .expect("random DFAs are complete and deterministic by construction")
 }
 
 fn cut(rng: &mut Pcg64, ab: &Alphabet, cube: Bdd, depth: usize, out: &mut Vec<Bdd>) {

@@ -17,7 +17,7 @@ use rand_pcg::Pcg64;
 
 fn random_dfa(ab: &Arc<Alphabet>, rng: &mut Pcg64, max_states: usize) -> Dfa {
     let n = rng.random_range(1..=max_states);
-    let mut d = Dfa::new(ab.clone(), n, StateId(rng.random_range(0..n) as u32));
+    let mut d = Dfa::builder(ab.clone(), n, StateId(rng.random_range(0..n) as u32));
     for s in 0..n {
         let mut parts = vec![ab.tt()];
         for _ in 0..rng.random_range(0..5) {
@@ -43,9 +43,8 @@ fn random_dfa(ab: &Arc<Alphabet>, rng: &mut Pcg64, max_states: usize) -> Dfa {
         }
         d.set_accepting(StateId(s as u32), rng.random_bool(0.4));
     }
-    d.validate()
-        .expect("the generator builds complete deterministic DFAs");
-    d
+    d.build()
+        .expect("the generator builds complete deterministic DFAs")
 }
 
 fn random_word(ab: &Alphabet, rng: &mut Pcg64, max_len: usize) -> Vec<Vec<bool>> {
@@ -81,13 +80,13 @@ fn all_words(fluents: usize, max_len: usize) -> Vec<Vec<Vec<bool>>> {
 /// with `f` modulo `k`, accepting at 0. Over independent fluents all pairs are reachable.
 fn counter(ab: &Arc<Alphabet>, f: &str, k: u32) -> Dfa {
     let g = ab.literal(ab.fluent(f).unwrap(), true);
-    let mut d = Dfa::new(ab.clone(), k as usize, StateId(0));
+    let mut d = Dfa::builder(ab.clone(), k as usize, StateId(0));
     for s in 0..k {
         d.add_edge(StateId(s), g.clone(), StateId((s + 1) % k));
         d.add_edge(StateId(s), g.not(), StateId(s));
     }
     d.set_accepting(StateId(0), true);
-    d
+    d.build().unwrap()
 }
 
 #[test]
@@ -158,16 +157,18 @@ fn collapsing_sinks_merges_decided_pairs() {
     let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let a = ab.literal(ab.fluent("a").unwrap(), true);
     let b = ab.literal(ab.fluent("b").unwrap(), true);
-    let mut x = Dfa::new(ab.clone(), 2, StateId(0));
+    let mut x = Dfa::builder(ab.clone(), 2, StateId(0));
     x.add_edge(StateId(0), a.not(), StateId(0));
     x.add_edge(StateId(0), a.clone(), StateId(1));
     x.add_edge(StateId(1), ab.tt(), StateId(1));
     x.set_accepting(StateId(0), true);
-    let mut y = Dfa::new(ab.clone(), 2, StateId(0));
+    let x = x.build().unwrap();
+    let mut y = Dfa::builder(ab.clone(), 2, StateId(0));
     y.add_edge(StateId(0), b.not(), StateId(0));
     y.add_edge(StateId(0), b.clone(), StateId(1));
     y.add_edge(StateId(1), ab.tt(), StateId(1));
     y.set_accepting(StateId(1), true);
+    let y = y.build().unwrap();
     // Without collapsing, all four pairs are reachable from (0, 0) by one letter each.
     let plain = product_with_config(
         &x,

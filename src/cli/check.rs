@@ -1,8 +1,9 @@
-//! `bolt check`: check trace files against a spec document or a formula.
+//! `bolt check`: check trace files against a spec document, a formula, or exported automata.
 //!
 //! Every named formula is translated to its minimal DFA over the spec's fluents (a formula text
-//! uses its own atoms), all DFAs go into one [`Monitor`], and every trace of every file is
-//! streamed through it. Steps count letters: "step k" is the prefix of length k.
+//! uses its own atoms); a JSON automaton document written by `bolt translate --format json`
+//! (one DFA, or a spec's set) is used as it is. All DFAs go into one [`Monitor`], and every
+//! trace of every file is streamed through it. Steps count letters: "step k" is the prefix of length k.
 //!
 //! Text output, per trace: a header `FILE, trace N: K steps`, then one line per formula
 //! `  name: VERDICT` (with `, permanent at step P` when the verdict became permanent), and for a
@@ -50,7 +51,8 @@ Verdicts (RV-LTL): permanently satisfied (every continuation is accepted), perma
 prefix of length k. Exit codes: 0 every formula satisfied on every trace, 1 some formula not \
 satisfied, 2 usage or input error.")]
 pub struct Args {
-    /// A spec document (`*.bolt`), a file holding one formula, or a formula text.
+    /// A spec document (`*.bolt`), a file holding one formula, a formula text, or a JSON
+    /// automaton document written by `bolt translate --format json`.
     pub spec: String,
     /// Trace files (`.jsonl`/`.ndjson`, `.csv`, `.json` flloat-style); `-` reads stdin.
     pub traces: Vec<PathBuf>,
@@ -174,6 +176,12 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
 /// The formula names and their DFAs, all over one alphabet; `None` after a spec or formula
 /// error has been rendered on stderr.
 fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
+    if let Some(automata) = super::input::load_automata(&args.spec)? {
+        if automata.is_empty() {
+            bail!("{}: the document has no automaton to check", args.spec);
+        }
+        return Ok(Some(automata.into_iter().map(|a| (a.name, a.dfa)).unzip()));
+    }
     let config = TranslateConfig {
         empty_trace: args.empty_trace,
         ..TranslateConfig::default()

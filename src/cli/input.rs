@@ -3,6 +3,8 @@
 
 use std::path::Path;
 
+use anyhow::Context;
+use bolt::export::{NamedDfa, read_automata};
 use bolt::spec::{Spec, parse_define};
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
 
@@ -57,6 +59,26 @@ impl SourceOptions {
             .map_err(|e| eprint!("{}", e.0))
             .ok()
     }
+}
+
+/// True when `text` is a JSON document (as `bolt translate --format json` writes), not a
+/// formula or spec: it opens with `{`, which neither can.
+pub fn is_json_document(text: &str) -> bool {
+    text.trim_start().starts_with('{')
+}
+
+/// The automata of `path` when it is a file holding a JSON automaton document (one DFA or a
+/// set); `None` when it is something else (a formula, a spec document).
+pub fn load_automata(path: &str) -> anyhow::Result<Option<Vec<NamedDfa>>> {
+    let p = Path::new(path);
+    if !p.is_file() || p.extension().is_some_and(|e| e == "bolt") {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(p).with_context(|| path.to_owned())?;
+    if !is_json_document(&text) {
+        return Ok(None);
+    }
+    Ok(Some(read_automata(&text).with_context(|| path.to_owned())?))
 }
 
 fn load_or_render(

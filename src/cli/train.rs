@@ -13,8 +13,9 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 use bolt::agent::policy::{BoltSource, Policy, PolicyMeta};
 use bolt::agent::{Algorithm, Epsilon, LearnerConfig, RunConfig, StepSize, curve, train_with};
-use bolt::bolt::{Bolt, BoltConfig, RewardMode};
+use bolt::bolt::{Bolt, BoltConfig, RewardMode, Rule};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
+use bolt::export::read_automata;
 use bolt::spec::{Spec, parse_define};
 use bolt::translate::TranslateConfig;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -45,7 +46,9 @@ pub struct Args {
     /// List the environments and exit.
     #[arg(long)]
     pub list: bool,
-    /// A spec document (`*.bolt`); default: the environment's own.
+    /// A spec document (`*.bolt`), or a JSON automaton document written by `bolt translate
+    /// --format json` (with the spec's rewards; reward 1 for an automaton without one);
+    /// default: the environment's own spec.
     #[arg(long)]
     pub spec: Option<PathBuf>,
     /// The learner: q, sarsa, nsarsa, nq (n-step Q-learning), crm.
@@ -126,6 +129,32 @@ pub fn setup(
     config: BoltConfig,
 ) -> anyhow::Result<Option<Setup>> {
     let env = make_env(name, options)?;
+    if let Some((path, text)) = &spec
+        && super::input::is_json_document(text)
+    {
+        let automata = read_automata(text).with_context(|| path.clone())?;
+        if automata.is_empty() {
+            bail!("{path}: the document has no automaton");
+        }
+        let rules = automata
+            .into_iter()
+            .map(|a| Rule {
+                name: a.name,
+                dfa: a.dfa,
+                reward: a.reward.unwrap_or(1.0),
+            })
+            .collect();
+        let bolt = Bolt::new(rules, config, &env.info().fluents).with_context(|| path.clone())?;
+        return Ok(Some(Setup {
+            env,
+            bolt,
+            source: BoltSource {
+                path: path.clone(),
+                text: text.clone(),
+                overrides: Vec::new(),
+            },
+        }));
+    }
     let (path, text) = match spec {
         Some(s) => s,
         None => match env.default_spec() {

@@ -1,20 +1,28 @@
 //! `bolt translate`: formulas to minimal DFAs, exported as DOT, JSON, HOA, MONA or statistics.
 //!
-//! A spec document translates each named formula over all the fluents it declares; `--batch`
-//! reads one formula per line and writes one result per line (`stats`) or one document per
-//! formula separated by blank lines (other formats). `-o FILE` writes atomically: to a
-//! temporary file beside FILE, renamed when everything succeeded, so a failure leaves nothing
-//! half-written.
+//! One formula gives one document in the chosen format. A spec document (each named formula
+//! translated over all the fluents it declares) and `--batch` (one formula per line, named
+//! `line N`) give one valid document for all of them: JSON one `bolt-dfa-set` keyed by name
+//! (with the spec's rewards), HOA a stream of automata, DOT one graph with a cluster per
+//! automaton, statistics one line per formula; MONA's format holds one automaton per file, so
+//! several formulas need `-o DIR` and get `DIR/NAME.dfa` each.
+//!
+//! Every automaton is written as soon as it is translated, through a buffered writer; a
+//! formula that fails is reported on stderr and left out (exit code 2). `-o FILE` writes
+//! atomically: to a temporary file beside FILE, renamed when everything was written, so a
+//! failure leaves nothing half-written.
 
-use std::io::Write;
-use std::path::PathBuf;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::Context;
+use anyhow::{Context, bail};
 use bolt::alphabet::Alphabet;
-use bolt::export;
+use bolt::automaton::Dfa;
+use bolt::export::{self, DotSet, JsonSet};
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
 use bolt::syntax::{Arena, Formula, parse_formula};
@@ -27,13 +35,14 @@ use super::input::SourceOptions;
 pub enum Format {
     /// Graphviz DOT.
     Dot,
-    /// bolt's JSON (loads back with `bolt::export::from_json`).
+    /// bolt's JSON (loads back with `bolt::export::from_json` / `read_automata`).
     Json,
     /// Hanoi Omega-Automata, finite-word reading (see `bolt::export::hoa`).
     Hoa,
-    /// MONA's `.dfa` text format.
+    /// MONA's `.dfa` text format (one automaton per file).
     Mona,
-    /// One JSON object per formula: name, states, accepting, edges, bdd_nodes, fluents, seconds.
+    /// One JSON object per formula: name, states, accepting, edges, diagram_nodes, fluents,
+    /// seconds.
     Stats,
 }
 
@@ -72,7 +81,8 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value = "stats")]
     pub format: Format,
-    /// Write to this file instead of standard output.
+    /// Write to this file instead of standard output (a directory for MONA with several
+    /// formulas).
     #[arg(short = 'o', long)]
     pub output: Option<PathBuf>,
     /// Read one formula per line from this file (`-` for standard input); `#` lines are skipped.
@@ -81,6 +91,15 @@ pub struct Args {
     /// Stop with an error past this many states (before minimization).
     #[arg(long, default_value_t = 4_000_000)]
     pub max_states: usize,
+}
+
+/// One formula to translate.
+struct Job<'a> {
+    arena: &'a Arena,
+    formula: Formula,
+    name: String,
+    reward: Option<f64>,
+    fluents: Vec<String>,
 }
 
 /// Run `bolt translate`.
@@ -96,8 +115,11 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         },
         max_states: args.max_states,
     };
-    let mut out = String::new();
     let mut failed = false;
+    // Every formula's arena lives until the end, so the jobs can borrow them.
+    let mut arenas: Vec<Arena> = Vec::new();
+    let mut parsed: Vec<(usize, Formula, String, Option<f64>, Option<Vec<String>>)> = Vec::new();
+    let several;
     if let Some(batch) = &args.batch {
         let text = if batch.as_os_str() == "-" {
             std::io::read_to_string(std::io::stdin()).context("reading standard input")?
@@ -113,21 +135,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             let mut arena = Arena::new();
             match parse_formula(&mut arena, line, args.source.dialect) {
                 Ok(f) => {
-                    let fluents = atoms_of(&arena, f);
-                    match one(
-                        &arena,
-                        f,
-                        &format!("line {}", i + 1),
-                        &fluents,
-                        &config,
-                        args.format,
-                    ) {
-                        Ok(s) => push(&mut out, &s, args.format),
-                        Err(e) => {
-                            eprintln!("{}:{}: {e}", batch.display(), i + 1);
-                            failed = true;
-                        }
-                    }
+                    arenas.push(arena);
+                    parsed.push((arenas.len() - 1, f, format!("line {}", i + 1), None, None));
                 }
                 Err(e) => {
                     eprintln!(
@@ -141,41 +150,53 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
                 }
             }
         }
+        several = true;
     } else {
         let input = args.input.as_deref().unwrap_or_default();
-        let loaded = match args.source.load(input) {
-            Some(input) => input,
-            None => return Ok(ExitCode::from(2)),
+        let Some(loaded) = args.source.load(input) else {
+            return Ok(ExitCode::from(2));
         };
-        let is_spec = loaded.is_spec;
-        for nf in &loaded.formulas {
-            let fluents = if is_spec && matches!(config.order, VariableOrder::FirstAppearance) {
-                loaded.fluents.clone()
-            } else {
-                config.order.arrange(&loaded.arena, nf.formula)?
-            };
-            match one(
-                &loaded.arena,
-                nf.formula,
-                &nf.name,
-                &fluents,
-                &config,
-                args.format,
-            ) {
-                Ok(s) => {
-                    if is_spec && args.format != Format::Stats {
-                        out.push_str(&format!("// {} (reward {})\n", nf.name, nf.reward));
-                    }
-                    push(&mut out, &s, args.format);
-                }
-                Err(e) => {
-                    eprintln!("error: {}: {e}", nf.name);
-                    failed = true;
-                }
-            }
+        several = loaded.is_spec;
+        let spec_fluents = (loaded.is_spec
+            && matches!(config.order, VariableOrder::FirstAppearance))
+        .then(|| loaded.fluents.clone());
+        arenas.push(loaded.arena);
+        for nf in loaded.formulas {
+            let reward = loaded.is_spec.then_some(nf.reward);
+            parsed.push((0, nf.formula, nf.name, reward, spec_fluents.clone()));
         }
     }
-    write_output(args.output.as_ref(), &out)?;
+    let mut jobs = Vec::with_capacity(parsed.len());
+    for (arena, formula, name, reward, fluents) in parsed {
+        let arena = &arenas[arena];
+        let fluents = match fluents {
+            Some(f) => f,
+            None if args.batch.is_some() => atoms_of(arena, formula),
+            None => config.order.arrange(arena, formula)?,
+        };
+        jobs.push(Job {
+            arena,
+            formula,
+            name,
+            reward,
+            fluents,
+        });
+    }
+    let several = several && !(args.format == Format::Mona && jobs.len() == 1);
+    failed |= if args.format == Format::Mona && several {
+        let Some(dir) = &args.output else {
+            bail!(
+                "MONA's format holds one automaton per file: give -o DIR for the {} formulas",
+                jobs.len()
+            );
+        };
+        mona_files(dir, &jobs, &config)?
+    } else {
+        let mut sink = Sink::open(args.output.as_deref())?;
+        let failed = write_document(sink.writer(), &jobs, &config, args.format, several)?;
+        sink.commit()?;
+        failed
+    };
     Ok(if failed {
         ExitCode::from(2)
     } else {
@@ -191,55 +212,173 @@ fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
         .collect()
 }
 
-fn push(out: &mut String, s: &str, format: Format) {
-    out.push_str(s);
-    if !s.ends_with('\n') {
-        out.push('\n');
-    }
-    if format != Format::Stats {
-        out.push('\n');
-    }
+/// The minimal DFA of a job and the seconds it took.
+fn translate(job: &Job<'_>, config: &TranslateConfig) -> anyhow::Result<(Dfa, f64)> {
+    let start = Instant::now();
+    let alphabet = Arc::new(Alphabet::new(&job.fluents)?);
+    let dfa = translate_with_alphabet(job.arena, job.formula, &alphabet, config)?;
+    Ok((dfa, start.elapsed().as_secs_f64()))
 }
 
-fn one(
-    arena: &Arena,
-    f: Formula,
-    name: &str,
-    fluents: &[String],
+/// Statistics of one formula, with its name first.
+#[derive(serde::Serialize)]
+struct NamedStats<'a> {
+    name: &'a str,
+    #[serde(flatten)]
+    stats: export::Stats,
+}
+
+/// Write every job's automaton into one document of `format` (a set when `several`); returns
+/// whether some formula failed. Errors are those of writing.
+fn write_document(
+    w: &mut dyn Write,
+    jobs: &[Job<'_>],
     config: &TranslateConfig,
     format: Format,
-) -> anyhow::Result<String> {
-    let start = Instant::now();
-    let alphabet = Arc::new(Alphabet::new(fluents)?);
-    let dfa = translate_with_alphabet(arena, f, &alphabet, config)?;
-    let seconds = start.elapsed().as_secs_f64();
-    Ok(match format {
-        Format::Dot => export::to_dot(&dfa),
-        Format::Json => export::to_json(&dfa),
-        Format::Hoa => export::to_hoa(&dfa),
-        Format::Mona => export::to_mona(&dfa)?,
-        Format::Stats => {
-            let mut v = serde_json::to_value(export::stats(&dfa, seconds))?;
-            if let Some(obj) = v.as_object_mut() {
-                obj.insert("name".into(), name.into());
+    several: bool,
+) -> anyhow::Result<bool> {
+    let mut failed = false;
+    let mut each = |w: &mut dyn Write,
+                    emit: &mut dyn FnMut(&mut dyn Write, &Job<'_>, &Dfa, f64) -> anyhow::Result<()>|
+     -> anyhow::Result<()> {
+        for job in jobs {
+            match translate(job, config) {
+                Ok((dfa, seconds)) => emit(w, job, &dfa, seconds)?,
+                Err(e) => {
+                    eprintln!("error: {}: {e}", job.name);
+                    failed = true;
+                }
             }
-            v.to_string()
         }
-    })
+        Ok(())
+    };
+    match (format, several) {
+        (Format::Stats, _) => each(w, &mut |w, job, dfa, seconds| {
+            let line = NamedStats {
+                name: &job.name,
+                stats: export::stats(dfa, seconds),
+            };
+            serde_json::to_writer(&mut *w, &line)?;
+            w.write_all(b"\n")?;
+            Ok(())
+        })?,
+        (Format::Json, true) => {
+            let mut set = JsonSet::new(w)?;
+            each(&mut std::io::sink(), &mut |_, job, dfa, _| {
+                Ok(set.add(&job.name, job.reward, dfa)?)
+            })?;
+            set.finish()?;
+        }
+        (Format::Dot, true) => {
+            let mut set = DotSet::new(w)?;
+            each(&mut std::io::sink(), &mut |_, job, dfa, _| {
+                Ok(set.add(&job.name, dfa)?)
+            })?;
+            set.finish()?;
+        }
+        (Format::Hoa, true) => each(w, &mut |w, job, dfa, _| {
+            Ok(export::write_hoa_named(w, dfa, Some(&job.name))?)
+        })?,
+        (Format::Json, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_json(w, dfa)?))?,
+        (Format::Dot, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_dot(w, dfa)?))?,
+        (Format::Hoa, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_hoa(w, dfa)?))?,
+        (Format::Mona, _) => each(w, &mut |w, _, dfa, _| Ok(export::write_mona(w, dfa)?))?,
+    }
+    Ok(failed)
 }
 
-fn write_output(path: Option<&PathBuf>, text: &str) -> anyhow::Result<()> {
-    match path {
-        None => {
-            let mut stdout = std::io::stdout().lock();
-            stdout.write_all(text.as_bytes())?;
-            stdout.flush()?;
-        }
-        Some(p) => {
-            let tmp = p.with_extension("bolt-tmp");
-            std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-            std::fs::rename(&tmp, p).with_context(|| format!("writing {}", p.display()))?;
+/// MONA files `DIR/NAME.dfa`, one per job (names made file-safe); returns whether some formula
+/// failed.
+fn mona_files(dir: &Path, jobs: &[Job<'_>], config: &TranslateConfig) -> anyhow::Result<bool> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut failed = false;
+    for job in jobs {
+        let dfa = match translate(job, config) {
+            Ok((dfa, _)) => dfa,
+            Err(e) => {
+                eprintln!("error: {}: {e}", job.name);
+                failed = true;
+                continue;
+            }
+        };
+        let file: String = job
+            .name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let path = dir.join(format!("{file}.dfa"));
+        let mut sink = Sink::open(Some(&path))?;
+        export::write_mona(sink.writer(), &dfa)?;
+        sink.commit()?;
+    }
+    Ok(failed)
+}
+
+/// Where a document goes: standard output, or a temporary file renamed over the target on
+/// [`Sink::commit`] (and removed if the sink is dropped uncommitted).
+enum Sink {
+    Stdout(BufWriter<std::io::StdoutLock<'static>>),
+    File {
+        w: Option<BufWriter<File>>,
+        tmp: PathBuf,
+        path: PathBuf,
+    },
+}
+
+impl Sink {
+    fn open(path: Option<&Path>) -> anyhow::Result<Sink> {
+        Ok(match path {
+            None => Sink::Stdout(BufWriter::with_capacity(1 << 16, std::io::stdout().lock())),
+            Some(p) => {
+                let tmp = p.with_extension("bolt-tmp");
+                let file =
+                    File::create(&tmp).with_context(|| format!("writing {}", tmp.display()))?;
+                Sink::File {
+                    w: Some(BufWriter::with_capacity(1 << 16, file)),
+                    tmp,
+                    path: p.to_owned(),
+                }
+            }
+        })
+    }
+
+    fn writer(&mut self) -> &mut dyn Write {
+        match self {
+            Sink::Stdout(w) => w,
+            Sink::File { w, .. } => w.as_mut().expect("a sink is written before it is committed"),
         }
     }
-    Ok(())
+
+    fn commit(mut self) -> anyhow::Result<()> {
+        match &mut self {
+            Sink::Stdout(w) => w.flush()?,
+            Sink::File { w, tmp, path } => {
+                if let Some(w) = w.take() {
+                    w.into_inner()
+                        .map_err(|e| e.into_error())
+                        .with_context(|| format!("writing {}", tmp.display()))?;
+                }
+                std::fs::rename(&*tmp, &*path)
+                    .with_context(|| format!("writing {}", path.display()))?;
+                *tmp = PathBuf::new();
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Sink {
+    fn drop(&mut self) {
+        if let Sink::File { tmp, .. } = self
+            && !tmp.as_os_str().is_empty()
+        {
+            let _ = std::fs::remove_file(&*tmp);
+        }
+    }
 }
