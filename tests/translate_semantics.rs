@@ -74,19 +74,30 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
             let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
                 continue;
             };
-            // A translated DFA steps on its shared diagram until its guards are built (by
-            // `validate` here): both must agree with the evaluator.
-            let lazy = dfa.clone();
+            // A DFA steps on its shared diagram; its on-demand per-edge guards must give the
+            // same runs.
             dfa.validate().unwrap();
+            let by_guards = |word: &[Vec<bool>]| {
+                let mut s = dfa.initial();
+                for l in word {
+                    s = dfa
+                        .edges(s)
+                        .iter()
+                        .find(|e| c.alphabet.eval(&e.guard, l))
+                        .expect("guards cover every letter")
+                        .target;
+                }
+                dfa.is_accepting(s)
+            };
             for _ in 0..40 {
                 let len = rng.random_range(0..=12);
                 let trace = random_trace(&mut rng, &c.pool, len);
                 let expected = holds(&c.arena, c.f, &trace, mode);
                 let word = letters(&trace, &c.pool);
                 assert_eq!(
-                    lazy.accepts(&word),
+                    by_guards(&word),
                     expected,
-                    "diagram steps, formula #{}",
+                    "guard steps, formula #{}",
                     c.f.index()
                 );
                 let got = dfa.accepts(&word);
