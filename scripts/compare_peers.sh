@@ -8,11 +8,11 @@
 # For each n: the member is emitted by `bolt scale --emit FAMILY --dialect ltlf2dfa` and given
 # to the wrappers of /work/shared/peers (run_ltlf2dfa.sh; run_flloat.sh when n <= FLLOAT_MAX,
 # default 0 = never), each with a PEER_TIMEOUT (default 60 s); a tool that times out or fails is
-# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat $REPEAT --no-guards`
+# not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat $REPEAT`
 # (one child process per member, killed at the same timeout) and its `total_s` is the
 # in-process time of the translation to the minimal DFA (shared transition diagram); tool
-# `bolt+guards` is a second study without `--no-guards`, its `total_s + guards_s` the time to
-# build every per-edge guard BDD as well.
+# `bolt+mona` is the wall time of `bolt translate FORMULA --dialect ltlf2dfa --format mona -o
+# FILE` (process start, parse, translation, the MONA file written: what LTLf2DFA's run gives).
 # Output on stdout, one line per run: family,n,tool,states,seconds
 # (states: the normalised minimal DFA, or timeout/error). A state count that differs from
 # bolt's is reported on stderr as MISMATCH.
@@ -71,26 +71,33 @@ flloat_max="${3:-0}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# bolt: one study over all sizes to the minimal DFA (`--no-guards`), and one that also builds
-# every per-edge guard (its own timeout: on conj_f past 14 the 3^n guards do not fit).
+# bolt: one study over all sizes to the minimal DFA, then each member written as a MONA file by
+# `bolt translate` (its own timeout).
 sizes_csv="$(echo "$sizes" | tr ' ' ',')"
-"$BOLT" scale "$fam" --n "$sizes_csv" --repeat "$REPEAT" --no-guards \
-  --timeout "$PEER_TIMEOUT" --out "$tmp/bolt" > /dev/null
 "$BOLT" scale "$fam" --n "$sizes_csv" --repeat "$REPEAT" \
-  --timeout "$PEER_TIMEOUT" --out "$tmp/guards" > /dev/null
-"$venv/bin/python" - "$tmp/bolt/scale.csv" "$tmp/guards/scale.csv" "$fam" > "$tmp/bolt.csv" <<'PY'
+  --timeout "$PEER_TIMEOUT" --out "$tmp/bolt" > /dev/null
+"$venv/bin/python" - "$tmp/bolt/scale.csv" "$fam" > "$tmp/bolt.csv" <<'PY'
 import csv, sys
-for path, tool in ((sys.argv[1], "bolt"), (sys.argv[2], "bolt+guards")):
-    for r in csv.DictReader(open(path)):
-        if r["status"] != "ok":
-            print(f'{sys.argv[3]},{r["n"]},{tool},{r["status"].split(":")[0]},NA')
-        elif tool == "bolt":
-            print(f'{sys.argv[3]},{r["n"]},bolt,{r["states"]},{r["total_s"]}')
-        else:
-            total = float(r["total_s"]) + float(r["guards_s"])
-            print(f'{sys.argv[3]},{r["n"]},bolt+guards,{r["states"]},{total:.6f}')
+for r in csv.DictReader(open(sys.argv[1])):
+    if r["status"] != "ok":
+        print(f'{sys.argv[2]},{r["n"]},bolt,{r["status"].split(":")[0]},NA')
+    else:
+        print(f'{sys.argv[2]},{r["n"]},bolt,{r["states"]},{r["total_s"]}')
 PY
 cat "$tmp/bolt.csv"
+for n in $sizes; do
+  formula="$("$BOLT" scale --emit "$fam" --n "$n" --dialect ltlf2dfa)"
+  states="$(awk -F, -v n="$n" '$2 == n && $3 == "bolt" { print $4 }' "$tmp/bolt.csv")"
+  start="$(date +%s.%N)"
+  if timeout "$PEER_TIMEOUT" "$BOLT" translate "$formula" --dialect ltlf2dfa --format mona \
+      -o "$tmp/member.dfa" > /dev/null 2>&1; then
+    end="$(date +%s.%N)"
+    echo "$fam,$n,bolt+mona,$states,$(echo "$end - $start" | bc -l)"
+  else
+    echo "$fam,$n,bolt+mona,timeout,NA"
+  fi
+  rm -f "$tmp/member.dfa"
+done
 
 field() { sed -n "s/.*\\b$1=\\([^ ]*\\).*/\\1/p"; }
 

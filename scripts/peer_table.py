@@ -36,7 +36,7 @@ for r in csv.DictReader(open(sys.argv[1])):
         order.append(key)
     rows[key][r["tool"]] = r
 
-print("| family | n | states | bolt s | bolt + guards s | LTLf2DFA s | LTLf2DFA/bolt | LTLf2DFA/(bolt + guards) |")
+print("| family | n | states | bolt s | bolt → MONA file s | LTLf2DFA s | LTLf2DFA/bolt | LTLf2DFA/(bolt → MONA file) |")
 print("|---|---|---|---|---|---|---|---|")
 for key in order:
     tools = rows[key]
@@ -54,8 +54,8 @@ for key in order:
         return fmt(float(t["seconds"])) if t["states"].isdigit() else t["states"]
 
     states = next((t["states"] for t in tools.values() if t["states"].isdigit()), "?")
-    b, g, m = secs("bolt"), secs("bolt+guards"), secs("ltlf2dfa")
-    print(f"| {key[0]} | {key[1]} | {int(states):,} | {status('bolt')} | {status('bolt+guards')} "
+    b, g, m = secs("bolt"), secs("bolt+mona"), secs("ltlf2dfa")
+    print(f"| {key[0]} | {key[1]} | {int(states):,} | {status('bolt')} | {status('bolt+mona')} "
           f"| {status('ltlf2dfa')} | {ratio(m, b)} | {ratio(m, g)} |"
           if states != "?" else
-          f"| {key[0]} | {key[1]} | ? | {status('bolt')} | {status('bolt+guards')} | {status('ltlf2dfa')} | — | — |")
+          f"| {key[0]} | {key[1]} | ? | {status('bolt')} | {status('bolt+mona')} | {status('ltlf2dfa')} | — | — |")

@@ -32,7 +32,11 @@ fn stats_line_has_the_required_fields() {
     assert_eq!(v["fluents"], 2);
     // Edges: 3 + 2 + 2 + 1 (both seen loops on true); 9 = complete guards of that DFA.
     assert_eq!(v["edges"], 9);
-    for key in ["bdd_nodes", "seconds", "name"] {
+    // The shared diagram: the initial state tests a, then b on each side (3 nodes); the b test
+    // under a = true is also the root of "a seen"; "b seen" tests a (1 node); "both seen" is a
+    // leaf: 4 nodes.
+    assert_eq!(v["diagram_nodes"], 4);
+    for key in ["seconds", "name"] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
 }

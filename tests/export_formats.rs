@@ -325,7 +325,7 @@ fn stats_of_eventually_a() {
     let s = stats(&d, 0.25);
     assert_eq!(
         (s.states, s.accepting, s.edges, s.diagram_nodes, s.fluents),
-        (2, 1, 3, 1, 1)
+        (2, 1, Some(3), 1, 1)
     );
     assert_eq!(
         s.to_string(),

@@ -175,7 +175,7 @@ fn statistics_json_and_mona_of_gf_resp_12_build_no_guard() {
     // rejected, unlike the empty pending set); from every state each request i can end up
     // pending (p_i & !q_i, or !q_i when pending) or not, independently: 2^12 targets each.
     assert_eq!(s.states, 4097);
-    assert_eq!(s.edges, 4097 * 4096);
+    assert_eq!(s.edges, Some(4097 * 4096));
     assert_eq!(s.diagram_nodes, dfa.diagram_nodes());
     write_json(&mut std::io::sink(), &dfa).unwrap();
     write_mona(&mut std::io::sink(), &dfa).unwrap();

@@ -61,7 +61,7 @@ fn csv_columns_units_and_plot() {
     let (header, rows) = read_csv(&dir.join("scale.csv"));
     assert_eq!(header, CSV_COLUMNS);
     // Units are in the names: seconds end in _s, memory in _kib.
-    assert!(header.iter().filter(|c| c.ends_with("_s")).count() == 4);
+    assert!(header.iter().filter(|c| c.ends_with("_s")).count() == 3);
     assert_eq!(rows.len(), 8);
     for row in &rows {
         assert_eq!(cell(row, "status"), "ok");

@@ -113,7 +113,7 @@ fn edges_and_diagram_nodes_are_counted_on_the_diagram() {
     // node testing p_j maps the rest of the letter to the set of fluents seen; it is fixed by
     // which of the other two fluents are seen already, so the shared diagram has 3 · 2^2 = 12
     // nodes.
-    assert_eq!((m.states, m.edges, m.diagram_nodes), (8, 27, 12));
+    assert_eq!((m.states, m.edges, m.diagram_nodes), (8, Some(27), 12));
 }
 
 #[test]

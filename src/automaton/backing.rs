@@ -110,18 +110,33 @@ impl Backing {
 
     /// Total number of edges (distinct targets summed over states), computed once.
     pub(crate) fn num_edges(&self) -> usize {
-        *self
-            .edges
-            .get_or_init(|| count_edges(&self.diagram, &self.roots))
+        match self.edges.get() {
+            Some(&e) => e,
+            None => {
+                let e = count_edges(&self.diagram, &self.roots, usize::MAX)
+                    .expect("an unlimited count finishes");
+                *self.edges.get_or_init(|| e)
+            }
+        }
+    }
+
+    /// [`Backing::num_edges`] if counting costs at most `work` node visits (or is known).
+    pub(crate) fn num_edges_within(&self, work: usize) -> Option<usize> {
+        if let Some(&e) = self.edges.get() {
+            return Some(e);
+        }
+        let e = count_edges(&self.diagram, &self.roots, work)?;
+        Some(*self.edges.get_or_init(|| e))
     }
 }
 
-/// Σ over states of their distinct targets. Walking each state's diagram costs the sum of the
-/// states' diagram sizes, which sharing across states can make far larger than the table
-/// (G(p_i → F q_i): 10^5 nodes, 3·10^7 per-state visits); counting with one bit per state per
-/// node costs nodes × states / 64 words, which many states make larger (conj_f). The walks run
-/// first, and give way to the bits once they have cost as much as the bits would.
-fn count_edges(diagram: &Diagram, roots: &[Ref]) -> usize {
+/// Σ over states of their distinct targets, or `None` if that costs more than `work` visits.
+/// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
+/// across states can make far larger than the table (G(p_i → F q_i): 10^5 nodes, 3·10^7
+/// per-state visits); counting with one bit per state per node costs nodes × states / 64
+/// words, which many states make larger (conj_f). The walks run first, and give way to the
+/// bits once they have cost as much as the bits would.
+fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_cost = diagram.len().saturating_mul(roots.len().div_ceil(64)).max(64);
     let mut walk = Walk::new(diagram.len());
     let (mut visits, mut total) = (0usize, 0usize);
@@ -130,10 +145,13 @@ fn count_edges(diagram: &Diagram, roots: &[Ref]) -> usize {
         visits += walk.order.len() + walk.leaves.len();
         total += walk.leaves.len();
         if visits > bits_cost {
-            return count_edges_by_bits(diagram, roots);
+            return (bits_cost <= work).then(|| count_edges_by_bits(diagram, roots));
+        }
+        if visits > work {
+            return None;
         }
     }
-    total
+    Some(total)
 }
 
 /// Words of state bits per node in one pass of [`count_edges_by_bits`].
@@ -232,7 +250,8 @@ mod tests {
                 })
                 .sum();
             assert_eq!(count_edges_by_bits(&d, &roots), by_walks, "round {round}");
-            assert_eq!(count_edges(&d, &roots), by_walks, "round {round}");
+            assert_eq!(count_edges(&d, &roots, usize::MAX), Some(by_walks), "round {round}");
+            assert_eq!(count_edges(&d, &roots, 0), None, "round {round}");
         }
     }
 }

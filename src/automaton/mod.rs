@@ -46,6 +46,10 @@ use diagram::{Diagram, Ref};
 pub use builder::DfaBuilder;
 pub use queries::Distances;
 
+/// The node visits the statistics spend at most counting edges (about half a second): past
+/// them, `edges` is reported as unknown rather than counted.
+pub const EDGE_COUNT_WORK: usize = 1 << 27;
+
 /// A state of a [`Dfa`].
 #[derive(
     Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
@@ -261,9 +265,17 @@ impl Dfa {
     }
 
     /// Total number of edges (distinct targets summed over states), computed from the diagram
-    /// once and kept; no edge is listed.
+    /// once and kept; no edge is listed. Cost: the smaller of the states' diagram sizes summed
+    /// and nodes × states / 64, which for DFAs with astronomically many edges (conj_f past
+    /// n = 16: 3^n) is far more than the translation; see [`Dfa::num_edges_within`].
     pub fn num_edges(&self) -> usize {
         self.transitions.num_edges()
+    }
+
+    /// [`Dfa::num_edges`] when counting takes at most `work` node visits (or was done before),
+    /// else `None`. [`EDGE_COUNT_WORK`] is what the statistics allow.
+    pub fn num_edges_within(&self, work: usize) -> Option<usize> {
+        self.transitions.num_edges_within(work)
     }
 
     /// Nodes of the shared transition diagram (the measure MONA and Spot report for their

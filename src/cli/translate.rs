@@ -258,8 +258,9 @@ fn write_document(
                 name: &job.name,
                 stats: export::stats(dfa, seconds),
             };
-            serde_json::to_writer(&mut *w, &line)?;
-            w.write_all(b"\n")?;
+            let mut text = serde_json::to_string(&line)?;
+            text.push('\n');
+            w.write_all(text.as_bytes())?;
             Ok(())
         })?,
         (Format::Json, true) => {

@@ -16,8 +16,9 @@ pub struct Stats {
     /// Number of accepting states.
     pub accepting: usize,
     /// Number of edges (one per state and target), counted on the diagram
-    /// ([`Dfa::num_edges`]).
-    pub edges: usize,
+    /// ([`Dfa::num_edges_within`]); `None` (JSON `null`) when counting would visit more than
+    /// [`EDGE_COUNT_WORK`](crate::automaton::EDGE_COUNT_WORK) nodes, as for conj_f past n = 16.
+    pub edges: Option<usize>,
     /// Inner nodes of the shared transition diagram ([`Dfa::diagram_nodes`]).
     pub diagram_nodes: usize,
     /// Number of fluents of the alphabet.
@@ -26,8 +27,9 @@ pub struct Stats {
     pub seconds: f64,
 }
 
-/// The statistics of `dfa`, with the build time the caller measured. Cost: that of
-/// [`Dfa::num_edges`] (once per DFA), never listing edges.
+/// The statistics of `dfa`, with the build time the caller measured. Cost: counting edges
+/// (at most [`EDGE_COUNT_WORK`](crate::automaton::EDGE_COUNT_WORK) node visits), never listing
+/// them.
 ///
 /// ```
 /// use std::sync::Arc;
@@ -44,7 +46,7 @@ pub fn stats(dfa: &Dfa, seconds: f64) -> Stats {
     Stats {
         states: dfa.num_states(),
         accepting: dfa.num_accepting(),
-        edges: dfa.num_edges(),
+        edges: dfa.num_edges_within(crate::automaton::EDGE_COUNT_WORK),
         diagram_nodes: dfa.diagram_nodes(),
         fluents: dfa.alphabet().len(),
         seconds,

@@ -10,7 +10,7 @@
 //! | `formula` | the formula's name in a spec document, empty for a family |
 //! | `n` | the member |
 //! | `status` | `ok`, `timeout` or `error: <message>` |
-//! | `states`, `accepting`, `edges`, `diagram_nodes` | the minimal DFA (complete, sinks counted); `diagram_nodes` counts the inner nodes of its shared transition diagram; both counted on the diagram, without building per-edge guards |
+//! | `states`, `accepting`, `edges`, `diagram_nodes` | the minimal DFA (complete, sinks counted); `diagram_nodes` counts the inner nodes of its shared transition diagram; both counted on the diagram, without building per-edge guards; `edges` is empty when counting would cost more than about half a second (conj_f past n = 16: 3^n edges) |
 //! | `expected_states` | closed-form size, empty when unknown |
 //! | `raw_states` | states before minimization |
 //! | `peak_bdd_nodes` | BDD nodes created by progression (the largest temporal part's) |
@@ -92,7 +92,7 @@ pub fn write_csv(rows: &[StudyRow], path: &Path) -> Result<(), ScaleError> {
             count(|m| m.states),
             opt(r.expected_states.map(|e| e.to_string())),
             count(|m| m.accepting),
-            count(|m| m.edges),
+            opt(m.and_then(|m| m.edges).map(|e| e.to_string())),
             count(|m| m.diagram_nodes),
             count(|m| m.raw_states),
             count(|m| m.peak_bdd_nodes),

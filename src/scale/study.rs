@@ -191,8 +191,9 @@ pub struct Measurement {
     pub states: usize,
     /// Its accepting states.
     pub accepting: usize,
-    /// Its edges (one per pair of states with a non-false guard), counted on its diagram.
-    pub edges: usize,
+    /// Its edges (one per pair of states with a non-false guard), counted on its diagram;
+    /// `None` when that would cost more than [`crate::automaton::EDGE_COUNT_WORK`] visits.
+    pub edges: Option<usize>,
     /// Inner nodes of its shared transition diagram.
     pub diagram_nodes: usize,
     /// States before minimization.
@@ -269,7 +270,7 @@ fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunRes
             Measurement {
                 states: dfa.num_states(),
                 accepting: dfa.num_accepting(),
-                edges: dfa.num_edges(),
+                edges: dfa.num_edges_within(crate::automaton::EDGE_COUNT_WORK),
                 diagram_nodes: dfa.diagram_nodes(),
                 raw_states: stats.raw_states,
                 peak_bdd_nodes: stats.peak_bdd_nodes,
