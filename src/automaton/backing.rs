@@ -130,22 +130,28 @@ impl Backing {
     }
 }
 
+/// What one node visit of a walk costs, in words of [`count_edges_by_bits`] (measured: a walk
+/// visit is a stack push and pop, a stamp test and scattered loads; a word is two loads, an or
+/// and a store in a sequential pass).
+const VISIT: usize = 16;
+
 /// Σ over states of their distinct targets, or `None` if that costs more than `work` visits.
 /// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
 /// across states can make far larger than the table (G(p_i → F q_i): 10^5 nodes, 3·10^7
 /// per-state visits); counting with one bit per state per node costs nodes × states / 64
-/// words, which many states make larger (conj_f). The walks run first, and give way to the
-/// bits once they have cost as much as the bits would.
+/// words, which many states make larger (conj_f past n = 14). The walks run first, and give way
+/// to the bits once they have cost as much as the bits would.
 fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_cost = diagram.len().saturating_mul(roots.len().div_ceil(64)).max(64);
+    let bits_fit = bits_cost / VISIT <= work;
     let mut walk = Walk::new(diagram.len());
     let (mut visits, mut total) = (0usize, 0usize);
     for &r in roots {
         walk.walk(diagram, r);
         visits += walk.order.len() + walk.leaves.len();
         total += walk.leaves.len();
-        if visits > bits_cost {
-            return (bits_cost <= work).then(|| count_edges_by_bits(diagram, roots));
+        if visits.saturating_mul(VISIT) > bits_cost {
+            return bits_fit.then(|| count_edges_by_bits(diagram, roots));
         }
         if visits > work {
             return None;

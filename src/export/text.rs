@@ -12,11 +12,44 @@ pub(super) fn push_num(buf: &mut Vec<u8>, n: impl itoa::Integer) {
     buf.extend_from_slice(b.format(n).as_bytes());
 }
 
-/// How a label is spelled: the text of each literal, the separators, the text of `true`.
+/// A short text packed into one word (most literal texts fit 8 bytes), or a longer one.
+enum Packed {
+    Short(u64, usize),
+    Long(Box<[u8]>),
+}
+
+impl Packed {
+    fn new(text: &[u8]) -> Packed {
+        if text.len() <= 8 {
+            let mut word = [0u8; 8];
+            word[..text.len()].copy_from_slice(text);
+            Packed::Short(u64::from_le_bytes(word), text.len())
+        } else {
+            Packed::Long(text.into())
+        }
+    }
+
+    /// Append the text. A short one is written as its whole word and the tail dropped again:
+    /// one fixed-size store instead of a copy of a few bytes.
+    #[inline]
+    fn put(&self, buf: &mut Vec<u8>) {
+        match self {
+            Packed::Short(word, len) => {
+                buf.extend_from_slice(&word.to_le_bytes());
+                buf.truncate(buf.len() - (8 - len));
+            }
+            Packed::Long(text) => buf.extend_from_slice(text),
+        }
+    }
+}
+
+/// How a label is spelled: the text of each literal (alone, and after the conjunction's
+/// separator), the disjunction's separator, the text of `true`.
 pub(super) struct LabelStyle {
-    /// `literals[var << 1 | value]`.
-    literals: Vec<Vec<u8>>,
-    and: &'static [u8],
+    /// `first[var << 1 | value]`: the literal's text.
+    first: Vec<Packed>,
+    /// `next[var << 1 | value]`: the conjunction's separator, then the literal's text.
+    next: Vec<Packed>,
     or: &'static [u8],
     truth: &'static [u8],
 }
@@ -30,12 +63,15 @@ impl LabelStyle {
         or: &'static str,
         truth: &'static str,
     ) -> LabelStyle {
-        let literals = (0..fluents)
-            .flat_map(|v| [spell(v, false).into_bytes(), spell(v, true).into_bytes()])
+        let texts: Vec<String> = (0..fluents)
+            .flat_map(|v| [spell(v, false), spell(v, true)])
             .collect();
         LabelStyle {
-            literals,
-            and: and.as_bytes(),
+            first: texts.iter().map(|t| Packed::new(t.as_bytes())).collect(),
+            next: texts
+                .iter()
+                .map(|t| Packed::new(format!("{and}{t}").as_bytes()))
+                .collect(),
             or: or.as_bytes(),
             truth: truth.as_bytes(),
         }
@@ -47,15 +83,15 @@ impl LabelStyle {
             if i > 0 {
                 buf.extend_from_slice(self.or);
             }
-            if cube.is_empty() {
-                buf.extend_from_slice(self.truth);
-            }
-            for (j, &lit) in cube.iter().enumerate() {
-                if j > 0 {
-                    buf.extend_from_slice(self.and);
+            let index = |lit: u32| usize::from(literal_var(lit)) << 1 | usize::from(literal_value(lit));
+            match cube.split_first() {
+                None => buf.extend_from_slice(self.truth),
+                Some((&lit, rest)) => {
+                    self.first[index(lit)].put(buf);
+                    for &lit in rest {
+                        self.next[index(lit)].put(buf);
+                    }
                 }
-                let index = usize::from(literal_var(lit)) << 1 | usize::from(literal_value(lit));
-                buf.extend_from_slice(&self.literals[index]);
             }
         }
     }
