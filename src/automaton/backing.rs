@@ -130,10 +130,10 @@ impl Backing {
     }
 }
 
-/// What one node visit of a walk costs, in words of [`count_edges_by_bits`] (measured: a walk
-/// visit is a stack push and pop, a stamp test and scattered loads; a word is two loads, an or
-/// and a store in a sequential pass).
-const VISIT: usize = 16;
+/// What one node visit of a walk costs, in words of [`count_edges_by_bits`] (measured on conj_f
+/// and gf_resp: a visit is a stack push and pop, a stamp test and scattered loads; a word of
+/// the bits is two loads, an or and a store, in passes over a table larger than the caches).
+const VISIT: usize = 2;
 
 /// Σ over states of their distinct targets, or `None` if that costs more than `work` visits.
 /// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
@@ -145,13 +145,24 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_cost = diagram.len().saturating_mul(roots.len().div_ceil(64)).max(64);
     let bits_fit = bits_cost / VISIT <= work;
     let mut walk = Walk::new(diagram.len());
+    // Each node is entered once and pushes its two children.
+    let cost = |r: Ref, walk: &mut Walk| {
+        let (leaves, nodes) = walk.count_leaves(diagram, r);
+        (leaves, 2 * nodes + 1)
+    };
+    // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states).
+    let step = (roots.len() / 64).clamp(1, 16);
+    let sampled: usize = roots.iter().step_by(step).map(|&r| cost(r, &mut walk).1).sum();
+    if bits_fit && sampled.saturating_mul(step).saturating_mul(VISIT) > bits_cost {
+        return Some(count_edges_by_bits(diagram, roots));
+    }
     let (mut visits, mut total) = (0usize, 0usize);
     for &r in roots {
-        walk.walk(diagram, r);
-        visits += walk.order.len() + walk.leaves.len();
-        total += walk.leaves.len();
-        if visits.saturating_mul(VISIT) > bits_cost {
-            return bits_fit.then(|| count_edges_by_bits(diagram, roots));
+        let (leaves, v) = cost(r, &mut walk);
+        visits += v;
+        total += leaves;
+        if visits.saturating_mul(VISIT) > bits_cost && bits_fit {
+            return Some(count_edges_by_bits(diagram, roots));
         }
         if visits > work {
             return None;
@@ -161,7 +172,7 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
 }
 
 /// Words of state bits per node in one pass of [`count_edges_by_bits`].
-const WORDS: usize = 4;
+const WORDS: usize = 8;
 
 /// [`count_edges`] by sets of reachable leaves as bits, `64 · WORDS` states per pass over the
 /// table (children first), so the memory is `WORDS` words per node whatever the state count.
@@ -170,32 +181,31 @@ fn count_edges_by_bits(diagram: &Diagram, roots: &[Ref]) -> usize {
     let mut bits = vec![0u64; nodes.len() * WORDS];
     let mut total = 0usize;
     let span = 64 * WORDS;
-    for base in (0..roots.len()).step_by(span) {
-        let leaf_word = |t: u32, k: usize| -> u64 {
-            let t = t as usize;
-            if t >= base + 64 * k && t < base + 64 * (k + 1) {
-                1u64 << (t - base - 64 * k)
-            } else {
-                0
-            }
-        };
-        for (i, n) in nodes.iter().enumerate() {
-            for k in 0..WORDS {
-                let word = |r: Ref, bits: &[u64]| match r.target() {
-                    Some(t) => leaf_word(t, k),
-                    None => bits[r.index() * WORDS + k],
-                };
-                bits[i * WORDS + k] = word(n.lo, &bits) | word(n.hi, &bits);
+    let add = |acc: &mut [u64; WORDS], r: Ref, bits: &[u64], base: usize| match r.target() {
+        Some(t) => {
+            let d = (t as usize).wrapping_sub(base);
+            if d < span {
+                acc[d / 64] |= 1 << (d % 64);
             }
         }
-        for &r in roots {
-            for k in 0..WORDS {
-                total += match r.target() {
-                    Some(t) => leaf_word(t, k),
-                    None => bits[r.index() * WORDS + k],
-                }
-                .count_ones() as usize;
+        None => {
+            let from = &bits[r.index() * WORDS..][..WORDS];
+            for (a, &b) in acc.iter_mut().zip(from) {
+                *a |= b;
             }
+        }
+    };
+    for base in (0..roots.len()).step_by(span) {
+        for (i, n) in nodes.iter().enumerate() {
+            let mut acc = [0u64; WORDS];
+            add(&mut acc, n.lo, &bits, base);
+            add(&mut acc, n.hi, &bits, base);
+            bits[i * WORDS..][..WORDS].copy_from_slice(&acc);
+        }
+        for &r in roots {
+            let mut acc = [0u64; WORDS];
+            add(&mut acc, r, &bits, base);
+            total += acc.iter().map(|w| w.count_ones() as usize).sum::<usize>();
         }
     }
     total

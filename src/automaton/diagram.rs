@@ -448,15 +448,77 @@ impl Walk {
         self.stamp[r.index()] == self.generation
     }
 
-    /// Visit the nodes below `root`: post-order (low before high) into `order`, leaves into
-    /// `leaves`; `local[node]` is the node's position in `order`.
-    pub(crate) fn walk(&mut self, diagram: &Diagram, root: Ref) {
+    /// Start a walk: a new generation of stamps.
+    fn next_generation(&mut self) {
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
             self.leaf_stamp.iter_mut().for_each(|s| *s = 0);
             self.generation = 1;
         }
+    }
+
+    /// Stamp leaf `t` for this generation; false if it was stamped already.
+    fn stamp_leaf(&mut self, t: u32) -> bool {
+        let t = t as usize;
+        if t >= self.leaf_stamp.len() {
+            self.leaf_stamp.resize(t + 1, 0);
+            self.leaf_pos.resize(t + 1, 0);
+        }
+        let fresh = self.leaf_stamp[t] != self.generation;
+        self.leaf_stamp[t] = self.generation;
+        fresh
+    }
+
+    /// The numbers of distinct leaves and of nodes below `root`, by a plain depth-first search
+    /// (cheaper than [`Walk::walk`], which also records the nodes in post-order).
+    pub(crate) fn count_leaves(&mut self, diagram: &Diagram, root: Ref) -> (usize, usize) {
+        self.next_generation();
+        let (mut count, mut nodes) = (0, 0);
+        self.stack.clear();
+        self.stack.push((root, false));
+        while let Some((r, _)) = self.stack.pop() {
+            match r.target() {
+                Some(t) => count += usize::from(self.stamp_leaf(t)),
+                None if self.seen(r) => {}
+                None => {
+                    nodes += 1;
+                    self.stamp[r.index()] = self.generation;
+                    let n = diagram.node(r);
+                    self.stack.push((n.hi, false));
+                    self.stack.push((n.lo, false));
+                }
+            }
+        }
+        (count, nodes)
+    }
+
+    /// True when every node and leaf below `root` is reached by exactly one path (the state's
+    /// diagram is a tree with distinct leaves); stops at the first one reached twice.
+    pub(crate) fn is_tree(&mut self, diagram: &Diagram, root: Ref) -> bool {
+        self.next_generation();
+        self.stack.clear();
+        self.stack.push((root, false));
+        while let Some((r, _)) = self.stack.pop() {
+            match r.target() {
+                Some(t) if !self.stamp_leaf(t) => return false,
+                Some(_) => {}
+                None if self.seen(r) => return false,
+                None => {
+                    self.stamp[r.index()] = self.generation;
+                    let n = diagram.node(r);
+                    self.stack.push((n.hi, false));
+                    self.stack.push((n.lo, false));
+                }
+            }
+        }
+        true
+    }
+
+    /// Visit the nodes below `root`: post-order (low before high) into `order`, leaves into
+    /// `leaves`; `local[node]` is the node's position in `order`.
+    pub(crate) fn walk(&mut self, diagram: &Diagram, root: Ref) {
+        self.next_generation();
         self.order.clear();
         self.leaves.clear();
         self.stack.clear();

@@ -1,10 +1,11 @@
 //! Edge labels read off the shared diagram: for each (state, target), a list of cubes whose
 //! disjunction is the set of letters leading there. The exports print them; no BDD is built.
 //!
-//! A target reached by one path of the state's diagram gets that path's cube. Which targets
-//! those are follows from counting paths top-down through the state's nodes, and their cubes
-//! come from one walk of the nodes reached by a single path (a tree), so a state whose targets
-//! are all single paths (conj_f's) costs O(its nodes).
+//! A target reached by one path of the state's diagram gets that path's cube. A state whose
+//! diagram is a tree with distinct leaves (conj_f's states) is labelled by one depth-first walk
+//! that emits each path as it reaches its leaf: O(its nodes). Otherwise, which targets have one
+//! path follows from counting paths top-down through the state's nodes, and their cubes come
+//! from one walk of the nodes reached by a single path (a tree).
 //!
 //! A target reached by several paths gets a cover built bottom-up over the nodes that reach it
 //! (found upwards through parent lists): the cover of a node testing `v` is made from its
@@ -138,6 +139,9 @@ impl Labeller {
                 },
             );
         }
+        if self.walk.is_tree(diagram, root) {
+            return self.tree(diagram, root, emit);
+        }
         self.walk.walk(diagram, root);
         self.count_paths(diagram);
         self.single_paths(diagram);
@@ -166,6 +170,44 @@ impl Labeller {
                         ends: &self.ends,
                     },
                 )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// A state whose diagram is a tree with distinct leaves: one depth-first walk, false
+    /// branches first (the order of [`Walk::walk`]), emitting each leaf's path when it is met.
+    fn tree<E>(
+        &mut self,
+        diagram: &Diagram,
+        root: Ref,
+        mut emit: impl FnMut(u32, Cubes<'_>) -> Result<(), E>,
+    ) -> Result<(), E> {
+        self.path.clear();
+        self.stack.clear();
+        // (reference, path length before it, literal leading into it)
+        self.stack.push((root.to_bits(), 0, u32::MAX));
+        while let Some((r, depth, into)) = self.stack.pop() {
+            self.path.truncate(depth as usize);
+            if into != u32::MAX {
+                self.path.push(into);
+            }
+            let r = Ref::from_bits(r);
+            match r.target() {
+                Some(t) => emit(
+                    t,
+                    Cubes {
+                        lits: &self.path,
+                        ends: &[self.path.len() as u32],
+                    },
+                )?,
+                None => {
+                    let node = diagram.node(r);
+                    let len = self.path.len() as u32;
+                    let var = u32::from(node.var) << 1;
+                    self.stack.push((node.hi.to_bits(), len, var | 1));
+                    self.stack.push((node.lo.to_bits(), len, var));
+                }
             }
         }
         Ok(())
@@ -449,6 +491,101 @@ impl Labeller {
                         let c = self.cell(pos, id);
                         self.ids.push(c);
                     }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{Arena, Dialect, parse_formula};
+    use crate::translate::{TranslateConfig, translate};
+
+    /// The labels of a state: (target, cubes as literal lists).
+    fn labels(dfa: &crate::automaton::Dfa, s: u32) -> Vec<(u32, Vec<Vec<u32>>)> {
+        let b = dfa.backing();
+        let mut l = Labeller::new(b.diagram.len());
+        let mut out = Vec::new();
+        l.state(&b.diagram, b.roots[s as usize], |t, cubes| {
+            out.push((t, cubes.iter().map(<[u32]>::to_vec).collect()));
+            Ok::<(), ()>(())
+        })
+        .unwrap();
+        out
+    }
+
+    /// From the initial state of G(p_i -> (q_i U r_i)), i = 1..n, the rejecting sink is reached
+    /// by 1 + 4 + … + 4^(n−1) paths (each earlier request has four ways not to fail) but its
+    /// label is the n cubes `p_i & !q_i & !r_i`.
+    #[test]
+    fn a_disjunction_of_independent_failures_is_one_cube_each() {
+        let n = 5;
+        let text: Vec<String> = (1..=n)
+            .map(|i| format!("G(p{i} -> (q{i} U r{i}))"))
+            .collect();
+        let mut arena = Arena::new();
+        let f = parse_formula(&mut arena, &text.join(" & "), Dialect::Default).unwrap();
+        let dfa = translate(&arena, f, &TranslateConfig::default()).unwrap();
+        let sink = *dfa.rejecting_sinks().first().expect("a rejecting sink");
+        let ab = dfa.alphabet();
+        let (_, cubes) = labels(&dfa, dfa.initial().0)
+            .into_iter()
+            .find(|&(t, _)| t == sink.0)
+            .expect("the initial state can fail");
+        let mut got: Vec<String> = cubes
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .map(|&lit| {
+                        let name = ab.name(crate::alphabet::FluentId(literal_var(lit)));
+                        if literal_value(lit) {
+                            name.to_owned()
+                        } else {
+                            format!("!{name}")
+                        }
+                    })
+                    .collect::<Vec<_>>()
+                    .join("&")
+            })
+            .collect();
+        got.sort();
+        let want: Vec<String> = (1..=n).map(|i| format!("p{i}&!q{i}&!r{i}")).collect();
+        assert_eq!(got, want);
+    }
+
+    /// Every label's cubes cover exactly the letters that lead to its target (checked on every
+    /// letter), on translated DFAs whose states reach targets by several paths.
+    #[test]
+    fn labels_cover_exactly_the_letters_of_their_target() {
+        for text in [
+            "G(a -> F b) & (c U (a & X[!] b)) & F(c & !a)",
+            "G(p1 -> (q1 U r1)) & G(p2 -> (q2 U r2))",
+            "F((a & b) | (c & d))",
+            "(a U b) | G(c -> X d)",
+        ] {
+            let mut arena = Arena::new();
+            let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+            let dfa = translate(&arena, f, &TranslateConfig::default()).unwrap();
+            let n = dfa.alphabet().len();
+            for s in dfa.states() {
+                let edges = labels(&dfa, s.0);
+                let targets: Vec<u32> = edges.iter().map(|&(t, _)| t).collect();
+                let want: Vec<u32> = dfa.successors(s).iter().map(|t| t.0).collect();
+                assert_eq!(targets, want, "{text}");
+                for bits in 0..1u32 << n {
+                    let letter: Vec<bool> = (0..n).map(|i| bits >> i & 1 == 1).collect();
+                    let holds = |cube: &[u32]| {
+                        cube.iter()
+                            .all(|&l| letter[literal_var(l) as usize] == literal_value(l))
+                    };
+                    let hit: Vec<u32> = edges
+                        .iter()
+                        .filter(|(_, cubes)| cubes.iter().any(|c| holds(c)))
+                        .map(|&(t, _)| t)
+                        .collect();
+                    assert_eq!(hit, vec![dfa.step(s, &letter).0], "{text}");
                 }
             }
         }
