@@ -139,8 +139,9 @@ const VISIT: usize = 2;
 /// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
 /// across states can make far larger than the table (G(p_i → F q_i): 10^5 nodes, 3·10^7
 /// per-state visits); counting with one bit per state per node costs nodes × states / 64
-/// words, which many states make larger (conj_f past n = 14). The walks run first, and give way
-/// to the bits once they have cost as much as the bits would.
+/// words, which many states make larger (conj_f). The walks' cost is estimated on a sample of
+/// the states; the bits are used when cheaper, and the walks give way to them once they have
+/// cost as much as the bits would.
 fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_cost = diagram.len().saturating_mul(roots.len().div_ceil(64)).max(64);
     let bits_fit = bits_cost / VISIT <= work;
@@ -150,11 +151,15 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
         let (leaves, nodes) = walk.count_leaves(diagram, r);
         (leaves, 2 * nodes + 1)
     };
-    // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states).
+    // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states),
+    // stopping as soon as the estimate passes the bits' cost.
     let step = (roots.len() / 64).clamp(1, 16);
-    let sampled: usize = roots.iter().step_by(step).map(|&r| cost(r, &mut walk).1).sum();
-    if bits_fit && sampled.saturating_mul(step).saturating_mul(VISIT) > bits_cost {
-        return Some(count_edges_by_bits(diagram, roots));
+    let mut sampled = 0usize;
+    for &r in roots.iter().step_by(step) {
+        sampled += cost(r, &mut walk).1;
+        if bits_fit && sampled.saturating_mul(step).saturating_mul(VISIT) > bits_cost {
+            return Some(count_edges_by_bits(diagram, roots));
+        }
     }
     let (mut visits, mut total) = (0usize, 0usize);
     for &r in roots {
@@ -189,8 +194,10 @@ fn count_edges_by_bits(diagram: &Diagram, roots: &[Ref]) -> usize {
             }
         }
         None => {
-            let from = &bits[r.index() * WORDS..][..WORDS];
-            for (a, &b) in acc.iter_mut().zip(from) {
+            let from: &[u64; WORDS] = bits[r.index() * WORDS..][..WORDS]
+                .try_into()
+                .expect("a node's bits are WORDS words");
+            for (a, b) in acc.iter_mut().zip(from) {
                 *a |= b;
             }
         }

@@ -9,10 +9,11 @@
 //!
 //! A target reached by several paths gets a cover built bottom-up over the nodes that reach it
 //! (found upwards through parent lists): the cover of a node testing `v` is made from its
-//! children's covers `A` (false side) and `B` (true side) by pulling up what both sides share:
-//! cubes in both `A` and `B` are kept without `v`; when one side is the target itself (the cube
-//! `true`), every cube of the other side holds on both sides and is kept without `v` too; the
-//! rest get the literal `¬v` or `v`. The cover of a node is a function of the node's indicator
+//! children's covers `A` (false side) and `B` (true side) by pulling up what holds on both
+//! sides: cubes in both `A` and `B` are kept once without `v`; a cube of one side whose rest
+//! (all but its first literal) is a cube of the other side is kept without `v` (it lies inside
+//! that cube); when one side is the target itself (the cube `true`), every cube of the other
+//! side holds on both sides and is kept without `v`; the rest get the literal `¬v` or `v`. The cover of a node is a function of the node's indicator
 //! function alone (nodes with equal indicators get equal covers, by induction from the leaves),
 //! so sub-covers shared by both children are found by comparing cubes, and a disjunction over
 //! independent parts stays one cube per part: the letters leading from `G(p_i → (q_i U r_i))`'s
@@ -89,6 +90,7 @@ pub(crate) struct Labeller {
     ids: Vec<u32>,
     cells: Vec<Cell>,
     keyed: Vec<(u64, u32)>,
+    keyed_hi: Vec<(u64, u32)>,
     common: Vec<bool>,
     lits: Vec<u32>,
     ends: Vec<u32>,
@@ -116,6 +118,7 @@ impl Labeller {
             ids: Vec::new(),
             cells: Vec::new(),
             keyed: Vec::new(),
+            keyed_hi: Vec::new(),
             common: Vec::new(),
             lits: Vec::new(),
             ends: Vec::new(),
@@ -447,53 +450,74 @@ impl Labeller {
                 let c = self.cell(pos, TRUE);
                 self.ids.push(c);
             }
-            ((ls, le, _), (hs, he, _)) => {
-                // Cubes on both sides, found by hash and then compared.
-                self.keyed.clear();
-                for k in ls..le {
+            ((ls, le, _), (hs, he, _)) if ls == le || hs == he => {
+                let (s, e, lit) = if ls == le { (hs, he, pos) } else { (ls, le, neg) };
+                for k in s..e {
                     let id = self.ids[k as usize];
-                    self.keyed.push((self.cells[id as usize].hash, k));
+                    let c = self.cell(lit, id);
+                    self.ids.push(c);
                 }
-                self.keyed.sort_unstable();
+            }
+            ((ls, le, _), (hs, he, _)) => {
+                // Cubes on both sides hold whatever `var` is; so does a cube whose rest (all
+                // but its first literal) is a cube of the other side. Found by hash, then
+                // compared.
+                let keyed = |out: &mut Vec<(u64, u32)>, cells: &[Cell], ids: &[u32], s, e| {
+                    out.clear();
+                    out.extend((s..e).map(|k: u32| (cells[ids[k as usize] as usize].hash, k)));
+                    out.sort_unstable();
+                };
+                keyed(&mut self.keyed, &self.cells, &self.ids, ls, le);
+                keyed(&mut self.keyed_hi, &self.cells, &self.ids, hs, he);
                 self.common.clear();
                 self.common.resize((le - ls + he - hs) as usize, false);
-                if ls < le && hs < he {
-                    for k in hs..he {
-                        let id = self.ids[k as usize];
-                        let h = self.cells[id as usize].hash;
-                        let from = self.keyed.partition_point(|&(kh, _)| kh < h);
-                        let found = self.keyed[from..]
-                            .iter()
-                            .take_while(|&&(kh, _)| kh == h)
-                            .find(|&&(_, j)| {
-                                !self.common[(j - ls) as usize]
-                                    && self.same_cube(self.ids[j as usize], id)
-                            })
-                            .map(|&(_, j)| j);
-                        if let Some(j) = found {
-                            self.common[(j - ls) as usize] = true;
-                            self.common[(le - ls + k - hs) as usize] = true;
-                        }
+                for k in hs..he {
+                    let id = self.ids[k as usize];
+                    let taken = |j: u32, this: &Labeller| this.common[(j - ls) as usize];
+                    if let Some(j) = self.find(&self.keyed, id, taken) {
+                        self.common[(j - ls) as usize] = true;
+                        self.common[(le - ls + k - hs) as usize] = true;
                     }
                 }
                 for k in ls..le {
                     let id = self.ids[k as usize];
-                    if self.common[(k - ls) as usize] {
-                        self.ids.push(id);
-                    } else {
-                        let c = self.cell(neg, id);
-                        self.ids.push(c);
-                    }
+                    let tail = self.cells[id as usize].tail;
+                    let kept = self.common[(k - ls) as usize]
+                        || self.find(&self.keyed_hi, tail, |_, _| false).is_some();
+                    let c = if kept { id } else { self.cell(neg, id) };
+                    self.ids.push(c);
                 }
                 for k in hs..he {
                     if !self.common[(le - ls + k - hs) as usize] {
                         let id = self.ids[k as usize];
-                        let c = self.cell(pos, id);
+                        let tail = self.cells[id as usize].tail;
+                        let kept = self.find(&self.keyed, tail, |_, _| false).is_some();
+                        let c = if kept { id } else { self.cell(pos, id) };
                         self.ids.push(c);
                     }
                 }
             }
         }
+    }
+
+    /// The index (into `ids`) of a cube in `keyed` (hashes and indices, sorted) equal to cube
+    /// `id` and not `taken`.
+    fn find(
+        &self,
+        keyed: &[(u64, u32)],
+        id: u32,
+        taken: impl Fn(u32, &Labeller) -> bool,
+    ) -> Option<u32> {
+        if id == u32::MAX {
+            return None;
+        }
+        let h = self.cells[id as usize].hash;
+        let from = keyed.partition_point(|&(kh, _)| kh < h);
+        keyed[from..]
+            .iter()
+            .take_while(|&&(kh, _)| kh == h)
+            .find(|&&(_, j)| !taken(j, self) && self.same_cube(self.ids[j as usize], id))
+            .map(|&(_, j)| j)
     }
 }
 
