@@ -34,14 +34,14 @@ fn dfa_from_edges(
     initial: u32,
     edges: Vec<(u32, Bdd, u32)>,
 ) -> Dfa {
-    let mut d = Dfa::new(alphabet.clone(), accepting.len(), StateId(initial));
+    let mut d = Dfa::builder(alphabet.clone(), accepting.len(), StateId(initial));
     for (s, &a) in accepting.iter().enumerate() {
         d.set_accepting(StateId(s as u32), a);
     }
     for (from, guard, to) in edges {
         d.add_edge(StateId(from), guard, StateId(to));
     }
-    d
+    d.build().unwrap()
 }
 
 /// Whether every two states of `d` accept different languages, by one equivalence check per

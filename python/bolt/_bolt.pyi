@@ -158,7 +158,7 @@ class Dfa:
     @staticmethod
     def from_json(text: str) -> Dfa: ...
     def stats(self) -> dict[str, Any]:
-        """states, accepting, edges, bdd_nodes, fluents, seconds, diagram_nodes."""
+        """states, accepting, edges (None past the counting budget), diagram_nodes, fluents, seconds."""
 
 class Monitor:
     """RV-LTL monitor of one formula or of every formula of a spec."""

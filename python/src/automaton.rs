@@ -185,19 +185,18 @@ impl PyDfa {
         Ok(wrap(dfa, 0.0))
     }
 
-    /// Sizes, as `bolt translate --format stats` prints them: states, accepting, edges,
-    /// bdd_nodes (builds every per-edge guard), fluents, seconds (the translation's), and
-    /// diagram_nodes (the shared transition diagram's nodes, None when it has none).
+    /// Sizes, as `bolt translate --format stats` prints them: states, accepting, edges (counted
+    /// on the shared transition diagram; None past the counting budget), diagram_nodes (the
+    /// diagram's inner nodes), fluents, seconds (the translation's).
     fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let s = export::stats(&self.dfa, self.seconds);
         let d = PyDict::new(py);
         d.set_item("states", s.states)?;
         d.set_item("accepting", s.accepting)?;
         d.set_item("edges", s.edges)?;
-        d.set_item("bdd_nodes", s.bdd_nodes)?;
+        d.set_item("diagram_nodes", s.diagram_nodes)?;
         d.set_item("fluents", s.fluents)?;
         d.set_item("seconds", s.seconds)?;
-        d.set_item("diagram_nodes", self.dfa.diagram_nodes())?;
         Ok(d)
     }
 

@@ -24,8 +24,9 @@ use bolt::agent::policy::{BoltSource, Policy, PolicyMeta};
 use bolt::agent::{
     Epsilon, LearnerConfig, Recipe, RunConfig, StepSize, TrainResult, curve, train_with,
 };
-use bolt::bolt::{Bolt, BoltConfig, RewardMode};
+use bolt::bolt::{Bolt, BoltConfig, RewardMode, Rule};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
+use bolt::export::read_automata;
 use bolt::spec::{Document, Overrides, parse_define};
 use bolt::translate::TranslateConfig;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -61,7 +62,9 @@ pub struct Args {
     /// List the environments and exit.
     #[arg(long)]
     pub list: bool,
-    /// A spec document (`*.bolt`); default: the environment's own.
+    /// A spec document (`*.bolt`), or a JSON automaton document written by `bolt translate
+    /// --format json` (with the spec's rewards; reward 1 for an automaton without one);
+    /// default: the environment's own spec.
     #[arg(long)]
     pub spec: Option<PathBuf>,
     /// The learner: q, sarsa, nsarsa, nq (n-step Q-learning), crm [default: the environment's].
@@ -177,6 +180,33 @@ pub fn setup(
     let known = known_options(name);
     let env_options = env_options(name, defines);
     let env = make_env(name, &env_options)?;
+    if let Some((path, text)) = &spec
+        && super::input::is_json_document(text)
+    {
+        let automata = read_automata(text).with_context(|| path.clone())?;
+        if automata.is_empty() {
+            bail!("{path}: the document has no automaton");
+        }
+        let rules = automata
+            .into_iter()
+            .map(|a| Rule {
+                name: a.name,
+                dfa: a.dfa,
+                reward: a.reward.unwrap_or(1.0),
+            })
+            .collect();
+        let bolt = Bolt::new(rules, config, &env.info().fluents).with_context(|| path.clone())?;
+        return Ok(Some(Setup {
+            env,
+            bolt,
+            source: BoltSource {
+                path: path.clone(),
+                text: text.clone(),
+                overrides: Vec::new(),
+            },
+            env_options,
+        }));
+    }
     let (path, text) = match spec {
         Some(s) => s,
         None => match env.default_spec() {
@@ -192,8 +222,8 @@ pub fn setup(
             Err(_) => Err(anyhow::anyhow!("-D {n}={v}: the value must be an integer")),
         })
         .collect::<anyhow::Result<Vec<(String, i64)>>>()?;
-    let overrides = Overrides::new(&values)
-        .shared_with(format!("environment `{name}`"), known.iter().copied());
+    let overrides =
+        Overrides::new(&values).shared_with(format!("environment `{name}`"), known.iter().copied());
     let spec = match Document::parse(&text).and_then(|d| d.expand(&overrides)) {
         Ok(s) => s,
         Err(e) => {

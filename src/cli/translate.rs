@@ -1,10 +1,16 @@
 //! `bolt translate`: formulas to minimal DFAs, exported as DOT, JSON, HOA, MONA or statistics.
 //!
-//! A spec document translates each named formula over all the fluents it declares; `--batch`
-//! reads one formula per line and writes one result per line (`stats`) or one document per
-//! formula separated by blank lines (other formats). `-o FILE` goes through
-//! [`super::output::Sink`]: a regular file is replaced only when everything was written, a FIFO
-//! or device is written into, and a failure leaves nothing half-written.
+//! One formula gives one document in the chosen format. A spec document (each named formula
+//! translated over all the fluents it declares) and `--batch` (one formula per line, named
+//! `line N`) give one valid document for all of them: JSON one `bolt-dfa-set` keyed by name
+//! (with the spec's rewards), HOA a stream of automata, DOT one graph with a cluster per
+//! automaton, statistics one line per formula; MONA's format holds one automaton per file, so
+//! several formulas need `-o DIR` and get `DIR/NAME.dfa` each.
+//!
+//! Every automaton is written as soon as it is translated, through a buffered writer. A formula
+//! that fails is reported on stderr (exit code 2); standard output keeps the others, while
+//! `-o FILE` goes through [`super::output::Sink`] and is left as it was: a regular file is
+//! replaced only when everything was written, a FIFO or device is written into.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -14,7 +20,8 @@ use std::time::Instant;
 
 use anyhow::{Context, bail};
 use bolt::alphabet::Alphabet;
-use bolt::export;
+use bolt::automaton::Dfa;
+use bolt::export::{self, DotSet, JsonSet};
 use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
 use bolt::spec::fluent_order;
@@ -23,20 +30,21 @@ use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_a
 
 use super::input::{OrderList, SourceOptions, StateLimit};
 use super::interrupt::Interrupt;
-use super::output::Sink;
+use super::output::{Sink, Target};
 
 /// Output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {
     /// Graphviz DOT.
     Dot,
-    /// bolt's JSON (loads back with `bolt::export::from_json`).
+    /// bolt's JSON (loads back with `bolt::export::from_json` / `read_automata`).
     Json,
     /// Hanoi Omega-Automata, finite-word reading (see `bolt::export::hoa`).
     Hoa,
-    /// MONA's `.dfa` text format.
+    /// MONA's `.dfa` text format (one automaton per file).
     Mona,
-    /// One JSON object per formula: name, states, accepting, edges, bdd_nodes, fluents, seconds.
+    /// One JSON object per formula: name, states, accepting, edges, diagram_nodes, fluents,
+    /// seconds.
     Stats,
 }
 
@@ -79,7 +87,8 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value = "stats")]
     pub format: Format,
-    /// Write to this file instead of standard output.
+    /// Write to this file instead of standard output (a directory for MONA with several
+    /// formulas).
     #[arg(short = 'o', long)]
     pub output: Option<PathBuf>,
     /// Read one formula per line from this file (`-` for standard input); `#` lines are skipped.
@@ -89,12 +98,20 @@ pub struct Args {
     pub limit: StateLimit,
 }
 
+/// One formula to translate.
+struct Job<'a> {
+    arena: &'a Arena,
+    formula: Formula,
+    name: String,
+    reward: Option<f64>,
+    fluents: Vec<String>,
+}
+
 /// Run `bolt translate`.
 pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     if args.batch.is_some() && !args.source.define.is_empty() {
         bail!("-D sets parameters of a spec document; --batch reads formulas, which have none");
     }
-    let sink = Sink::new(args.output.as_deref())?;
     let config = TranslateConfig {
         strategy: args.strategy,
         empty_trace: args.empty_trace,
@@ -107,6 +124,10 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
         max_states: args.limit.max_states,
     };
     let mut failed = false;
+    // Every formula's arena lives until the end, so the jobs can borrow them.
+    let mut arenas: Vec<Arena> = Vec::new();
+    let mut jobs: Vec<Job<'_>> = Vec::new();
+    let several;
     if let Some(batch) = &args.batch {
         let text = if batch.as_os_str() == "-" {
             std::io::read_to_string(std::io::stdin()).context("reading standard input")?
@@ -114,42 +135,73 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
             std::fs::read_to_string(batch)
                 .with_context(|| format!("reading {}", batch.display()))?
         };
-        let written = sink.write(interrupt, |out| {
-            batch_lines(args, batch, &text, &config, out, &mut failed)?;
-            refuse_incomplete(failed)
-        });
-        finish(written, failed, args.output.as_deref())?;
+        let mut parsed = Vec::new();
+        for (i, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let mut arena = Arena::new();
+            match parse_formula(&mut arena, line, args.source.dialect) {
+                Ok(f) => {
+                    arenas.push(arena);
+                    parsed.push((f, i + 1));
+                }
+                Err(e) => {
+                    eprintln!(
+                        "{}:{}:{}: {}",
+                        batch.display(),
+                        i + 1,
+                        e.span.start + 1,
+                        e.message
+                    );
+                    failed = true;
+                }
+            }
+        }
+        for (arena, (formula, line)) in arenas.iter().zip(parsed) {
+            jobs.push(Job {
+                arena,
+                formula,
+                name: format!("line {line}"),
+                reward: None,
+                fluents: atoms_of(arena, formula),
+            });
+        }
+        several = true;
     } else {
         let input = args.input.as_deref().unwrap_or_default();
         let Some(loaded) = args.source.load(input) else {
             return Ok(ExitCode::from(2));
         };
-        let is_spec = loaded.is_spec;
+        several = loaded.is_spec;
         // One alphabet for all formulas of the input: the spec layer's rule (bolt::spec).
         let ids: Vec<Formula> = loaded.formulas.iter().map(|nf| nf.formula).collect();
         let fluents = fluent_order(&loaded.arena, &ids, &loaded.fluents, &config.order)?;
+        arenas.push(loaded.arena);
+        for nf in loaded.formulas {
+            jobs.push(Job {
+                arena: &arenas[0],
+                formula: nf.formula,
+                name: nf.name,
+                reward: loaded.is_spec.then_some(nf.reward),
+                fluents: fluents.clone(),
+            });
+        }
+    }
+    let several = several && !(args.format == Format::Mona && jobs.len() == 1);
+    if args.format == Format::Mona && several {
+        let Some(dir) = &args.output else {
+            bail!(
+                "MONA's format holds one automaton per file: give -o DIR for the {} formulas",
+                jobs.len()
+            );
+        };
+        failed |= mona_files(dir, &jobs, &config, interrupt)?;
+    } else {
+        let sink = Sink::new(args.output.as_deref())?;
         let written = sink.write(interrupt, |out| {
-            for nf in &loaded.formulas {
-                match one(
-                    &loaded.arena,
-                    nf.formula,
-                    &nf.name,
-                    &fluents,
-                    &config,
-                    args.format,
-                ) {
-                    Ok(s) => {
-                        if is_spec && args.format != Format::Stats {
-                            writeln!(out, "// {} (reward {})", nf.name, nf.reward)?;
-                        }
-                        push(out, &s, args.format)?;
-                    }
-                    Err(e) => {
-                        eprintln!("error: {}: {e}", nf.name);
-                        failed = true;
-                    }
-                }
-            }
+            failed |= write_document(out, &jobs, &config, args.format, several)?;
             refuse_incomplete(failed)
         });
         finish(written, failed, args.output.as_deref())?;
@@ -188,55 +240,6 @@ fn finish(written: anyhow::Result<()>, failed: bool, output: Option<&Path>) -> a
     }
 }
 
-/// Translate each formula line of a `--batch` file into `out`; bad lines are reported on
-/// stderr and set `failed`.
-fn batch_lines(
-    args: &Args,
-    batch: &Path,
-    text: &str,
-    config: &TranslateConfig,
-    out: &mut dyn Write,
-    failed: &mut bool,
-) -> anyhow::Result<()> {
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let mut arena = Arena::new();
-        match parse_formula(&mut arena, line, args.source.dialect) {
-            Ok(f) => {
-                let fluents = atoms_of(&arena, f);
-                match one(
-                    &arena,
-                    f,
-                    &format!("line {}", i + 1),
-                    &fluents,
-                    config,
-                    args.format,
-                ) {
-                    Ok(s) => push(out, &s, args.format)?,
-                    Err(e) => {
-                        eprintln!("{}:{}: {e}", batch.display(), i + 1);
-                        *failed = true;
-                    }
-                }
-            }
-            Err(e) => {
-                eprintln!(
-                    "{}:{}:{}: {}",
-                    batch.display(),
-                    i + 1,
-                    e.span.start + 1,
-                    e.message
-                );
-                *failed = true;
-            }
-        }
-    }
-    Ok(())
-}
-
 fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
     arena
         .atoms(f)
@@ -245,40 +248,114 @@ fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
         .collect()
 }
 
-fn push(out: &mut dyn Write, s: &str, format: Format) -> std::io::Result<()> {
-    out.write_all(s.as_bytes())?;
-    if !s.ends_with('\n') {
-        out.write_all(b"\n")?;
-    }
-    if format != Format::Stats {
-        out.write_all(b"\n")?;
-    }
-    Ok(())
+/// The minimal DFA of a job and the seconds it took.
+fn translate(job: &Job<'_>, config: &TranslateConfig) -> anyhow::Result<(Dfa, f64)> {
+    let start = Instant::now();
+    let alphabet = Arc::new(Alphabet::new(&job.fluents)?);
+    let dfa = translate_with_alphabet(job.arena, job.formula, &alphabet, config)?;
+    Ok((dfa, start.elapsed().as_secs_f64()))
 }
 
-fn one(
-    arena: &Arena,
-    f: Formula,
-    name: &str,
-    fluents: &[String],
+/// Statistics of one formula, with its name first.
+#[derive(serde::Serialize)]
+struct NamedStats<'a> {
+    name: &'a str,
+    #[serde(flatten)]
+    stats: export::Stats,
+}
+/// Write every job's automaton into one document of `format` (a set when `several`); returns
+/// whether some formula failed. Errors are those of writing.
+/// Writes one translated automaton (its job, the DFA, the seconds it took) into the document.
+type Emit<'e> = dyn FnMut(&mut dyn Write, &Job<'_>, &Dfa, f64) -> anyhow::Result<()> + 'e;
+
+fn write_document(
+    w: &mut dyn Write,
+    jobs: &[Job<'_>],
     config: &TranslateConfig,
     format: Format,
-) -> anyhow::Result<String> {
-    let start = Instant::now();
-    let alphabet = Arc::new(Alphabet::new(fluents)?);
-    let dfa = translate_with_alphabet(arena, f, &alphabet, config)?;
-    let seconds = start.elapsed().as_secs_f64();
-    Ok(match format {
-        Format::Dot => export::to_dot(&dfa),
-        Format::Json => export::to_json(&dfa),
-        Format::Hoa => export::to_hoa(&dfa),
-        Format::Mona => export::to_mona(&dfa)?,
-        Format::Stats => {
-            let mut v = serde_json::to_value(export::stats(&dfa, seconds))?;
-            if let Some(obj) = v.as_object_mut() {
-                obj.insert("name".into(), name.into());
+    several: bool,
+) -> anyhow::Result<bool> {
+    let mut failed = false;
+    let mut each = |w: &mut dyn Write, emit: &mut Emit<'_>| -> anyhow::Result<()> {
+        for job in jobs {
+            match translate(job, config) {
+                Ok((dfa, seconds)) => emit(w, job, &dfa, seconds)?,
+                Err(e) => {
+                    eprintln!("error: {}: {e}", job.name);
+                    failed = true;
+                }
             }
-            v.to_string()
         }
-    })
+        Ok(())
+    };
+    match (format, several) {
+        (Format::Stats, _) => each(w, &mut |w, job, dfa, seconds| {
+            let line = NamedStats {
+                name: &job.name,
+                stats: export::stats(dfa, seconds),
+            };
+            let mut text = serde_json::to_string(&line)?;
+            text.push('\n');
+            w.write_all(text.as_bytes())?;
+            Ok(())
+        })?,
+        (Format::Json, true) => {
+            let mut set = JsonSet::new(w)?;
+            each(&mut std::io::sink(), &mut |_, job, dfa, _| {
+                Ok(set.add(&job.name, job.reward, dfa)?)
+            })?;
+            set.finish()?;
+        }
+        (Format::Dot, true) => {
+            let mut set = DotSet::new(w)?;
+            each(&mut std::io::sink(), &mut |_, job, dfa, _| {
+                Ok(set.add(&job.name, dfa)?)
+            })?;
+            set.finish()?;
+        }
+        (Format::Hoa, true) => each(w, &mut |w, job, dfa, _| {
+            Ok(export::write_hoa_named(w, dfa, Some(&job.name))?)
+        })?,
+        (Format::Json, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_json(w, dfa)?))?,
+        (Format::Dot, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_dot(w, dfa)?))?,
+        (Format::Hoa, false) => each(w, &mut |w, _, dfa, _| Ok(export::write_hoa(w, dfa)?))?,
+        (Format::Mona, _) => each(w, &mut |w, _, dfa, _| Ok(export::write_mona(w, dfa)?))?,
+    }
+    Ok(failed)
+}
+
+/// MONA files `DIR/NAME.dfa`, one per job (names made file-safe), each written through
+/// [`Target`]; returns whether some formula failed.
+fn mona_files(
+    dir: &Path,
+    jobs: &[Job<'_>],
+    config: &TranslateConfig,
+    interrupt: &Interrupt,
+) -> anyhow::Result<bool> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut failed = false;
+    for job in jobs {
+        let dfa = match translate(job, config) {
+            Ok((dfa, _)) => dfa,
+            Err(e) => {
+                eprintln!("error: {}: {e}", job.name);
+                failed = true;
+                continue;
+            }
+        };
+        let file: String = job
+            .name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let path = dir.join(format!("{file}.dfa"));
+        Target::new(&path)?.write(interrupt, |w| Ok(export::write_mona(w, &dfa)?))?;
+    }
+    Ok(failed)
 }

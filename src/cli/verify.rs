@@ -177,12 +177,14 @@ fn dfa_of(
 
 /// The traces a formula speaks of: every one, or (standard LTLf) every non-empty one.
 fn every_trace(alphabet: &Arc<Alphabet>, mode: EmptyTrace) -> Dfa {
-    let mut d = Dfa::new(alphabet.clone(), 2, StateId(0));
-    d.add_edge(StateId(0), alphabet.tt(), StateId(1));
-    d.add_edge(StateId(1), alphabet.tt(), StateId(1));
-    d.set_accepting(StateId(0), mode == EmptyTrace::Include);
-    d.set_accepting(StateId(1), true);
-    d
+    let mut d = Dfa::builder(alphabet.clone(), 2, StateId(0));
+    d.add_edge(StateId(0), alphabet.tt(), StateId(1))
+        .add_edge(StateId(1), alphabet.tt(), StateId(1))
+        .set_accepting(StateId(0), mode == EmptyTrace::Include)
+        .set_accepting(StateId(1), true);
+    // Complete and deterministic by construction: one `true` edge per state.
+    d.build()
+        .expect("two states with one `true` edge each form a DFA")
 }
 
 fn one(question: Question, args: &OneArgs) -> anyhow::Result<ExitCode> {

@@ -246,7 +246,9 @@ fn eventually_atom(arena: &mut Arena, name: &str) -> Formula {
 /// & ((ci <-> X[!] ci) <-> !(c0 & … & c(i−1))) & …) & F(c0 & … & c(n−1))`: bit i flips
 /// exactly when the bits below it are all ones.
 fn counter(arena: &mut Arena, n: usize) -> Formula {
-    let bits: Vec<Formula> = (0..n).map(|i| arena.atom_formula(&format!("c{i}"))).collect();
+    let bits: Vec<Formula> = (0..n)
+        .map(|i| arena.atom_formula(&format!("c{i}")))
+        .collect();
     let mut parts: Vec<Formula> = bits.iter().map(|&c| arena.not(c)).collect();
     let mut step = Vec::with_capacity(n);
     for (i, &c) in bits.iter().enumerate() {

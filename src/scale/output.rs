@@ -10,13 +10,12 @@
 //! | `formula` | the formula's name in a spec document, empty for a family |
 //! | `n` | the member |
 //! | `status` | `ok`, `timeout` or `error: <message>` |
-//! | `states`, `accepting`, `edges`, `bdd_nodes` | the minimal DFA (complete, sinks counted); `bdd_nodes` counts the nodes of every per-edge guard; `edges` and `bdd_nodes` are empty with `--no-guards` |
+//! | `states`, `accepting`, `edges`, `diagram_nodes` | the minimal DFA (complete, sinks counted); `diagram_nodes` counts the inner nodes of its shared transition diagram; both counted on the diagram, without building per-edge guards; `edges` is empty when counting would cost more than about half a second (conj_f past n = 16: 3^n edges) |
 //! | `expected_states` | closed-form size, empty when unknown |
 //! | `raw_states` | states before minimization |
 //! | `peak_bdd_nodes` | BDD nodes created by progression (the largest temporal part's) |
 //! | `obligations` | temporal subformulas tracked by the construction |
 //! | `construct_s`, `minimize_s`, `total_s` | median wall times, seconds |
-//! | `guards_s` | median time to build every per-edge guard afterwards, seconds (empty with `--no-guards`) |
 //! | `peak_rss_kib` | peak resident memory of the measuring process, KiB |
 //! | `repeats` | runs combined into the medians |
 //! | `strategy` | `direct` or `compositional` |
@@ -42,7 +41,7 @@ use crate::plot::{
 };
 
 /// The CSV header.
-pub const CSV_COLUMNS: [&str; 20] = [
+pub const CSV_COLUMNS: [&str; 19] = [
     "subject",
     "formula",
     "n",
@@ -51,14 +50,13 @@ pub const CSV_COLUMNS: [&str; 20] = [
     "expected_states",
     "accepting",
     "edges",
-    "bdd_nodes",
+    "diagram_nodes",
     "raw_states",
     "peak_bdd_nodes",
     "obligations",
     "construct_s",
     "minimize_s",
     "total_s",
-    "guards_s",
     "peak_rss_kib",
     "repeats",
     "strategy",
@@ -84,14 +82,13 @@ pub fn write_csv(rows: &[StudyRow], out: impl Write) -> io::Result<()> {
             opt(r.expected_states.map(|e| e.to_string())),
             count(|m| m.accepting),
             opt(m.and_then(|m| m.edges).map(|e| e.to_string())),
-            opt(m.and_then(|m| m.bdd_nodes).map(|b| b.to_string())),
+            count(|m| m.diagram_nodes),
             count(|m| m.raw_states),
             count(|m| m.peak_bdd_nodes),
             count(|m| m.obligations),
             secs(|m| m.construct_seconds),
             secs(|m| m.minimize_seconds),
             secs(|m| m.total_seconds),
-            opt(m.and_then(|m| m.guards_seconds).map(|g| format!("{g:.6}"))),
             opt(r.peak_rss_kib.map(|k| k.to_string())),
             r.repeats.to_string(),
             match r.strategy {
@@ -265,14 +262,13 @@ mod tests {
             states: n,
             accepting: 1,
             edges: None,
-            bdd_nodes: None,
+            diagram_nodes: n,
             raw_states: n,
             peak_bdd_nodes: n,
             obligations: 1,
             construct_seconds: 0.0,
             minimize_seconds: 0.0,
             total_seconds: 0.0,
-            guards_seconds: None,
         });
         StudyRow {
             subject: subject.into(),
