@@ -19,4 +19,6 @@ rm -rf "$venv"
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$repo/target}"
 "$venv/bin/python" -m pip install --quiet "$here" -r "$here/requirements-test.txt"
 cd "$here"
-"$venv/bin/python" -m pytest -q -p no:cacheprovider tests
+# The pytest script, not `python -m pytest`: that would put this directory on sys.path, and the
+# source tree's bolt/ (without the compiled extension) would shadow the installed package.
+"$venv/bin/pytest" -q -p no:cacheprovider tests
