@@ -10,7 +10,7 @@ use bolt::alphabet::{Alphabet, FluentId};
 use bolt::automaton::{Dfa, StateId};
 use bolt::product::{
     BoolOp, ProductConfig, ProductError, equivalent, intersect_all, intersect_all_with, product,
-    product_with_config, product_with_limit,
+    product_with_config,
 };
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -314,11 +314,11 @@ fn the_state_limit_is_enforced() {
     let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let (x, y) = (counter(&ab, "a", 3), counter(&ab, "b", 4));
     assert_eq!(
-        product_with_limit(&x, &y, BoolOp::And, 11).unwrap_err(),
+        product_with_config(&x, &y, BoolOp::And, &ProductConfig::new().max_states(11)).unwrap_err(),
         ProductError::TooManyStates { limit: 11 }
     );
     assert_eq!(
-        product_with_limit(&x, &y, BoolOp::And, 12)
+        product_with_config(&x, &y, BoolOp::And, &ProductConfig::new().max_states(12))
             .unwrap()
             .num_states(),
         12

@@ -176,16 +176,6 @@ pub fn product(a: &Dfa, b: &Dfa, op: BoolOp) -> Result<Dfa, ProductError> {
     product_with_config(a, b, op, &ProductConfig::default())
 }
 
-/// [`product`] that fails with [`ProductError::TooManyStates`] beyond `max_states` states.
-pub fn product_with_limit(
-    a: &Dfa,
-    b: &Dfa,
-    op: BoolOp,
-    max_states: usize,
-) -> Result<Dfa, ProductError> {
-    product_with_config(a, b, op, &ProductConfig::default().max_states(max_states))
-}
-
 fn check_alphabets(a: &Dfa, b: &Dfa) -> Result<(), ProductError> {
     if a.alphabet().same_as(b.alphabet()) {
         Ok(())
