@@ -135,7 +135,8 @@ impl Backing {
 /// the bits is two loads, an or and a store, in passes over a table larger than the caches).
 const VISIT: usize = 2;
 
-/// Σ over states of their distinct targets, or `None` if that costs more than `work` visits.
+/// Σ over states of their distinct targets, or `None` if that costs more than `work` visits
+/// (or a sample of the states says it would cost more than twice as many).
 /// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
 /// across states can make far larger than the table (G(p_i → F q_i): 10^5 nodes, 3·10^7
 /// per-state visits); counting with one bit per state per node costs nodes × states / 64
@@ -157,11 +158,17 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states),
     // stopping as soon as the estimate passes the bits' cost.
     let step = (roots.len() / 64).clamp(1, 16);
+    // The sample is bounded by `work` as well: the visits it made are a lower bound of the
+    // walks' total, and an estimate over twice the budget is not worth confirming.
     let mut sampled = 0usize;
     for &r in roots.iter().step_by(step) {
         sampled += cost(r, &mut walk).1;
-        if bits_fit && sampled.saturating_mul(step).saturating_mul(VISIT) > bits_cost {
+        let estimate = sampled.saturating_mul(step);
+        if bits_fit && estimate.saturating_mul(VISIT) > bits_cost {
             return Some(count_edges_by_bits(diagram, roots));
+        }
+        if !bits_fit && (sampled > work || estimate > work.saturating_mul(2)) {
+            return None;
         }
     }
     let (mut visits, mut total) = (0usize, 0usize);
