@@ -4,15 +4,14 @@
 //! The direct translation's BDD manager (oxidd) asks the kernel for transparent huge pages on
 //! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). Whether that pays depends on the
 //! machine. Huge pages cut the TLB misses of oxidd's unique-table probes, a third of a long
-//! progression; but on one of the virtual machines bolt was measured on (2 cores, Firecracker)
-//! the first touch of a huge page was far slower per byte than that of 4 KiB pages (a C program
-//! touching 2 GiB: 20.4–23.1 s against 1.2–1.5 s), and turning them off made nth_last
-//! n = 20–24 4–35 % faster there. On the next such machine huge pages faulted in faster than
-//! small ones (0.44–0.61 s against 1.11 s for the same 2 GiB) and keeping them made nth_last
-//! n = 24 7–12 % faster. So the `bolt` command leaves the choice to the system (the kernel's
-//! `transparent_hugepage` setting) unless `BOLT_HUGE_PAGES=0`, which turns them off for it and
-//! the processes it starts; a library user chooses by calling [`disable_huge_pages`] or not.
-//! The figures are in docs/scaling.md.
+//! progression; but on some virtual machines (Firecracker, for one) the first touch of a huge
+//! page is far slower per byte than that of 4 KiB pages (a C program touching 2 GiB: about 20 s
+//! against 1.3 s), and turning them off makes nth_last n = 20–24 4–35 % faster there. On others
+//! huge pages fault in faster than small ones (about 0.5 s against 1.1 s for the same 2 GiB) and
+//! keeping them makes nth_last n = 24 7–12 % faster. So the `bolt` command leaves the choice to
+//! the system (the kernel's `transparent_hugepage` setting) unless `BOLT_HUGE_PAGES=0`, which
+//! turns them off for it and the processes it starts; a library user chooses by calling
+//! [`disable_huge_pages`] or not.
 //!
 //! The switch is the process's own (Linux `PR_SET_THP_DISABLE`): it does not change what bolt
 //! computes, only how fast, and it is inherited by child processes.

@@ -26,7 +26,7 @@
 //!   Independent of the distinguishing depth.
 //! - **Auto** (the default): Moore's rounds while each round at least doubles the number of
 //!   classes, then Hopcroft, its worklist seeded with the classes the last round split. Moore
-//!   is kept where it measured faster: DFAs told apart in one round (conjunctions of
+//!   is kept where it is faster: DFAs told apart in one round (conjunctions of
 //!   eventualities or responses, whose products are minimal: one pass over the table, where
 //!   Hopcroft also builds the inverse first) and DFAs whose rounds double the classes
 //!   (`F(p & X^n last)`: n + 1 rounds, against Hopcroft's log factor at a larger constant).

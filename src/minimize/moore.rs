@@ -29,9 +29,9 @@ pub(super) fn refine(
     let nodes = dfa.diagram.nodes();
     let mut mapped: Vec<Ref> = vec![Ref::leaf(0); nodes.len()];
     // Reused by every round: memory allocated afresh is page-faulted in again (see
-    // `translate::pages`); a class vector allocated per round was a fifth of the page faults of
-    // nth_last n = 22 (25 rounds). The table is not reserved at the shared table's size, which
-    // a round can reach: on conj_f n = 22 that cost 0.5 GB more (a round's table there ends at
+    // `translate::pages`); a class vector allocated per round would cost a fifth of the page
+    // faults of nth_last n = 22 (25 rounds). The table is not reserved at the shared table's
+    // size, which a round can reach: on conj_f n = 22 that costs 0.5 GB more (a round's table there ends at
     // one node per state, a twelfth of the shared table).
     let mut table = Diagram::default();
     let mut ids = Signatures::with_capacity(nodes.len() + class.len(), class.len());

@@ -18,7 +18,7 @@ use rustc_hash::FxHashMap;
 
 /// Grids up to 2^16 cells (256 KiB, 64 pages) are dense from the start. Larger ones cost a page
 /// fault for every page that a pair reaches first: with grids up to 2^26 cells dense from the
-/// start, breakout_ev_r2 (many products of few, scattered pairs) measured 2.4–3.3× slower at
+/// start, breakout_ev_r2 (many products of few, scattered pairs) is 2.4–3.3× slower at
 /// n = 80–128 (0.019–0.034 s against 0.0065–0.0145 s).
 pub(super) const DENSE_CELLS: usize = 1 << 16;
 

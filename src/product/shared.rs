@@ -15,7 +15,7 @@
 //! always different product states (no sink collapses two pairs: see
 //! [`pairs_stay_apart`]), different pairs of references give different functions, hence
 //! different nodes, and none is reduced away (the split variable separates one side). Such a
-//! product appends its nodes without a unique table — which measured half of conj_f's time
+//! product appends its nodes without a unique table — which would cost half of conj_f's time
 //! (every product there is of this kind). Otherwise each node goes through [`Diagram::mk`].
 
 use super::pair_map::PairMap;

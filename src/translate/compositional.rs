@@ -56,7 +56,7 @@ impl Parts<'_> {
     /// overall when none does. Parts over common fluents constrain each other, and combining
     /// them first keeps intermediate products small: on `breakout_ev_r2`, whose eventualities
     /// are independent of each other but tied to untils over the same fluents, smallest-first
-    /// alone formed products of unrelated eventualities (2^k states) and measured 0.02–2.5 s
+    /// alone forms products of unrelated eventualities (2^k states) and takes 0.02–2.5 s
     /// erratically from n = 96 to 128.
     fn fold(&mut self, cs: &[Formula], op: BoolOp) -> Result<SharedDfa, TranslateError> {
         let mut pool = Vec::with_capacity(cs.len());

@@ -30,9 +30,9 @@ pub use order::VariableOrder;
 pub enum Strategy {
     /// Progression of the whole formula.
     Direct,
-    /// Split the Boolean structure, translate parts, combine by products (the default: it
-    /// measured faster on every conjunctive family and within a few milliseconds of direct on
-    /// the others; see docs/scaling.md).
+    /// Split the Boolean structure, translate parts, combine by products (the default: it is
+    /// faster on every conjunctive family and within a few milliseconds of direct on the
+    /// others; see docs/translation.md).
     #[default]
     Compositional,
 }

@@ -109,7 +109,7 @@ pub(super) fn cut<'id>(
 /// `states`. `cuts.triples` keys the triples met, by node ids that the compositions keep
 /// alive, the root's included: states that differ only in obligations that die at the next
 /// letter share their transition (in nth_last, half of the states: with or without `last`
-/// pending), and without the root in the memo nth_last n = 20 measured 2.5 → 3.2 s.
+/// pending); without the root in the memo nth_last n = 20 takes 3.2 s instead of 2.5 s.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn cut_ite<'a, 'id>(
     m: &'a Mgr<'id>,

@@ -33,8 +33,8 @@
 //! memoized for the whole run, so a new state usually costs the few nodes it does not share with
 //! the states found before; with past, progressions read the memory and are recomputed per
 //! state. biodivine's owned BDDs, used everywhere else, cost O(size) per operation and per
-//! comparison, which made this loop quadratic on formulas with many states (measured in
-//! docs/scaling.md).
+//! comparison, which would make this loop quadratic on formulas with many states: the reason
+//! progression runs on oxidd (shared nodes, O(1) equality).
 
 // A `Dd` hashes and compares by its manager and node; the interior mutability clippy sees is
 // the node's reference count, which neither reads.
@@ -282,7 +282,7 @@ impl Memos {
 
 /// Without past: expand the states from `*next` on, as [`expand`] does, under one lock of the
 /// manager for as many states as it can (each lock, and each handle on a function cloned and
-/// dropped outside it, costs atomic counts: a tenth of nth_last's time, measured); it is left
+/// dropped outside it, costs atomic counts: a tenth of nth_last's time); it is left
 /// only to compute a missing progression. `*next` is the state being expanded and `*done` the
 /// diagram's length before it, for the caller to resume after a full node table.
 fn expand_all(

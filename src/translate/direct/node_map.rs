@@ -3,7 +3,7 @@
 //! Progression keeps several memos per node (compositions, acceptance, the cut of transitions,
 //! the state of each function). A manager numbers its nodes by their slot in its node table, so
 //! ids are small and dense, and a vector indexed by id answers without hashing and grows
-//! without rehashing (a rehash of the hash maps it replaces measured about 14 % of nth_last
+//! without rehashing (rehashing a hash map of the same memos costs about 14 % of nth_last
 //! n = 12). Clearing touches only the entries set since the last clear, so a memo cleared for
 //! every state (formulas with past) costs what it holds, not the table's size.
 //!
@@ -146,7 +146,8 @@ impl NodeIndex {
 /// triples with that `h` go to a hash map. nth_last's triples have distinct else-branches `h`
 /// (its states' own), and the dense chains measured 15–20 % faster there than a hash map of all
 /// triples (locality: recent states have nearby node ids); conjunctions translated directly
-/// share a few `h` among most of their triples, and unbounded chains made them 200× slower.
+/// share a few `h` among most of their triples, and unbounded chains would make them 200×
+/// slower.
 ///
 /// Invariant: a triple is in the overflow map only if its `h` has a chain of `CHAIN` entries.
 pub(super) struct TripleMap<T> {
@@ -220,8 +221,8 @@ mod tests {
     use proptest::prelude::*;
     use std::collections::HashMap;
 
-    /// Triples sharing one else-branch never make a lookup walk more than a few entries: the
-    /// unbounded chains of the fifth session walked one entry per triple.
+    /// Triples sharing one else-branch never make a lookup walk more than a few entries (an
+    /// unbounded chain would walk one entry per triple).
     #[test]
     fn chains_stay_bounded_when_triples_share_an_else_branch() {
         let mut map = TripleMap::default();

@@ -29,11 +29,11 @@ use crate::translate::TranslateError;
 
 /// Node tables: a small one first, then a large one when it fills, then 4× larger. oxidd
 /// allocates a table of 2 MiB or more (2^17 nodes of 16 bytes) on transparent huge pages, whose
-/// first touch zeroes 2 MiB: a manager with such a table measured 0.2–0.3 ms slower to make and
-/// use (median of 41) than one just under the threshold, most of a small translation. A run
+/// first touch zeroes 2 MiB: a manager with such a table is 0.2–0.3 ms slower to make and use
+/// than one just under the threshold, most of a small translation. A run
 /// that fills the small table moves its states to the large one ([`move_to_larger`]). The
 /// large table is only reserved (4 GiB of address space; pages are touched as nodes are made):
-/// a second move, of 2^26 nodes, cost nth_last n = 24 about 50 s (135 s against 86 s).
+/// a second move, of 2^26 nodes, would cost nth_last n = 24 about 50 s (135 s against 86 s).
 pub(super) const SMALL_NODES: usize = 1 << 16;
 
 pub(super) const LARGE_NODES: usize = 1 << 28;
@@ -44,8 +44,7 @@ pub(super) const MAX_NODES: usize = 1 << 31;
 
 /// The BDD manager that the progression runs of one translation share, with the functions of
 /// its variables (the fluents first, then each run's block). One per translation, because
-/// creating a manager starts its worker and garbage-collection threads (about 0.2 ms,
-/// measured), which the compositional strategy would otherwise pay once per temporal part.
+/// creating a manager starts its worker and garbage-collection threads (about 0.2 ms), which the compositional strategy would otherwise pay once per temporal part.
 pub(crate) struct Workspace {
     pub(super) fluents: usize,
     /// Node table size of the next manager, and the largest allowed.
