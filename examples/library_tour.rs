@@ -12,7 +12,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut arena = Arena::new();
     let spec = parse_formula(&mut arena, "G(request -> F grant)", Dialect::Default)?;
     let other = parse_formula(&mut arena, "G(request -> X[!] grant)", Dialect::Default)?;
-    let fluents = Arc::new(Alphabet::new(&["request".to_string(), "grant".to_string()])?);
+    let names = ["request".to_string(), "grant".to_string()];
+    let fluents = Arc::new(Alphabet::new(&names)?); // the letters' order: [request, grant]
     let config = TranslateConfig::default();
     let dfa = translate_with_alphabet(&arena, spec, &fluents, &config)?; // minimal, complete
     let strict = translate_with_alphabet(&arena, other, &fluents, &config)?;
@@ -22,7 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     monitor.step(&[true, false]);
     assert_eq!(monitor.verdicts()[0], Verdict::CurrentlyViolated);
     let difference = bolt::product::equivalent(&dfa, &strict)?; // a shortest trace, if any
-    println!("{} states; a trace telling the two apart: {difference:?}", dfa.num_states());
+    println!("{} states; told apart by {difference:?}", dfa.num_states());
     print!("{}", bolt::export::to_dot(&dfa));
     Ok(())
 }

@@ -6,7 +6,7 @@
 #        scripts/compare_peers.sh --plot CSV PNG FAMILY…   (bolt vs ltlf2dfa seconds against n)
 #
 # For each n: the member is emitted by `bolt scale --emit FAMILY --dialect ltlf2dfa` and given
-# to the wrappers of /work/shared/peers (run_ltlf2dfa.sh; run_flloat.sh when n <= FLLOAT_MAX,
+# to the peers' wrappers in $PEERS (run_ltlf2dfa.sh; run_flloat.sh when n <= FLLOAT_MAX,
 # default 0 = never), each with a PEER_TIMEOUT (default 60 s); a tool that times out or fails is
 # not run on larger n. bolt itself runs `bolt scale FAMILY --n N1,N2,… --repeat $REPEAT`
 # (one child process per member, killed at the same timeout) and its `total_s` is the
@@ -17,7 +17,7 @@
 # (states: the normalised minimal DFA, or timeout/error). A state count that differs from
 # bolt's is reported on stderr as MISMATCH.
 #
-# Environment: BOLT (default target/release/bolt), PEERS (default /work/shared/peers),
+# Environment: BOLT (default target/release/bolt), PEERS (required: the wrappers' directory),
 # PEER_TIMEOUT (seconds), PEERS_VENV (the wrappers' virtualenv, default ~/.peers-venv),
 # REPEAT (default 1): runs per member of every tool, the median reported (bolt's own
 # `--repeat`; a tool's member that fails once is reported failed).
@@ -26,10 +26,15 @@ set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BOLT="${BOLT:-$here/target/release/bolt}"
-PEERS="${PEERS:-/work/shared/peers}"
+PEERS="${PEERS:-}"
 export PEER_TIMEOUT="${PEER_TIMEOUT:-60}"
 REPEAT="${REPEAT:-1}"
 venv="${PEERS_VENV:-$HOME/.peers-venv}"
+
+if [ -z "$PEERS" ] && [ "${1:-}" != "--header" ] && [ "${1:-}" != "--plot" ]; then
+  echo "compare_peers.sh: set PEERS to the directory of run_ltlf2dfa.sh and run_flloat.sh" >&2
+  exit 2
+fi
 
 if [ "${1:-}" = "--header" ]; then
   echo "family,n,tool,states,seconds"

@@ -7,9 +7,9 @@
 //! lands, so the operating system provides its pages only as pairs reach them. A grid of at
 //! most [`DENSE_CELLS`] cells is used from the start; a larger one (up to [`MAX_CELLS`]) only
 //! once a hash map has filled a [`DENSITY`]-th of it, so that pairs scattered one to a page
-//! cannot cost much more than the hash map they replace. On
+//! cannot cost much more than a hash map would. On
 //! conj_f n = 24 the last product's memo has 2·10^8 pairs on a grid of 7.5·10^8 cells, resident
-//! 0.8 GB where the hash map took about 4 GB and most of the time (docs/scaling.md).
+//! 0.8 GB where a hash map takes about 4 GB and most of the time.
 //!
 //! Invariant: a dense cell holds 0 when empty and `value + 1` otherwise, so values must be
 //! below `u32::MAX`.
