@@ -1,0 +1,741 @@
+//! The test matrix: every row of the corpus (`tests/data/corpus.tsv`) and of the vendored
+//! known-size table (`tests/data/known-sizes.tsv`) through every engine configuration, in the
+//! manner of regex-automata's data-driven suite.
+//!
+//! A cell is (row, configuration). The configurations:
+//! - `translate/STRATEGY/MINIMIZER` (both strategies × Moore, Hopcroft, Auto): a valid DFA with
+//!   the table's size when the row has one, the same size as and language-equal to the first
+//!   configuration's DFA (`product::equivalent`), and accepting exactly the prefixes the
+//!   reference evaluator (`semantics`) accepts on the row's sampled traces;
+//! - `unminimized/STRATEGY`: the construction before minimization, language-equal and no
+//!   smaller;
+//! - `export/FORMAT`: JSON read back by `from_json` (an equal DFA), HOA, MONA and DOT (its edge
+//!   labels parsed) read back by the readers of `tests/common`, each language-equal, and no
+//!   export building a guard;
+//! - `monitor/FORM` (the diagram, the dense table, the grouped product table of the DFA and its
+//!   complement): the states of `Dfa::step` and, on every prefix, the verdict whose class is
+//!   worked out here from the DFA's successors and whose acceptance is the evaluator's;
+//! - `bolt`: the restraining bolt's states, reward on entering acceptance, goal and
+//!   termination on every prefix;
+//! - `cli/check`: `bolt check` on all the row's traces at once agreeing with the evaluator;
+//! - `evaluator/hand`: the evaluator against the corpus's hand-worked verdict.
+//!
+//! The sampled traces of a row are its hand-worked trace (corpus rows) and random traces drawn
+//! with a seed fixed per row, so runs are identical. Cells that do not apply are in the skip
+//! list of `matrix/skips.rs`, each with its reason; nothing else is skipped. A failing cell
+//! reports the row, the formula, the configuration and a shortest witness word where one
+//! exists (the equivalence check's, or the shortest disagreeing prefix of a sampled trace), and
+//! all failing cells are reported together.
+
+#[path = "common/mod.rs"]
+mod common;
+
+#[path = "matrix/cli.rs"]
+mod cli;
+#[path = "matrix/playback.rs"]
+mod playback;
+#[path = "matrix/rows.rs"]
+mod rows;
+#[path = "matrix/skips.rs"]
+mod skips;
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use bolt::alphabet::Alphabet;
+use bolt::automaton::{Dfa, StateId};
+use bolt::bolt::{Bolt, BoltConfig, Rule};
+use bolt::env::{ActionId, Environment, FluentView};
+use bolt::export::{from_json, to_dot, to_hoa, to_json, to_mona};
+use bolt::minimize::Algorithm;
+use bolt::monitor::{CompileConfig, Monitor, MonitorConfig, Verdict};
+use bolt::product::equivalent;
+use bolt::semantics::holds;
+use bolt::syntax::random::random_trace;
+use bolt::syntax::{Arena, Atom, Dialect, Formula, parse_formula};
+use bolt::translate::{
+    Strategy, TranslateConfig, VariableOrder, translate_unminimized, translate_with_alphabet,
+};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+use rows::Row;
+use skips::{Facts, SKIPS, TABLE_ENTRIES};
+
+/// A word: one letter per step, one bool per fluent of the row's alphabet.
+type Word = Vec<Vec<bool>>;
+
+// ---------------------------------------------------------------------------------------------
+// Engine adapters: the matrix's only calls into the translator, the product, the exports, the
+// monitor and the bolt, so that a renamed API is adapted here.
+
+const STRATEGIES: [(Strategy, &str); 2] = [
+    (Strategy::Compositional, "compositional"),
+    (Strategy::Direct, "direct"),
+];
+
+const MINIMIZERS: [(Algorithm, &str); 3] = [
+    (Algorithm::Auto, "auto"),
+    (Algorithm::Moore, "moore"),
+    (Algorithm::Hopcroft, "hopcroft"),
+];
+
+fn config(s: &Subject, strategy: Strategy, minimization: Algorithm) -> TranslateConfig {
+    TranslateConfig {
+        strategy,
+        minimization,
+        empty_trace: s.row.mode,
+        ..TranslateConfig::default()
+    }
+}
+
+fn translate(s: &Subject, strategy: Strategy, minimization: Algorithm) -> Result<Dfa, String> {
+    let config = config(s, strategy, minimization);
+    translate_with_alphabet(&s.arena, s.f, &s.alphabet, &config).map_err(|e| e.to_string())
+}
+
+fn translate_raw(s: &Subject, strategy: Strategy) -> Result<Dfa, String> {
+    let config = config(s, strategy, Algorithm::default());
+    translate_unminimized(&s.arena, s.f, &s.alphabet, &config).map_err(|e| e.to_string())
+}
+
+/// A shortest word one DFA accepts and the other does not, if any.
+fn difference(a: &Dfa, b: &Dfa) -> Result<Option<Word>, String> {
+    equivalent(a, b).map_err(|e| e.to_string())
+}
+
+/// The export formats, each written and read back.
+const EXPORTS: [&str; 4] = ["json", "hoa", "mona", "dot"];
+
+fn read_back(format: &str, d: &Dfa) -> Result<Dfa, String> {
+    let ab = d.alphabet();
+    match format {
+        "json" => from_json(&to_json(d)).map_err(|e| e.to_string()),
+        "hoa" => Ok(common::read_hoa(&to_hoa(d), ab)),
+        "mona" => Ok(common::read_mona(
+            &to_mona(d).map_err(|e| e.to_string())?,
+            ab,
+        )),
+        "dot" => Ok(common::read_dot(&to_dot(d), ab, None)),
+        other => Err(format!("no export {other}")),
+    }
+}
+
+/// The monitor's stepping forms.
+const FORMS: [&str; 3] = ["diagram", "dense", "grouped"];
+
+/// A monitor of `d` in one stepping form (with the grouped form, of `d` and its complement),
+/// and whether the form was built.
+fn monitor(form: &str, d: &Dfa, complement: &Dfa) -> Result<(Monitor, bool), String> {
+    let single = MonitorConfig::default().group_max_entries(0);
+    let m = match form {
+        "diagram" => Monitor::new(
+            [d],
+            &single.compile(CompileConfig::default().table_max_fluents(0)),
+        ),
+        "dense" => Monitor::new([d], &single),
+        "grouped" => Monitor::new(
+            [d, complement],
+            &MonitorConfig::default().group_max_entries(TABLE_ENTRIES),
+        ),
+        other => return Err(format!("no form {other}")),
+    }
+    .map_err(|e| e.to_string())?;
+    let built = match form {
+        "diagram" => !m.dfa(0).has_table(),
+        "dense" => m.dfa(0).has_table(),
+        _ => m.num_groups() == 1,
+    };
+    Ok((m, built))
+}
+
+/// A bolt with one rule (reward 1 on entering acceptance, no shaping) that ends an episode only
+/// in a state that cannot reach acceptance.
+fn bolt_of(d: &Dfa, fluents: &[String]) -> Result<Bolt, String> {
+    let rule = Rule {
+        name: "row".into(),
+        dfa: d.clone(),
+        reward: 1.0,
+    };
+    let config = BoltConfig {
+        shaping: false,
+        end_when_all_accept: false,
+        end_on_rejecting_sink: true,
+        end_with_env: false,
+        max_episode_steps: None,
+        ..BoltConfig::default()
+    };
+    Bolt::new(vec![rule], config, fluents).map_err(|e| e.to_string())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rows as subjects: the parsed formula, its alphabet and the sampled traces.
+
+/// Random traces per row, besides the hand-worked one.
+const SAMPLES: usize = 24;
+
+/// A sampled trace and the evaluator's verdict on each of its prefixes (`verdicts[k]` for the
+/// first `k` letters).
+struct Sample {
+    word: Word,
+    verdicts: Vec<bool>,
+}
+
+struct Subject<'r> {
+    row: &'r Row,
+    arena: Arena,
+    f: Formula,
+    /// The alphabet's atoms, in order: the formula's (in the translator's default order), then
+    /// those that only the hand-worked trace mentions.
+    atoms: Vec<Atom>,
+    names: Vec<String>,
+    /// How many of `names` the formula mentions.
+    formula_fluents: usize,
+    alphabet: Arc<Alphabet>,
+    samples: Vec<Sample>,
+}
+
+/// A seed fixed by the row's id (FNV-1a), so that adding a row changes no other row's traces.
+fn seed(id: &str) -> u64 {
+    id.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+impl<'r> Subject<'r> {
+    fn new(row: &'r Row) -> Result<Self, String> {
+        let mut arena = Arena::new();
+        let f =
+            parse_formula(&mut arena, &row.formula, Dialect::Default).map_err(|e| e.to_string())?;
+        let mut names = VariableOrder::default()
+            .arrange(&arena, f)
+            .map_err(|e| e.to_string())?;
+        let formula_fluents = names.len();
+        let hand = row.hand.as_ref().map(|(t, _)| t.as_slice()).unwrap_or(&[]);
+        for name in hand.iter().flatten() {
+            if !names.contains(name) {
+                names.push(name.clone());
+            }
+        }
+        let atoms: Vec<Atom> = names.iter().map(|n| arena.atom(n)).collect();
+        let alphabet = Arc::new(Alphabet::new(&names).map_err(|e| e.to_string())?);
+        let mut s = Subject {
+            row,
+            arena,
+            f,
+            atoms,
+            names,
+            formula_fluents,
+            alphabet,
+            samples: Vec::new(),
+        };
+        let mut words: Vec<Word> = Vec::new();
+        if let Some((trace, _)) = &row.hand {
+            words.push(
+                trace
+                    .iter()
+                    .map(|l| s.names.iter().map(|n| l.contains(n)).collect())
+                    .collect(),
+            );
+        }
+        // Long enough to walk through a row's states, short enough for a prefix-by-prefix
+        // evaluation.
+        let max_len = row.states.map_or(12, |n| (n + 2).clamp(12, 40));
+        let mut rng = Pcg64::seed_from_u64(seed(&row.id));
+        for _ in 0..SAMPLES {
+            let len = rng.random_range(0..=max_len);
+            let trace = random_trace(&mut rng, &s.atoms, len);
+            words.push(s.word_of(&trace));
+        }
+        s.samples = words
+            .into_iter()
+            .map(|word| {
+                let verdicts = (0..=word.len()).map(|k| s.holds(&word[..k])).collect();
+                Sample { word, verdicts }
+            })
+            .collect();
+        Ok(s)
+    }
+
+    fn word_of(&self, trace: &[Vec<Atom>]) -> Word {
+        trace
+            .iter()
+            .map(|l| self.atoms.iter().map(|a| l.contains(a)).collect())
+            .collect()
+    }
+
+    /// The reference evaluator's verdict on a word.
+    fn holds(&self, word: &[Vec<bool>]) -> bool {
+        let trace: Vec<Vec<Atom>> = word
+            .iter()
+            .map(|l| {
+                self.atoms
+                    .iter()
+                    .zip(l)
+                    .filter(|(_, v)| **v)
+                    .map(|(a, _)| *a)
+                    .collect()
+            })
+            .collect();
+        holds(&self.arena, self.f, &trace, self.row.mode)
+    }
+
+    /// A word as `{a,b};{};{c}` (`ε` when empty).
+    fn show(&self, word: &[Vec<bool>]) -> String {
+        if word.is_empty() {
+            return "ε".into();
+        }
+        let letters: Vec<String> = word
+            .iter()
+            .map(|l| {
+                let on: Vec<&str> = self
+                    .names
+                    .iter()
+                    .zip(l)
+                    .filter(|(_, v)| **v)
+                    .map(|(n, _)| n.as_str())
+                    .collect();
+                format!("{{{}}}", on.join(","))
+            })
+            .collect();
+        letters.join(";")
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cells.
+
+/// Why a cell failed, with a witness word when there is one.
+struct Fault {
+    message: String,
+    witness: Option<Word>,
+}
+
+impl From<String> for Fault {
+    fn from(message: String) -> Self {
+        Fault {
+            message,
+            witness: None,
+        }
+    }
+}
+
+fn fault(message: String, witness: &[Vec<bool>]) -> Fault {
+    Fault {
+        message,
+        witness: Some(witness.to_vec()),
+    }
+}
+
+/// How a cell ended when it ran.
+enum Ran {
+    Checked,
+    /// A stepping form the monitor did not build for this DFA.
+    NotBuilt,
+}
+
+/// What one worker found: failures (by row index), cells run, cells skipped per entry.
+#[derive(Default)]
+struct Tally {
+    failures: Vec<(usize, String)>,
+    cells: usize,
+    skipped: Vec<usize>,
+}
+
+impl Tally {
+    fn cell(
+        &mut self,
+        s: &Subject,
+        index: usize,
+        config: &str,
+        shape: Option<(usize, usize, usize)>,
+        body: impl FnOnce() -> Result<Ran, Fault>,
+    ) {
+        let facts = Facts {
+            family: s.row.family.as_ref().map(|(f, n)| (f.as_str(), *n)),
+            known_states: s.row.states,
+            shape,
+        };
+        let skip = skips::find(config, &facts);
+        if let Some(k) = skip.filter(|&k| !SKIPS[k].is_form()) {
+            self.skipped[k] += 1;
+            return;
+        }
+        self.cells += 1;
+        let outcome = catch_unwind(AssertUnwindSafe(body)).unwrap_or_else(|panic| {
+            let text = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_owned()))
+                .unwrap_or_default();
+            Err(format!("panicked: {text}").into())
+        });
+        let fault = match (outcome, skip) {
+            (Ok(Ran::Checked), None) => return,
+            (Ok(Ran::NotBuilt), Some(k)) => {
+                self.skipped[k] += 1;
+                return;
+            }
+            (Ok(Ran::Checked), Some(k)) => Fault::from(format!(
+                "the form was built, but skip entry {k} says it is not: narrow the entry"
+            )),
+            (Ok(Ran::NotBuilt), None) => {
+                Fault::from("the form was not built and no skip entry covers it".to_owned())
+            }
+            (Err(f), _) => f,
+        };
+        let mut formula: String = s.row.formula.chars().take(120).collect();
+        if formula.len() < s.row.formula.len() {
+            formula.push('…');
+        }
+        let mut line = format!(
+            "{}: `{formula}` ({:?}) under {config}: {}",
+            s.row.id, s.row.mode, fault.message
+        );
+        if let Some(w) = &fault.witness {
+            line += &format!("; witness {} (evaluator: {})", s.show(w), s.holds(w));
+        }
+        self.failures.push((index, line));
+    }
+}
+
+/// The first prefix of a sample on which `accepts` disagrees with the evaluator.
+fn first_disagreement(sample: &Sample, mut accepts: impl FnMut(usize) -> bool) -> Option<usize> {
+    (0..=sample.word.len()).find(|&k| accepts(k) != sample.verdicts[k])
+}
+
+/// Every sample run on `d`, prefix by prefix, against the evaluator.
+fn agrees_with_evaluator(s: &Subject, d: &Dfa) -> Result<(), Fault> {
+    for sample in &s.samples {
+        let mut states = vec![d.initial()];
+        for l in &sample.word {
+            states.push(d.step(*states.last().unwrap(), l));
+        }
+        if let Some(k) = first_disagreement(sample, |k| d.is_accepting(states[k])) {
+            let w = &sample.word[..k];
+            return Err(fault(format!("the DFA says {}", d.accepts(w)), w));
+        }
+    }
+    Ok(())
+}
+
+fn same_language(what: &str, d: &Dfa, reference: &Dfa) -> Result<(), Fault> {
+    match difference(d, reference)? {
+        None => Ok(()),
+        Some(w) => Err(fault(
+            format!(
+                "{what} accepts another language ({} on the witness)",
+                d.accepts(&w)
+            ),
+            &w,
+        )),
+    }
+}
+
+/// The verdict class of every state, from its successors alone: permanently satisfied when no
+/// rejecting state is reachable, permanently violated when no accepting one is.
+fn verdict_classes(d: &Dfa) -> Vec<Verdict> {
+    let n = d.num_states();
+    let mut preds: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for s in d.states() {
+        for t in d.successors(s) {
+            preds[t.index()].push(s.index());
+        }
+    }
+    let reaches = |accepting: bool| {
+        let mut seen: Vec<bool> = d.states().map(|s| d.is_accepting(s) == accepting).collect();
+        let mut stack: Vec<usize> = (0..n).filter(|&s| seen[s]).collect();
+        while let Some(t) = stack.pop() {
+            for &p in &preds[t] {
+                if !seen[p] {
+                    seen[p] = true;
+                    stack.push(p);
+                }
+            }
+        }
+        seen
+    };
+    let (to_accepting, to_rejecting) = (reaches(true), reaches(false));
+    d.states()
+        .map(
+            |s| match (to_accepting[s.index()], to_rejecting[s.index()]) {
+                (_, false) => Verdict::PermanentlySatisfied,
+                (false, _) => Verdict::PermanentlyViolated,
+                _ if d.is_accepting(s) => Verdict::CurrentlySatisfied,
+                _ => Verdict::CurrentlyViolated,
+            },
+        )
+        .collect()
+}
+
+fn dual(v: Verdict) -> Verdict {
+    match v {
+        Verdict::PermanentlySatisfied => Verdict::PermanentlyViolated,
+        Verdict::PermanentlyViolated => Verdict::PermanentlySatisfied,
+        Verdict::CurrentlySatisfied => Verdict::CurrentlyViolated,
+        Verdict::CurrentlyViolated => Verdict::CurrentlySatisfied,
+    }
+}
+
+/// One stepping form on every sample: states, verdicts and acceptance on every prefix.
+fn run_form(s: &Subject, d: &Dfa, classes: &[Verdict], form: &str) -> Result<Ran, Fault> {
+    let complement = d.complement();
+    let (mut m, built) = monitor(form, d, &complement)?;
+    if !built {
+        return Ok(Ran::NotBuilt);
+    }
+    let c = m.dfa(0).clone();
+    for sample in &s.samples {
+        m.reset();
+        let mut q = d.initial();
+        for k in 0..=sample.word.len() {
+            let at = &sample.word[..k];
+            if k > 0 {
+                let (prev, letter) = (q, &sample.word[k - 1]);
+                q = d.step(q, letter);
+                m.step(letter);
+                let direct = match form {
+                    "dense" => {
+                        let fluents = c.table_fluents().ok_or("no table".to_owned())?;
+                        let index = fluents
+                            .iter()
+                            .enumerate()
+                            .map(|(j, f)| usize::from(letter[f.index()]) << j)
+                            .sum();
+                        c.step_table(prev, index)
+                    }
+                    _ => (c.step_diagram(prev, letter), classes[q.index()]),
+                };
+                if direct.0 != q || (form == "dense" && direct.1 != classes[q.index()]) {
+                    return Err(fault(format!("its own step gives {direct:?}"), at));
+                }
+            }
+            let mut expected = vec![(q, classes[q.index()])];
+            if form == "grouped" {
+                expected.push((q, dual(classes[q.index()])));
+            }
+            let got: Vec<(StateId, Verdict)> = m
+                .states()
+                .iter()
+                .copied()
+                .zip(m.verdicts().iter().copied())
+                .collect();
+            if got != expected {
+                return Err(fault(format!("monitor {got:?}, DFA {expected:?}"), at));
+            }
+            if got[0].1.is_satisfied() != sample.verdicts[k] {
+                return Err(fault(format!("monitor says {}", got[0].1), at));
+            }
+        }
+    }
+    Ok(Ran::Checked)
+}
+
+/// The bolt on every sample: its state, reward, goal and termination after each step.
+fn run_bolt(s: &Subject, d: &Dfa, classes: &[Verdict]) -> Result<Ran, Fault> {
+    let mut bolt = bolt_of(d, &s.names)?;
+    for sample in &s.samples {
+        let mut env = playback::Playback::new(&s.names, &sample.word);
+        env.reset(0);
+        bolt.reset();
+        let mut q = d.initial();
+        if bolt.summary().goal != sample.verdicts[0] {
+            return Err(fault("goal on the empty prefix".into(), &[]));
+        }
+        for (k, letter) in sample.word.iter().enumerate() {
+            let r = env.step(ActionId(0));
+            let step = bolt.step(&FluentView::new(&env), &r);
+            q = d.step(q, letter);
+            let entered = sample.verdicts[k + 1] && !sample.verdicts[k];
+            let at = &sample.word[..=k];
+            let expected = (
+                q,
+                sample.verdicts[k + 1],
+                if entered { 1.0 } else { 0.0 },
+                classes[q.index()] == Verdict::PermanentlyViolated,
+            );
+            let got = (
+                bolt.states()[0],
+                bolt.summary().goal,
+                step.reward,
+                step.terminated,
+            );
+            if got != expected || step.truncated {
+                return Err(fault(
+                    format!(
+                        "(state, goal, reward, terminated): bolt {got:?}, expected {expected:?}"
+                    ),
+                    at,
+                ));
+            }
+        }
+    }
+    Ok(Ran::Checked)
+}
+
+/// Every cell of one row.
+fn run_row(tally: &mut Tally, index: usize, row: &Row) {
+    let subject = match Subject::new(row) {
+        Ok(s) => s,
+        Err(e) => {
+            tally
+                .failures
+                .push((index, format!("{}: `{}`: {e}", row.id, row.formula)));
+            return;
+        }
+    };
+    let s = &subject;
+    if let Some((_, expected)) = &row.hand {
+        tally.cell(s, index, "evaluator/hand", None, || {
+            let got = s.samples[0].verdicts.last().copied();
+            if got == Some(*expected) {
+                Ok(Ran::Checked)
+            } else {
+                Err(fault(
+                    format!("the hand-worked verdict is {expected}"),
+                    &s.samples[0].word,
+                ))
+            }
+        });
+    }
+    // The first configuration's DFA is the reference of the others and of every later cell.
+    let mut reference: Option<Dfa> = None;
+    for (strategy, sname) in STRATEGIES {
+        for (algorithm, aname) in MINIMIZERS {
+            let name = format!("translate/{sname}/{aname}");
+            tally.cell(s, index, &name, None, || {
+                let d = translate(s, strategy, algorithm)?;
+                d.validate().map_err(|e| e.to_string())?;
+                if let Some(n) = row.states.filter(|&n| n != d.num_states()) {
+                    return Err(format!("{} states, the tools agree on {n}", d.num_states()).into());
+                }
+                agrees_with_evaluator(s, &d)?;
+                match &reference {
+                    None => reference = Some(d),
+                    Some(r) => {
+                        if r.num_states() != d.num_states() {
+                            return Err(format!(
+                                "{} states, the first configuration {}",
+                                d.num_states(),
+                                r.num_states()
+                            )
+                            .into());
+                        }
+                        same_language("the DFA", &d, r)?;
+                    }
+                }
+                Ok(Ran::Checked)
+            });
+        }
+    }
+    let Some(d) = reference else {
+        return;
+    };
+    for (strategy, sname) in STRATEGIES {
+        tally.cell(s, index, &format!("unminimized/{sname}"), None, || {
+            let raw = translate_raw(s, strategy)?;
+            raw.validate().map_err(|e| e.to_string())?;
+            if raw.num_states() < d.num_states() {
+                return Err(format!("{} states, fewer than minimal", raw.num_states()).into());
+            }
+            same_language("the unminimized DFA", &raw, &d)?;
+            Ok(Ran::Checked)
+        });
+    }
+    let support = monitor("diagram", &d, &d).map_or(usize::MAX, |(m, _)| m.dfa(0).support().len());
+    let shape = Some((d.num_states(), support, d.num_edges()));
+    for format in EXPORTS {
+        tally.cell(s, index, &format!("export/{format}"), shape, || {
+            let guards = d.guards_built();
+            let back = read_back(format, &d)?;
+            if d.guards_built() != guards {
+                return Err("the export built guards".to_owned().into());
+            }
+            back.validate().map_err(|e| e.to_string())?;
+            if format == "json" && back != d {
+                return Err("JSON read back is not the DFA written".to_owned().into());
+            }
+            same_language("the DFA read back", &back, &d)?;
+            Ok(Ran::Checked)
+        });
+    }
+    let classes = verdict_classes(&d);
+    for form in FORMS {
+        tally.cell(s, index, &format!("monitor/{form}"), shape, || {
+            run_form(s, &d, &classes, form)
+        });
+    }
+    tally.cell(s, index, "bolt", None, || run_bolt(s, &d, &classes));
+    tally.cell(s, index, "cli/check", None, || {
+        let traces: Vec<&[Vec<bool>]> = s.samples.iter().map(|x| x.word.as_slice()).collect();
+        let fluents = &s.names[..s.formula_fluents];
+        let got = cli::check_verdicts(&row.formula, row.mode, fluents, &traces)?;
+        for (sample, got) in s.samples.iter().zip(got) {
+            if got != *sample.verdicts.last().unwrap() {
+                return Err(fault(format!("bolt check says {got}"), &sample.word));
+            }
+        }
+        Ok(Ran::Checked)
+    });
+}
+
+#[test]
+fn every_row_under_every_configuration() {
+    let corpus = rows::corpus();
+    let known = rows::known_sizes();
+    assert!(corpus.len() >= 55, "{} corpus rows", corpus.len());
+    assert_eq!(known.len(), 175, "known-size rows");
+    let all: Vec<Row> = corpus.into_iter().chain(known).collect();
+    let next = AtomicUsize::new(0);
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get().min(4));
+    let tallies: Vec<Tally> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut tally = Tally {
+                        skipped: vec![0; SKIPS.len()],
+                        ..Tally::default()
+                    };
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(row) = all.get(i) else { break };
+                        run_row(&mut tally, i, row);
+                    }
+                    tally
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let mut failures: Vec<(usize, String)> = Vec::new();
+    let mut skipped = vec![0; SKIPS.len()];
+    let mut cells = 0;
+    for t in tallies {
+        failures.extend(t.failures);
+        cells += t.cells;
+        for (k, n) in t.skipped.into_iter().enumerate() {
+            skipped[k] += n;
+        }
+    }
+    failures.sort();
+    let mut report: Vec<String> = failures.into_iter().map(|(_, f)| f).collect();
+    for (k, skip) in SKIPS.iter().enumerate() {
+        eprintln!(
+            "skip entry {k} ({}): {} cells: {}",
+            skip.configs.join(", "),
+            skipped[k],
+            skip.reason
+        );
+        if skipped[k] == 0 {
+            report.push(format!("skip entry {k} skips nothing: remove it"));
+        }
+    }
+    eprintln!("{cells} cells run over {} rows", all.len());
+    assert!(
+        report.is_empty(),
+        "{} failing cells:\n{}",
+        report.len(),
+        report.join("\n")
+    );
+}
