@@ -3,15 +3,16 @@
 //! manner of regex-automata's data-driven suite.
 //!
 //! A cell is (row, configuration). The configurations:
-//! - `translate/STRATEGY/MINIMIZER` (both strategies × Moore, Hopcroft, Auto): a valid DFA with
-//!   the table's size when the row has one, the same size as and language-equal to the first
-//!   configuration's DFA (`product::equivalent`), and accepting exactly the prefixes the
-//!   reference evaluator (`semantics`) accepts on the row's sampled traces;
+//! - `translate/STRATEGY/MINIMIZER` (both strategies × Moore, Hopcroft, Auto): a valid DFA,
+//!   numbered from initial state 0, with the table's size when the row has one, the same size
+//!   as and language-equal to the first configuration's DFA (`product::equivalent`), and
+//!   accepting exactly the prefixes the reference evaluator (`semantics`) accepts on the row's
+//!   sampled traces;
 //! - `unminimized/STRATEGY`: the construction before minimization, language-equal and no
 //!   smaller;
 //! - `export/FORMAT`: JSON read back by `from_json` (an equal DFA), HOA, MONA and DOT (its edge
 //!   labels parsed) read back by the readers of `tests/common`, each language-equal, and no
-//!   export building a guard;
+//!   guard (per-edge BDD) built from the DFA;
 //! - `monitor/FORM` (the diagram, the dense table, the grouped product table of the DFA and its
 //!   complement): the states of `Dfa::step` and, on every prefix, the verdict whose class is
 //!   worked out here from the DFA's successors and whose acceptance is the evaluator's;
@@ -26,6 +27,10 @@
 //! reports the row, the formula, the configuration and a shortest witness word where one
 //! exists (the equivalence check's, or the shortest disagreeing prefix of a sampled trace), and
 //! all failing cells are reported together.
+//!
+//! Cost: rows run on all cores, each row's cells in turn. The time goes to the direct
+//! translations of the larger rows, the test readers of the text exports and one `bolt check`
+//! process per row; the skip list's cost entries keep the matrix within about 15 s of CPU.
 
 #[path = "common/mod.rs"]
 mod common;
@@ -405,19 +410,25 @@ fn first_disagreement(sample: &Sample, mut accepts: impl FnMut(usize) -> bool) -
     (0..=sample.word.len()).find(|&k| accepts(k) != sample.verdicts[k])
 }
 
-/// Every sample run on `d`, prefix by prefix, against the evaluator.
+/// Every sample run on `d`, prefix by prefix, against the evaluator; the witness is the
+/// shortest disagreeing prefix over all samples.
 fn agrees_with_evaluator(s: &Subject, d: &Dfa) -> Result<(), Fault> {
+    let mut shortest: Option<&[Vec<bool>]> = None;
     for sample in &s.samples {
         let mut states = vec![d.initial()];
         for l in &sample.word {
             states.push(d.step(*states.last().unwrap(), l));
         }
-        if let Some(k) = first_disagreement(sample, |k| d.is_accepting(states[k])) {
-            let w = &sample.word[..k];
-            return Err(fault(format!("the DFA says {}", d.accepts(w)), w));
+        if let Some(k) = first_disagreement(sample, |k| d.is_accepting(states[k]))
+            && shortest.is_none_or(|w| k < w.len())
+        {
+            shortest = Some(&sample.word[..k]);
         }
     }
-    Ok(())
+    match shortest {
+        None => Ok(()),
+        Some(w) => Err(fault(format!("the DFA says {}", d.accepts(w)), w)),
+    }
 }
 
 fn same_language(what: &str, d: &Dfa, reference: &Dfa) -> Result<(), Fault> {
@@ -607,12 +618,18 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
             tally.cell(s, index, &name, None, || {
                 let d = translate(s, strategy, algorithm)?;
                 d.validate().map_err(|e| e.to_string())?;
+                if d.initial() != StateId(0) {
+                    return Err(format!("initial state {:?}, not 0", d.initial()).into());
+                }
                 if let Some(n) = row.states.filter(|&n| n != d.num_states()) {
                     return Err(format!("{} states, the tools agree on {n}", d.num_states()).into());
                 }
-                agrees_with_evaluator(s, &d)?;
+                // Against the reference first: its witness is a shortest one.
                 match &reference {
-                    None => reference = Some(d),
+                    None => {
+                        agrees_with_evaluator(s, &d)?;
+                        reference = Some(d);
+                    }
                     Some(r) => {
                         if r.num_states() != d.num_states() {
                             return Err(format!(
@@ -623,6 +640,7 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
                             .into());
                         }
                         same_language("the DFA", &d, r)?;
+                        agrees_with_evaluator(s, &d)?;
                     }
                 }
                 Ok(Ran::Checked)
@@ -647,10 +665,11 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
     let shape = Some((d.num_states(), support, d.num_edges()));
     for format in EXPORTS {
         tally.cell(s, index, &format!("export/{format}"), shape, || {
-            let guards = d.guards_built();
             let back = read_back(format, &d)?;
-            if d.guards_built() != guards {
-                return Err("the export built guards".to_owned().into());
+            if d.guards_built() != 0 {
+                return Err("a guard was built (by this export or before it)"
+                    .to_owned()
+                    .into());
             }
             back.validate().map_err(|e| e.to_string())?;
             if format == "json" && back != d {

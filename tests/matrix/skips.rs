@@ -113,7 +113,8 @@ pub const SKIPS: &[Skip] = &[
             states: 4096,
         },
         reason: "form: a group's product table needs a support of at most 12 fluents, at \
-                 most 4096 product states and at most 2^18 entries (the matrix's budget); these DFAs are stepped alone",
+                 most 4096 product states and at most 2^18 entries (the matrix's budget); \
+                 these DFAs are stepped alone",
     },
 ];
 
