@@ -1,8 +1,9 @@
-//! Every export of every corpus formula and of random formulas, read back and checked
-//! language-equal to the translated DFA with the product's equivalence check: HOA, MONA and DOT
-//! by the readers of `common` (written from the format descriptions), JSON by `from_json` (which
-//! must give an equal DFA). Documents of several automata (a spec's formulas) likewise. And
-//! what the exports and statistics must not do: build a per-edge guard.
+//! Every export of random formulas, read back and checked language-equal to the translated DFA
+//! with the product's equivalence check: HOA, MONA and DOT by the readers of `common` (written
+//! from the format descriptions), JSON by `from_json` (which must give an equal DFA); the corpus
+//! formulas and the known-size rows go through the same round trips in `tests/matrix.rs`.
+//! Documents of several automata (a spec's formulas) likewise. And what the exports and
+//! statistics must not do: build a per-edge guard.
 
 mod common;
 
@@ -18,25 +19,10 @@ use bolt::product::equivalent;
 use bolt::scale::Family;
 use bolt::spec::Spec;
 use bolt::syntax::random::{RandomConfig, random_formula};
-use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
+use bolt::syntax::{Arena, Formula};
 use bolt::translate::{TranslateConfig, TranslateError, translate, translate_with_alphabet};
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
-
-/// The distinct formulas of the shared corpus.
-fn corpus() -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for l in include_str!("data/corpus.tsv").lines() {
-        if l.starts_with('#') || l.trim().is_empty() {
-            continue;
-        }
-        let f = l.split('\t').next().unwrap().to_owned();
-        if !out.contains(&f) {
-            out.push(f);
-        }
-    }
-    out
-}
 
 /// Each export of `dfa` read back is the same language (JSON: the same DFA).
 fn check_exports(dfa: &Dfa, what: &str) {
@@ -54,19 +40,6 @@ fn check_exports(dfa: &Dfa, what: &str) {
     let json = from_json(&to_json(dfa)).unwrap();
     assert_eq!(&json, dfa, "JSON of {what} reads back to an equal DFA");
     same(&json, "JSON");
-}
-
-#[test]
-fn every_corpus_formula_exports_and_reads_back() {
-    let formulas = corpus();
-    assert!(formulas.len() >= 30, "{} formulas", formulas.len());
-    for text in formulas {
-        let mut arena = Arena::new();
-        let f = parse_formula(&mut arena, &text, Dialect::Default).unwrap();
-        let dfa = translate(&arena, f, &TranslateConfig::default()).unwrap();
-        check_exports(&dfa, &text);
-        assert_eq!(dfa.guards_built(), 0, "no export of {text} built a guard");
-    }
 }
 
 #[test]

@@ -21,12 +21,14 @@
 //! - `cli/check`: `bolt check` on all the row's traces at once agreeing with the evaluator;
 //! - `evaluator/hand`: the evaluator against the corpus's hand-worked verdict.
 //!
-//! The sampled traces of a row are its hand-worked trace (corpus rows) and random traces drawn
-//! with a seed fixed per row, so runs are identical. Cells that do not apply are in the skip
-//! list of `matrix/skips.rs`, each with its reason; nothing else is skipped. A failing cell
-//! reports the row, the formula, the configuration and a shortest witness word where one
-//! exists (the equivalence check's, or the shortest disagreeing prefix of a sampled trace), and
-//! all failing cells are reported together.
+//! The alphabet of a row is its formula's fluents in the translator's default order, so the
+//! DFAs are those `translate` gives. The sampled traces are the hand-worked trace (corpus rows,
+//! read on those fluents) and random traces drawn with a seed fixed per row, so runs are
+//! identical. Cells that do not apply are in the skip list of `matrix/skips.rs`, each with its
+//! reason; nothing else is skipped. A failing cell reports the row, the formula, the
+//! configuration and a shortest witness word where one exists (the equivalence check's, or the
+//! shortest disagreeing prefix over the sampled traces), and all failing cells are reported
+//! together.
 //!
 //! Cost: rows run on all cores, each row's cells in turn. The time goes to the direct
 //! translations of the larger rows, the test readers of the text exports and one `bolt check`
@@ -191,12 +193,10 @@ struct Subject<'r> {
     row: &'r Row,
     arena: Arena,
     f: Formula,
-    /// The alphabet's atoms, in order: the formula's (in the translator's default order), then
-    /// those that only the hand-worked trace mentions.
+    /// The alphabet's atoms: the formula's, in the translator's default order (so that the
+    /// DFAs are those of `translate`; a hand-worked trace is read on these fluents only).
     atoms: Vec<Atom>,
     names: Vec<String>,
-    /// How many of `names` the formula mentions.
-    formula_fluents: usize,
     alphabet: Arc<Alphabet>,
     samples: Vec<Sample>,
 }
@@ -213,16 +213,9 @@ impl<'r> Subject<'r> {
         let mut arena = Arena::new();
         let f =
             parse_formula(&mut arena, &row.formula, Dialect::Default).map_err(|e| e.to_string())?;
-        let mut names = VariableOrder::default()
+        let names = VariableOrder::default()
             .arrange(&arena, f)
             .map_err(|e| e.to_string())?;
-        let formula_fluents = names.len();
-        let hand = row.hand.as_ref().map(|(t, _)| t.as_slice()).unwrap_or(&[]);
-        for name in hand.iter().flatten() {
-            if !names.contains(name) {
-                names.push(name.clone());
-            }
-        }
         let atoms: Vec<Atom> = names.iter().map(|n| arena.atom(n)).collect();
         let alphabet = Arc::new(Alphabet::new(&names).map_err(|e| e.to_string())?);
         let mut s = Subject {
@@ -231,7 +224,6 @@ impl<'r> Subject<'r> {
             f,
             atoms,
             names,
-            formula_fluents,
             alphabet,
             samples: Vec::new(),
         };
@@ -246,7 +238,7 @@ impl<'r> Subject<'r> {
         }
         // Long enough to walk through a row's states, short enough for a prefix-by-prefix
         // evaluation.
-        let max_len = row.states.map_or(12, |n| (n + 2).clamp(12, 40));
+        let max_len = row.states.map_or(25, |n| (n + 2).clamp(12, 40));
         let mut rng = Pcg64::seed_from_u64(seed(&row.id));
         for _ in 0..SAMPLES {
             let len = rng.random_range(0..=max_len);
@@ -688,8 +680,7 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
     tally.cell(s, index, "bolt", None, || run_bolt(s, &d, &classes));
     tally.cell(s, index, "cli/check", None, || {
         let traces: Vec<&[Vec<bool>]> = s.samples.iter().map(|x| x.word.as_slice()).collect();
-        let fluents = &s.names[..s.formula_fluents];
-        let got = cli::check_verdicts(&row.formula, row.mode, fluents, &traces)?;
+        let got = cli::check_verdicts(&row.formula, row.mode, &s.names, &traces)?;
         for (sample, got) in s.samples.iter().zip(got) {
             if got != *sample.verdicts.last().unwrap() {
                 return Err(fault(format!("bolt check says {got}"), &sample.word));

@@ -1,11 +1,13 @@
 //! Minimal DFA sizes against figures that independent tools agree on
 //! (`tests/data/known-sizes.tsv`, whose header names the tools: complete DFA, sinks counted,
-//! empty trace rejected), and the Breakout rule for every grid from 1×1 to 10×10.
+//! empty trace rejected) under the default configuration, and the Breakout rule for every grid
+//! from 1×1 to 10×10. `tests/matrix.rs` checks the table's sizes under every strategy and
+//! minimizer, on all but its largest rows.
 
 use std::path::Path;
 
 use bolt::syntax::{Arena, Dialect, parse_formula};
-use bolt::translate::{Strategy, TranslateConfig, translate};
+use bolt::translate::{TranslateConfig, translate};
 
 fn reference_file() -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/known-sizes.tsv");
@@ -32,29 +34,6 @@ fn every_row_of_the_reference_table_has_its_size() {
         rows += 1;
     }
     assert_eq!(rows, 175);
-}
-
-#[test]
-fn small_rows_agree_with_the_direct_strategy() {
-    let text = reference_file();
-    let config = TranslateConfig {
-        strategy: Strategy::Direct,
-        ..TranslateConfig::default()
-    };
-    for line in text
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-    {
-        let cols: Vec<&str> = line.split('\t').collect();
-        let expected: usize = cols[2].parse().unwrap();
-        if expected > 600 || cols[0] == "breakout_ev_r2" && cols[1].parse::<u32>().unwrap() > 16 {
-            continue;
-        }
-        let mut arena = Arena::new();
-        let f = parse_formula(&mut arena, cols[4], Dialect::Default).unwrap();
-        let dfa = translate(&arena, f, &config).unwrap();
-        assert_eq!(dfa.num_states(), expected, "{} n={}", cols[0], cols[1]);
-    }
 }
 
 /// Breakout's rule with "brick removed" fluents, as the `breakout_r2` rows of the table write it:

@@ -3,7 +3,7 @@
 //!
 //! Each trace goes into its own file, written by [`bolt::trace::write_trace`] in the formats in
 //! turn (JSON Lines, CSV, flloat JSON), over the fluents of the formula (the CLI's alphabet for
-//! a formula argument); the formula goes into a file, so that a lone atom is not taken for a
+//! a formula argument, and the matrix's); the formula goes into a file, so that a lone atom is not taken for a
 //! file name. The JSON Lines report gives one verdict per file. Cost: one process, and
 //! O(steps × fluents) to write and read the traces.
 
@@ -21,7 +21,7 @@ const FORMATS: [(TraceFormat, &str); 3] = [
 ];
 
 /// Whether `bolt check` finds `formula` satisfied at the end of each trace (letters over
-/// `fluents` first, further values ignored).
+/// `fluents`, the formula's).
 pub fn check_verdicts(
     formula: &str,
     mode: EmptyTrace,
@@ -38,9 +38,8 @@ pub fn check_verdicts(
             (format, ext) = FORMATS[0];
         }
         let path = dir.path().join(format!("t{i}.{ext}"));
-        let projected: Vec<Vec<bool>> = trace.iter().map(|l| l[..fluents.len()].to_vec()).collect();
         let mut text = Vec::new();
-        write_trace(&mut text, format, fluents, &projected).map_err(|e| e.to_string())?;
+        write_trace(&mut text, format, fluents, trace).map_err(|e| e.to_string())?;
         std::fs::write(&path, text).map_err(|e| e.to_string())?;
         files.push(path);
     }
