@@ -45,30 +45,25 @@ mod playback;
 mod rows;
 #[path = "matrix/skips.rs"]
 mod skips;
+#[path = "matrix/stepping.rs"]
+mod stepping;
+#[path = "matrix/subject.rs"]
+mod subject;
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use bolt::alphabet::Alphabet;
 use bolt::automaton::{Dfa, StateId};
 use bolt::bolt::{Bolt, BoltConfig, Rule};
-use bolt::env::{ActionId, Environment, FluentView};
 use bolt::export::{from_json, to_dot, to_hoa, to_json, to_mona};
 use bolt::minimize::Algorithm;
-use bolt::monitor::{CompileConfig, Monitor, MonitorConfig, Verdict};
+use bolt::monitor::{CompileConfig, Monitor, MonitorConfig};
 use bolt::product::equivalent;
-use bolt::semantics::holds;
-use bolt::syntax::random::random_trace;
-use bolt::syntax::{Arena, Atom, Dialect, Formula, parse_formula};
-use bolt::translate::{
-    Strategy, TranslateConfig, VariableOrder, translate_unminimized, translate_with_alphabet,
-};
-use rand::{Rng, SeedableRng};
-use rand_pcg::Pcg64;
+use bolt::translate::{Strategy, TranslateConfig, translate_unminimized, translate_with_alphabet};
 
 use rows::Row;
 use skips::{Facts, SKIPS, TABLE_ENTRIES};
+use subject::{Sample, Subject};
 
 /// A word: one letter per step, one bool per fluent of the row's alphabet.
 type Word = Vec<Vec<bool>>;
@@ -174,130 +169,6 @@ fn bolt_of(d: &Dfa, fluents: &[String]) -> Result<Bolt, String> {
         ..BoltConfig::default()
     };
     Bolt::new(vec![rule], config, fluents).map_err(|e| e.to_string())
-}
-
-// ---------------------------------------------------------------------------------------------
-// Rows as subjects: the parsed formula, its alphabet and the sampled traces.
-
-/// Random traces per row, besides the hand-worked one.
-const SAMPLES: usize = 24;
-
-/// A sampled trace and the evaluator's verdict on each of its prefixes (`verdicts[k]` for the
-/// first `k` letters).
-struct Sample {
-    word: Word,
-    verdicts: Vec<bool>,
-}
-
-struct Subject<'r> {
-    row: &'r Row,
-    arena: Arena,
-    f: Formula,
-    /// The alphabet's atoms: the formula's, in the translator's default order (so that the
-    /// DFAs are those of `translate`; a hand-worked trace is read on these fluents only).
-    atoms: Vec<Atom>,
-    names: Vec<String>,
-    alphabet: Arc<Alphabet>,
-    samples: Vec<Sample>,
-}
-
-/// A seed fixed by the row's id (FNV-1a), so that adding a row changes no other row's traces.
-fn seed(id: &str) -> u64 {
-    id.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
-impl<'r> Subject<'r> {
-    fn new(row: &'r Row) -> Result<Self, String> {
-        let mut arena = Arena::new();
-        let f =
-            parse_formula(&mut arena, &row.formula, Dialect::Default).map_err(|e| e.to_string())?;
-        let names = VariableOrder::default()
-            .arrange(&arena, f)
-            .map_err(|e| e.to_string())?;
-        let atoms: Vec<Atom> = names.iter().map(|n| arena.atom(n)).collect();
-        let alphabet = Arc::new(Alphabet::new(&names).map_err(|e| e.to_string())?);
-        let mut s = Subject {
-            row,
-            arena,
-            f,
-            atoms,
-            names,
-            alphabet,
-            samples: Vec::new(),
-        };
-        let mut words: Vec<Word> = Vec::new();
-        if let Some((trace, _)) = &row.hand {
-            words.push(
-                trace
-                    .iter()
-                    .map(|l| s.names.iter().map(|n| l.contains(n)).collect())
-                    .collect(),
-            );
-        }
-        // Long enough to walk through a row's states, short enough for a prefix-by-prefix
-        // evaluation.
-        let max_len = row.states.map_or(25, |n| (n + 2).clamp(12, 40));
-        let mut rng = Pcg64::seed_from_u64(seed(&row.id));
-        for _ in 0..SAMPLES {
-            let len = rng.random_range(0..=max_len);
-            let trace = random_trace(&mut rng, &s.atoms, len);
-            words.push(s.word_of(&trace));
-        }
-        s.samples = words
-            .into_iter()
-            .map(|word| {
-                let verdicts = (0..=word.len()).map(|k| s.holds(&word[..k])).collect();
-                Sample { word, verdicts }
-            })
-            .collect();
-        Ok(s)
-    }
-
-    fn word_of(&self, trace: &[Vec<Atom>]) -> Word {
-        trace
-            .iter()
-            .map(|l| self.atoms.iter().map(|a| l.contains(a)).collect())
-            .collect()
-    }
-
-    /// The reference evaluator's verdict on a word.
-    fn holds(&self, word: &[Vec<bool>]) -> bool {
-        let trace: Vec<Vec<Atom>> = word
-            .iter()
-            .map(|l| {
-                self.atoms
-                    .iter()
-                    .zip(l)
-                    .filter(|(_, v)| **v)
-                    .map(|(a, _)| *a)
-                    .collect()
-            })
-            .collect();
-        holds(&self.arena, self.f, &trace, self.row.mode)
-    }
-
-    /// A word as `{a,b};{};{c}` (`ε` when empty).
-    fn show(&self, word: &[Vec<bool>]) -> String {
-        if word.is_empty() {
-            return "ε".into();
-        }
-        let letters: Vec<String> = word
-            .iter()
-            .map(|l| {
-                let on: Vec<&str> = self
-                    .names
-                    .iter()
-                    .zip(l)
-                    .filter(|(_, v)| **v)
-                    .map(|(n, _)| n.as_str())
-                    .collect();
-                format!("{{{}}}", on.join(","))
-            })
-            .collect();
-        letters.join(";")
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -436,147 +307,6 @@ fn same_language(what: &str, d: &Dfa, reference: &Dfa) -> Result<(), Fault> {
     }
 }
 
-/// The verdict class of every state, from its successors alone: permanently satisfied when no
-/// rejecting state is reachable, permanently violated when no accepting one is.
-fn verdict_classes(d: &Dfa) -> Vec<Verdict> {
-    let n = d.num_states();
-    let mut preds: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for s in d.states() {
-        for t in d.successors(s) {
-            preds[t.index()].push(s.index());
-        }
-    }
-    let reaches = |accepting: bool| {
-        let mut seen: Vec<bool> = d.states().map(|s| d.is_accepting(s) == accepting).collect();
-        let mut stack: Vec<usize> = (0..n).filter(|&s| seen[s]).collect();
-        while let Some(t) = stack.pop() {
-            for &p in &preds[t] {
-                if !seen[p] {
-                    seen[p] = true;
-                    stack.push(p);
-                }
-            }
-        }
-        seen
-    };
-    let (to_accepting, to_rejecting) = (reaches(true), reaches(false));
-    d.states()
-        .map(
-            |s| match (to_accepting[s.index()], to_rejecting[s.index()]) {
-                (_, false) => Verdict::PermanentlySatisfied,
-                (false, _) => Verdict::PermanentlyViolated,
-                _ if d.is_accepting(s) => Verdict::CurrentlySatisfied,
-                _ => Verdict::CurrentlyViolated,
-            },
-        )
-        .collect()
-}
-
-fn dual(v: Verdict) -> Verdict {
-    match v {
-        Verdict::PermanentlySatisfied => Verdict::PermanentlyViolated,
-        Verdict::PermanentlyViolated => Verdict::PermanentlySatisfied,
-        Verdict::CurrentlySatisfied => Verdict::CurrentlyViolated,
-        Verdict::CurrentlyViolated => Verdict::CurrentlySatisfied,
-    }
-}
-
-/// One stepping form on every sample: states, verdicts and acceptance on every prefix.
-fn run_form(s: &Subject, d: &Dfa, classes: &[Verdict], form: &str) -> Result<Ran, Fault> {
-    let complement = d.complement();
-    let (mut m, built) = monitor(form, d, &complement)?;
-    if !built {
-        return Ok(Ran::NotBuilt);
-    }
-    let c = m.dfa(0).clone();
-    for sample in &s.samples {
-        m.reset();
-        let mut q = d.initial();
-        for k in 0..=sample.word.len() {
-            let at = &sample.word[..k];
-            if k > 0 {
-                let (prev, letter) = (q, &sample.word[k - 1]);
-                q = d.step(q, letter);
-                m.step(letter);
-                let direct = match form {
-                    "dense" => {
-                        let fluents = c.table_fluents().ok_or("no table".to_owned())?;
-                        let index = fluents
-                            .iter()
-                            .enumerate()
-                            .map(|(j, f)| usize::from(letter[f.index()]) << j)
-                            .sum();
-                        c.step_table(prev, index)
-                    }
-                    _ => (c.step_diagram(prev, letter), classes[q.index()]),
-                };
-                if direct.0 != q || (form == "dense" && direct.1 != classes[q.index()]) {
-                    return Err(fault(format!("its own step gives {direct:?}"), at));
-                }
-            }
-            let mut expected = vec![(q, classes[q.index()])];
-            if form == "grouped" {
-                expected.push((q, dual(classes[q.index()])));
-            }
-            let got: Vec<(StateId, Verdict)> = m
-                .states()
-                .iter()
-                .copied()
-                .zip(m.verdicts().iter().copied())
-                .collect();
-            if got != expected {
-                return Err(fault(format!("monitor {got:?}, DFA {expected:?}"), at));
-            }
-            if got[0].1.is_satisfied() != sample.verdicts[k] {
-                return Err(fault(format!("monitor says {}", got[0].1), at));
-            }
-        }
-    }
-    Ok(Ran::Checked)
-}
-
-/// The bolt on every sample: its state, reward, goal and termination after each step.
-fn run_bolt(s: &Subject, d: &Dfa, classes: &[Verdict]) -> Result<Ran, Fault> {
-    let mut bolt = bolt_of(d, &s.names)?;
-    for sample in &s.samples {
-        let mut env = playback::Playback::new(&s.names, &sample.word);
-        env.reset(0);
-        bolt.reset();
-        let mut q = d.initial();
-        if bolt.summary().goal != sample.verdicts[0] {
-            return Err(fault("goal on the empty prefix".into(), &[]));
-        }
-        for (k, letter) in sample.word.iter().enumerate() {
-            let r = env.step(ActionId(0));
-            let step = bolt.step(&FluentView::new(&env), &r);
-            q = d.step(q, letter);
-            let entered = sample.verdicts[k + 1] && !sample.verdicts[k];
-            let at = &sample.word[..=k];
-            let expected = (
-                q,
-                sample.verdicts[k + 1],
-                if entered { 1.0 } else { 0.0 },
-                classes[q.index()] == Verdict::PermanentlyViolated,
-            );
-            let got = (
-                bolt.states()[0],
-                bolt.summary().goal,
-                step.reward,
-                step.terminated,
-            );
-            if got != expected || step.truncated {
-                return Err(fault(
-                    format!(
-                        "(state, goal, reward, terminated): bolt {got:?}, expected {expected:?}"
-                    ),
-                    at,
-                ));
-            }
-        }
-    }
-    Ok(Ran::Checked)
-}
-
 /// Every cell of one row.
 fn run_row(tally: &mut Tally, index: usize, row: &Row) {
     let subject = match Subject::new(row) {
@@ -671,13 +401,15 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
             Ok(Ran::Checked)
         });
     }
-    let classes = verdict_classes(&d);
+    let classes = stepping::verdict_classes(&d);
     for form in FORMS {
         tally.cell(s, index, &format!("monitor/{form}"), shape, || {
-            run_form(s, &d, &classes, form)
+            stepping::run_form(s, &d, &classes, form)
         });
     }
-    tally.cell(s, index, "bolt", None, || run_bolt(s, &d, &classes));
+    tally.cell(s, index, "bolt", None, || {
+        stepping::run_bolt(s, &d, &classes)
+    });
     tally.cell(s, index, "cli/check", None, || {
         let traces: Vec<&[Vec<bool>]> = s.samples.iter().map(|x| x.word.as_slice()).collect();
         let got = cli::check_verdicts(&row.formula, row.mode, &s.names, &traces)?;

@@ -3,9 +3,9 @@
 //!
 //! Each trace goes into its own file, written by [`bolt::trace::write_trace`] in the formats in
 //! turn (JSON Lines, CSV, flloat JSON), over the fluents of the formula (the CLI's alphabet for
-//! a formula argument, and the matrix's); the formula goes into a file, so that a lone atom is not taken for a
-//! file name. The JSON Lines report gives one verdict per file. Cost: one process, and
-//! O(steps × fluents) to write and read the traces.
+//! a formula argument, and the matrix's); the formula goes into a file, so that a lone atom is
+//! not taken for a file name. The JSON Lines report gives one verdict per file. Cost: one
+//! process, and O(steps × fluents) to write and read the traces.
 
 use std::path::Path;
 use std::process::Command;
