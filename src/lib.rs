@@ -46,6 +46,7 @@ pub mod agent;
 pub mod alphabet;
 pub mod automaton;
 pub mod bolt;
+pub mod budget;
 pub mod env;
 pub mod error;
 pub mod export;

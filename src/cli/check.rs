@@ -194,6 +194,7 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
     let config = TranslateConfig {
         empty_trace: args.empty_trace,
         max_states: args.limit.max_states,
+        max_memory: args.limit.memory(),
         ..TranslateConfig::default()
     };
     let input = match args.source.load(&args.spec) {

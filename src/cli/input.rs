@@ -16,6 +16,7 @@
 use std::path::Path;
 
 use anyhow::Context;
+use bolt::budget::MemoryBudget;
 use bolt::export::{NamedDfa, read_automata};
 use bolt::spec::{Spec, parse_define};
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
@@ -80,7 +81,7 @@ impl SourceOptions {
     }
 }
 
-/// The state limit of every command that translates, as a command-line option.
+/// The limits of every command that translates, as command-line options.
 #[derive(clap::Args, Debug, Clone)]
 pub struct StateLimit {
     /// Stop with an error past this many DFA states (before minimization).
@@ -90,6 +91,19 @@ pub struct StateLimit {
         value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..),
     )]
     pub max_states: usize,
+    /// Stop with an error rather than let the construction's tables (BDD nodes, states,
+    /// diagrams, product tables) pass this many bytes: a number with an optional unit K, M, G
+    /// or T, powers of 1024 (512M, 2G) [default: half of the machine's memory, or of the
+    /// cgroup's memory limit when lower]
+    #[arg(long, value_name = "BYTES")]
+    pub max_memory: Option<MemoryBudget>,
+}
+
+impl StateLimit {
+    /// The memory budget given, or the machine's.
+    pub fn memory(&self) -> MemoryBudget {
+        self.max_memory.unwrap_or_default()
+    }
 }
 
 /// An explicit variable order: fluent names separated by commas, spaces around them ignored.

@@ -89,6 +89,7 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
     let defines: Vec<(String, String)> = defines.into_iter().collect();
     let translate = TranslateConfig {
         max_states: args.limit.max_states,
+        max_memory: args.limit.memory(),
         ..TranslateConfig::default()
     };
     let Some(Setup {

@@ -460,6 +460,7 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
         bolt,
         translate: TranslateConfig {
             max_states: args.limit.max_states,
+            max_memory: args.limit.memory(),
             ..TranslateConfig::default()
         },
         learner: choice.learner.clone(),

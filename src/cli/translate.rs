@@ -122,6 +122,7 @@ pub fn run(args: &Args, interrupt: &Interrupt) -> anyhow::Result<ExitCode> {
             (None, Order::Clustered) => VariableOrder::Clustered,
         },
         max_states: args.limit.max_states,
+        max_memory: args.limit.memory(),
     };
     let mut failed = false;
     // Every formula's arena lives until the end, so the jobs can borrow them.

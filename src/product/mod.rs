@@ -30,6 +30,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use crate::alphabet::Alphabet;
 use crate::automaton::diagram::Ref;
 use crate::automaton::{Dfa, StateId};
+use crate::budget::MemoryBudget;
 use shared::Operand;
 
 /// A binary Boolean operator on languages: the product accepts a word iff `op(a accepts it,
@@ -100,6 +101,9 @@ pub enum ProductError {
         /// The limit that was exceeded.
         limit: usize,
     },
+    /// The product's tables would pass the memory budget.
+    #[error(transparent)]
+    OutOfMemory(#[from] crate::budget::OutOfMemory),
     /// [`intersect_all`] was given no automaton.
     #[error("a conjunction of DFAs needs at least one DFA")]
     NoOperands,
@@ -118,6 +122,9 @@ pub struct ProductConfig {
     pub max_states: Option<usize>,
     /// Replace decided pairs by one sink per verdict (see the module documentation).
     pub collapse_sinks: bool,
+    /// Fail with [`ProductError::OutOfMemory`] rather than let the product's states, diagram
+    /// and pair tables pass this budget (default: [`MemoryBudget::of_machine`]).
+    pub max_memory: MemoryBudget,
 }
 
 impl Default for ProductConfig {
@@ -125,12 +132,13 @@ impl Default for ProductConfig {
         ProductConfig {
             max_states: None,
             collapse_sinks: true,
+            max_memory: MemoryBudget::default(),
         }
     }
 }
 
 impl ProductConfig {
-    /// No state limit, sinks collapsed.
+    /// No state limit, sinks collapsed, half the machine's memory.
     pub fn new() -> Self {
         Self::default()
     }
@@ -138,6 +146,12 @@ impl ProductConfig {
     /// Set the state limit.
     pub fn max_states(mut self, limit: usize) -> Self {
         self.max_states = Some(limit);
+        self
+    }
+
+    /// Set the memory budget.
+    pub fn max_memory(mut self, budget: MemoryBudget) -> Self {
+        self.max_memory = budget;
         self
     }
 
@@ -211,7 +225,14 @@ pub fn product_with_config(
         (vec![None; a.num_states()], vec![None; b.num_states()])
     };
     let max_states = config.max_states.unwrap_or(usize::MAX);
-    let p = shared::product_of(Operand::dfa(a), Operand::dfa(b), op, max_states, va, vb)?;
+    let p = shared::product_of(
+        Operand::dfa(a),
+        Operand::dfa(b),
+        op,
+        (max_states, config.max_memory),
+        va,
+        vb,
+    )?;
     Ok(p.into_dfa(a.alphabet()))
 }
 

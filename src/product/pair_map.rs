@@ -43,14 +43,22 @@ pub(super) enum PairMap {
 }
 
 impl PairMap {
-    /// An empty map for pairs below `(width_x, width_y)`.
-    pub(super) fn new(width_x: usize, width_y: usize) -> PairMap {
-        PairMap::with_dense_limit(width_x, width_y, DENSE_CELLS)
+    /// An empty map for pairs below `(width_x, width_y)`, whose grid (if it gets one) has at
+    /// most `max_cells` cells as well as [`MAX_CELLS`].
+    pub(super) fn new(width_x: usize, width_y: usize, max_cells: usize) -> PairMap {
+        PairMap::with_dense_limit(width_x, width_y, DENSE_CELLS, max_cells)
     }
 
     /// [`PairMap::new`] with grids dense from the start up to `dense_cells` cells.
-    fn with_dense_limit(width_x: usize, width_y: usize, dense_cells: usize) -> PairMap {
-        let cells = width_x.checked_mul(width_y).filter(|&c| c <= MAX_CELLS);
+    fn with_dense_limit(
+        width_x: usize,
+        width_y: usize,
+        dense_cells: usize,
+        max_cells: usize,
+    ) -> PairMap {
+        let cells = width_x
+            .checked_mul(width_y)
+            .filter(|&c| c <= MAX_CELLS.min(max_cells));
         match cells {
             Some(cells) if cells <= dense_cells => PairMap::dense(width_y, cells),
             _ => PairMap::Sparse {
@@ -66,6 +74,15 @@ impl PairMap {
         PairMap::Dense {
             width_y,
             cells: vec![0; cells],
+        }
+    }
+
+    /// The bytes the map holds: its grid, or its hash map's slots (a key, a value and a control
+    /// byte, rounded up).
+    pub(super) fn bytes(&self) -> u64 {
+        match self {
+            PairMap::Dense { cells, .. } => cells.capacity() as u64 * 4,
+            PairMap::Sparse { map, .. } => map.capacity() as u64 * 16,
         }
     }
 
@@ -116,13 +133,13 @@ mod tests {
         fn pair_maps_agree_with_a_hash_map(
             ops in proptest::collection::vec((0u32..40, 0u32..30, 0u32..1000, any::<bool>()), 0..300)
         ) {
-            let mut dense = PairMap::new(40, 30);
+            let mut dense = PairMap::new(40, 30, usize::MAX);
             prop_assert!(matches!(dense, PairMap::Dense { .. }), "dense");
             // Past the dense limit: a hash map that moves to the grid after 1200 / DENSITY pairs.
-            let mut growing = PairMap::with_dense_limit(40, 30, 0);
+            let mut growing = PairMap::with_dense_limit(40, 30, 0, usize::MAX);
             prop_assert!(matches!(growing, PairMap::Sparse { cells: Some(_), .. }), "growing");
             // Past MAX_CELLS: a hash map throughout.
-            let mut sparse = PairMap::new(MAX_CELLS, 2);
+            let mut sparse = PairMap::new(MAX_CELLS, 2, usize::MAX);
             prop_assert!(matches!(sparse, PairMap::Sparse { cells: None, .. }), "sparse");
             let mut reference = std::collections::HashMap::new();
             for (x, y, v, write) in ops {
@@ -142,7 +159,7 @@ mod tests {
 
     #[test]
     fn a_hash_map_moves_to_its_grid_once_it_is_dense_enough() {
-        let mut map = PairMap::with_dense_limit(40, 30, 0);
+        let mut map = PairMap::with_dense_limit(40, 30, 0, usize::MAX);
         let pairs = 1200usize.div_ceil(DENSITY) as u32;
         for i in 0..pairs {
             assert!(

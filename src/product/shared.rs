@@ -22,6 +22,7 @@ use super::pair_map::PairMap;
 use super::{BoolOp, ProductError};
 use crate::automaton::Dfa;
 use crate::automaton::diagram::{Diagram, Node, Ref, SharedDfa};
+use crate::budget::MemoryBudget;
 
 /// An operand of a product, borrowed from a [`SharedDfa`] or a [`Dfa`].
 #[derive(Clone, Copy)]
@@ -123,9 +124,28 @@ struct Builder<'a> {
     /// Nodes are appended without hash-consing (see the module documentation).
     distinct: bool,
     max_states: usize,
+    budget: MemoryBudget,
 }
 
+/// The bytes a product state is counted for: its key, root and acceptance, and the slack of
+/// their vectors' doubling.
+const STATE_BYTES: u64 = 40;
+
+/// The bytes a product diagram node is counted for: the node (12 bytes), its unique-table slot
+/// and the slack of the vector's doubling.
+const DIAGRAM_NODE_BYTES: u64 = 40;
+
 impl Builder<'_> {
+    /// `Ok` while the states, the diagram and the pair tables fit the memory budget; checked
+    /// once per state expanded.
+    fn within_budget(&self) -> Result<(), ProductError> {
+        let states = (self.keys.len() as u64).saturating_mul(STATE_BYTES);
+        let diagram = (self.diagram.len() as u64).saturating_mul(DIAGRAM_NODE_BYTES);
+        let tables = self.index.bytes().saturating_add(self.memo.bytes());
+        let needed = states.saturating_add(diagram).saturating_add(tables);
+        Ok(self.budget.admit("the product", needed)?)
+    }
+
     fn key(&self, x: u32, y: u32) -> Key {
         let (sa, sb) = (self.sink_a[x as usize], self.sink_b[y as usize]);
         let op = self.op;
@@ -197,10 +217,11 @@ pub(crate) fn product_shared(
     b: &SharedDfa,
     op: BoolOp,
     max_states: usize,
+    budget: MemoryBudget,
 ) -> Result<SharedDfa, ProductError> {
     let (a, b) = (Operand::shared(a), Operand::shared(b));
     let (sink_a, sink_b) = (sinks(&a), sinks(&b));
-    product_of(a, b, op, max_states, sink_a, sink_b)
+    product_of(a, b, op, (max_states, budget), sink_a, sink_b)
 }
 
 /// The product of `a` and `b` under `op` where `sink_a[s]` (`sink_b`) is the verdict that
@@ -210,23 +231,26 @@ pub(crate) fn product_of(
     a: Operand<'_>,
     b: Operand<'_>,
     op: BoolOp,
-    max_states: usize,
+    limits: (usize, MemoryBudget),
     sink_a: Vec<Option<bool>>,
     sink_b: Vec<Option<bool>>,
 ) -> Result<SharedDfa, ProductError> {
     let distinct = pairs_stay_apart(&sink_a, &sink_b, op);
-    build(a, b, op, max_states, sink_a, sink_b, distinct)
+    build(a, b, op, limits, sink_a, sink_b, distinct)
 }
 
 fn build(
     a: Operand<'_>,
     b: Operand<'_>,
     op: BoolOp,
-    max_states: usize,
+    (max_states, budget): (usize, MemoryBudget),
     sink_a: Vec<Option<bool>>,
     sink_b: Vec<Option<bool>>,
     distinct: bool,
 ) -> Result<SharedDfa, ProductError> {
+    // Each grid gets at most a quarter of the budget (4 bytes a cell); past that the pairs stay
+    // in a hash map, which the budget counts as it grows.
+    let grid_cells = usize::try_from(budget.bytes() / 16).unwrap_or(usize::MAX);
     let mut builder = Builder {
         a,
         b,
@@ -234,12 +258,13 @@ fn build(
         sink_b,
         op,
         keys: Vec::new(),
-        index: PairMap::new(a.num_states(), b.num_states()),
+        index: PairMap::new(a.num_states(), b.num_states(), grid_cells),
         sink_ids: [None; 2],
-        memo: PairMap::new(coordinates(&a), coordinates(&b)),
+        memo: PairMap::new(coordinates(&a), coordinates(&b), grid_cells),
         diagram: Diagram::default(),
         distinct,
         max_states,
+        budget,
     };
     let first = builder.key(a.initial, b.initial);
     builder.state(first)?;
@@ -258,6 +283,7 @@ fn build(
         roots.push(root);
         accepting.push(acc);
         next += 1;
+        builder.within_budget()?;
     }
     Ok(SharedDfa {
         diagram: builder.diagram,
@@ -291,10 +317,15 @@ mod tests {
         let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
         let (x, y) = (seen(&ab, 0), seen(&ab, 1));
         for op in BoolOp::ALL {
-            let shared =
-                product_shared(&SharedDfa::from_dfa(&x), &SharedDfa::from_dfa(&y), op, 100)
-                    .unwrap()
-                    .into_dfa(&ab);
+            let shared = product_shared(
+                &SharedDfa::from_dfa(&x),
+                &SharedDfa::from_dfa(&y),
+                op,
+                100,
+                MemoryBudget::UNLIMITED,
+            )
+            .unwrap()
+            .into_dfa(&ab);
             shared.validate().unwrap();
             let letters = [[false, false], [true, false], [false, true], [true, true]];
             for w1 in letters {
@@ -353,9 +384,19 @@ mod tests {
                     let (a, b) = (Operand::shared(a), Operand::shared(b));
                     let (sa, sb) = (sinks(&a), sinks(&b));
                     let stay = pairs_stay_apart(&sa, &sb, op);
-                    let hashed = build(a, b, op, 1000, sa.clone(), sb.clone(), false).unwrap();
+                    let hashed = build(
+                        a,
+                        b,
+                        op,
+                        (1000, MemoryBudget::UNLIMITED),
+                        sa.clone(),
+                        sb.clone(),
+                        false,
+                    )
+                    .unwrap();
                     assert_eq!(repeated_nodes(&hashed.diagram), 0);
-                    let pushed = build(a, b, op, 1000, sa, sb, true).unwrap();
+                    let pushed =
+                        build(a, b, op, (1000, MemoryBudget::UNLIMITED), sa, sb, true).unwrap();
                     if stay {
                         apart += 1;
                         assert_eq!(pushed.diagram.nodes(), hashed.diagram.nodes());
@@ -382,6 +423,7 @@ mod tests {
             &SharedDfa::from_dfa(&y),
             BoolOp::Or,
             100,
+            MemoryBudget::UNLIMITED,
         )
         .unwrap();
         assert_eq!(p.num_states(), 2);
@@ -390,7 +432,8 @@ mod tests {
                 &SharedDfa::from_dfa(&x),
                 &SharedDfa::from_dfa(&y),
                 BoolOp::And,
-                2
+                2,
+                MemoryBudget::UNLIMITED,
             )
             .is_err()
         );

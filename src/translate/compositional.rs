@@ -46,7 +46,7 @@ impl Parts<'_> {
         b: &SharedDfa,
         op: BoolOp,
     ) -> Result<SharedDfa, TranslateError> {
-        let p = product_shared(a, b, op, self.config.max_states)?;
+        let p = product_shared(a, b, op, self.config.max_states, self.config.max_memory)?;
         Ok(self.reduce(p))
     }
 
@@ -177,7 +177,7 @@ pub(crate) fn translate_compositional(
     let at_last = arena.is_pure_past(f);
     let mut parts = Parts {
         arena: arena.clone(),
-        ws: Workspace::new(alphabet),
+        ws: Workspace::new(alphabet, config.max_memory),
         alphabet,
         config: config.clone(),
         at_last,

@@ -9,7 +9,9 @@
 //!
 //! Every result is minimized with [`crate::minimize`] and numbered breadth-first from the
 //! initial state, so two runs give identical automata. Potentially exponential steps have a limit
-//! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory.
+//! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory: the state
+//! limit, and the memory budget ([`crate::budget`]) that the node table, the states, the
+//! diagram and the products' tables are checked against when they grow.
 
 mod compositional;
 mod direct;
@@ -19,6 +21,7 @@ use std::sync::Arc;
 
 use crate::alphabet::{Alphabet, AlphabetError};
 use crate::automaton::Dfa;
+use crate::budget::{MemoryBudget, OutOfMemory};
 use crate::minimize::{self, Algorithm};
 use crate::semantics::EmptyTrace;
 use crate::syntax::{Arena, Formula};
@@ -63,6 +66,10 @@ pub struct TranslateConfig {
     pub order: VariableOrder,
     /// Stop with [`TranslateError::TooManyStates`] past this many states (before minimization).
     pub max_states: usize,
+    /// Stop with [`TranslateError::OutOfMemory`] rather than let the construction's tables
+    /// (node table, states, diagram, product pair tables) pass this many bytes.
+    #[serde(default)]
+    pub max_memory: MemoryBudget,
 }
 
 impl Default for TranslateConfig {
@@ -73,6 +80,7 @@ impl Default for TranslateConfig {
             minimization: Algorithm::default(),
             order: VariableOrder::default(),
             max_states: 4_000_000,
+            max_memory: MemoryBudget::default(),
         }
     }
 }
@@ -88,8 +96,11 @@ pub enum TranslateError {
     #[error("a past operator (Y, WY, S, O, H) contains a future operator; this is not supported")]
     FutureUnderPast,
     /// The DFA grew past the state limit.
-    #[error("more than {0} states: raise the state limit or simplify the formula")]
+    #[error("more than {0} states: raise --max-states or simplify the formula")]
     TooManyStates(usize),
+    /// The construction's tables would pass the memory budget.
+    #[error(transparent)]
+    OutOfMemory(#[from] OutOfMemory),
     /// Progression needed more BDD nodes than its node table can hold.
     #[error("progression needs more than {0} BDD nodes: simplify the formula or split it")]
     OutOfNodes(usize),
@@ -178,7 +189,7 @@ pub fn translate_with_stats(
     let (raw, construction) = match config.strategy {
         Strategy::Direct => {
             let at_last = arena.is_pure_past(f);
-            let mut ws = direct::Workspace::new(alphabet);
+            let mut ws = direct::Workspace::new(alphabet, config.max_memory);
             direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)?
         }
         Strategy::Compositional => {
@@ -214,7 +225,7 @@ pub fn translate_unminimized(
     match config.strategy {
         Strategy::Direct => {
             let at_last = arena.is_pure_past(f);
-            let mut ws = direct::Workspace::new(alphabet);
+            let mut ws = direct::Workspace::new(alphabet, config.max_memory);
             direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)
                 .map(|(d, _)| d.into_dfa(alphabet))
         }

@@ -23,7 +23,8 @@ use super::kernel::{DdEdge, ITE_ABOVE_DEPTH, Mgr, Stop, compose, ite_above, leve
 use super::node_map::{NodeIndex, NodeMap, TripleMap};
 use super::progression::Progress;
 use super::{Fail, Memos, Res};
-use crate::automaton::diagram::{Diagram, Ref};
+use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
+use crate::budget::MemoryBudget;
 use crate::translate::TranslateError;
 
 /// The states found so far, by their function; state 0 (the initial state) is kept apart from
@@ -39,9 +40,29 @@ pub(super) struct States {
     /// and minimization rebuilt its whole diagram through a unique table to merge the two).
     pub(super) initial_indexed: bool,
     pub(super) max: usize,
+    pub(super) budget: MemoryBudget,
 }
 
+/// The bytes a state is counted for: its function's handle, its root and acceptance in the
+/// output, and the slack of their vectors' doubling.
+const STATE_BYTES: u64 = 48;
+
+/// The bytes a transition-diagram node is counted for: the node (12 bytes), its unique-table
+/// slot (8 bytes at most 7/8 full) and the slack of the vector's doubling.
+const DIAGRAM_NODE_BYTES: u64 = 40;
+
 impl States {
+    /// `Ok` while the node table (`table_bytes`), the states and the diagram `out` fit the
+    /// memory budget. Called once per state expanded: a few multiplications.
+    pub(super) fn within_budget(&self, out: &SharedDfa, table_bytes: u64) -> Res<()> {
+        let states = (self.function.len() as u64).saturating_mul(STATE_BYTES);
+        let diagram = (out.diagram.len() as u64).saturating_mul(DIAGRAM_NODE_BYTES);
+        let needed = table_bytes.saturating_add(states).saturating_add(diagram);
+        self.budget
+            .admit("the states and their transition diagram", needed)
+            .map_err(|e| Fail::Error(e.into()))
+    }
+
     /// The leaf of the state whose function is `e`, added if new.
     pub(super) fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
         if let Some(id) = self.index.get(node_id(e)) {

@@ -139,8 +139,7 @@ pub(crate) fn translate_direct(
     // A table too small for the set-up itself (before any state is expanded) starts the run again.
     loop {
         match run.run(ws, arena) {
-            Err(Fail::Full) if ws.grow() => {}
-            Err(Fail::Full) => return Err(TranslateError::OutOfNodes(ws.nodes)),
+            Err(Fail::Full) => ws.grow()?,
             Err(Fail::Error(e)) => return Err(e),
             Ok(done) => return Ok(done),
         }
@@ -201,6 +200,7 @@ impl Run<'_> {
             index,
             initial_indexed,
             max: self.config.max_states,
+            budget: self.config.max_memory,
         };
         let mut out = SharedDfa::default();
         let mut memos = Memos::default();
@@ -219,7 +219,8 @@ impl Run<'_> {
                     next,
                     initial_accepting,
                 );
-                step.map(|()| next += 1)
+                step.and_then(|()| states.within_budget(&out, p.ws.table_bytes()))
+                    .map(|()| next += 1)
             } else {
                 let at = (&mut next, &mut done);
                 expand_all(
@@ -295,6 +296,7 @@ fn expand_all(
 ) -> Res<()> {
     loop {
         p.refresh_if_implied(memos);
+        let table_bytes = p.ws.table_bytes();
         let handle = p.tt.clone();
         let step = handle.with_manager_shared(|m, _| -> Res<Option<usize>> {
             while *next < states.function.len() {
@@ -313,6 +315,7 @@ fn expand_all(
                         out.accepting.push(accepting);
                         out.roots.push(root);
                         *next += 1;
+                        states.within_budget(out, table_bytes)?;
                     }
                     Err(i) => return Ok(Some(i)),
                 }

@@ -49,7 +49,7 @@ pub(super) fn fresh(
     config: &TranslateConfig,
 ) -> (SharedDfa, Construction) {
     translate_direct(
-        &mut Workspace::new(alphabet),
+        &mut Workspace::new(alphabet, config.max_memory),
         arena,
         f,
         alphabet,
@@ -88,7 +88,7 @@ pub(super) fn with_progress_of<T>(
         .collect();
     let memory = memory_of(arena, f).unwrap();
     let has_past = arena.has_past(f);
-    let mut ws = Workspace::new(alphabet);
+    let mut ws = Workspace::new(alphabet, crate::budget::MemoryBudget::UNLIMITED);
     let Ok((mut p, _)) = Progress::new(arena, &mut ws, &fluent_var, &memory, has_past) else {
         panic!("a fresh manager holds the set-up");
     };

@@ -12,7 +12,9 @@
 //! states keep their numbers and the obligations their indices.
 //!
 //! Costs: a move copies every state's function once (a pass over their nodes); the tables grow
-//! 2^16 → 2^28 → ×4, so moves are rare.
+//! 2^16 → 2^28 → ×4, so moves are rare, each no larger than the memory budget affords at
+//! [`NODE_BYTES`] a node (the node and the memos indexed by it): a table that is full at that
+//! size ends the run with the budget's error, before the allocator is asked for more.
 
 use oxidd::bdd::{BDDFunction as Dd, BDDManagerRef};
 use oxidd::util::Ref as DdRef;
@@ -25,6 +27,7 @@ use super::kernel::{DdEdge, Mgr, node_id};
 use super::progression::Progress;
 use super::{Fail, Res};
 use crate::alphabet::Alphabet;
+use crate::budget::MemoryBudget;
 use crate::translate::TranslateError;
 
 /// Node tables: a small one first, then a large one when it fills, then 4× larger. oxidd
@@ -51,15 +54,21 @@ pub(crate) struct Workspace {
     /// Node table size of the next manager, and the largest allowed.
     pub(super) nodes: usize,
     pub(super) max_nodes: usize,
+    /// What the node table may take, counted at [`NODE_BYTES`] a node.
+    pub(super) budget: MemoryBudget,
     pub(super) manager: Option<BDDManagerRef>,
     /// The function of each variable (its level: the manager never reorders).
     pub(super) var: Vec<Dd>,
 }
 
 impl Workspace {
-    /// A workspace for translations over `alphabet` (no manager is made until one is needed).
-    pub(crate) fn new(alphabet: &Alphabet) -> Workspace {
-        Workspace::with_nodes(alphabet, SMALL_NODES, MAX_NODES)
+    /// A workspace for translations over `alphabet` whose node table stays within `budget`
+    /// (no manager is made until one is needed).
+    pub(crate) fn new(alphabet: &Alphabet, budget: MemoryBudget) -> Workspace {
+        let mut ws = Workspace::with_nodes(alphabet, SMALL_NODES, MAX_NODES);
+        ws.nodes = SMALL_NODES.min(affordable_nodes(budget));
+        ws.budget = budget;
+        ws
     }
 
     pub(super) fn with_nodes(alphabet: &Alphabet, nodes: usize, max_nodes: usize) -> Workspace {
@@ -67,6 +76,7 @@ impl Workspace {
             fluents: alphabet.len(),
             nodes,
             max_nodes,
+            budget: MemoryBudget::UNLIMITED,
             manager: None,
             var: Vec::new(),
         }
@@ -108,21 +118,48 @@ impl Workspace {
         Ok(())
     }
 
-    /// Drop the full manager so that the next one is larger; false if it cannot grow.
-    pub(super) fn grow(&mut self) -> bool {
+    /// Drop the full manager so that the next one is larger: as large as the growth rule says,
+    /// but no larger than the memory budget affords ([`NODE_BYTES`] a node); an error when the
+    /// table is at the node limit or the budget affords no larger one.
+    pub(super) fn grow(&mut self) -> Result<(), TranslateError> {
         self.manager = None;
         self.var.clear();
         if self.nodes >= self.max_nodes {
-            return false;
+            return Err(TranslateError::OutOfNodes(self.nodes));
         }
-        let next = if self.nodes < LARGE_NODES {
+        // The small table grows to the large one, any other (a large one, or one the budget
+        // made smaller) four times.
+        let wanted = if self.nodes <= SMALL_NODES {
             LARGE_NODES
         } else {
             self.nodes.saturating_mul(GROWTH)
-        };
-        self.nodes = next.min(self.max_nodes);
-        true
+        }
+        .min(self.max_nodes);
+        let next = wanted.min(affordable_nodes(self.budget));
+        if next <= self.nodes {
+            let needed = (wanted as u64).saturating_mul(NODE_BYTES);
+            self.budget.admit("the BDD node table", needed)?;
+        }
+        self.nodes = next;
+        Ok(())
     }
+
+    /// The bytes the node table and the memos indexed by its nodes may take.
+    pub(super) fn table_bytes(&self) -> u64 {
+        (self.nodes as u64).saturating_mul(NODE_BYTES)
+    }
+}
+
+/// The bytes a node of the table is counted for: the node itself (16 bytes) and the memos of
+/// progression indexed by its id (compositions, acceptance, cuts, the state index), up to 48.
+pub(super) const NODE_BYTES: u64 = 64;
+
+/// The most nodes whose table `budget` affords (at least 16, the smallest table oxidd is
+/// given).
+fn affordable_nodes(budget: MemoryBudget) -> usize {
+    usize::try_from(budget.bytes() / NODE_BYTES)
+        .unwrap_or(usize::MAX)
+        .max(16)
 }
 
 /// State functions outside any manager: nodes children first, each `(level, then, else)` with
@@ -224,9 +261,7 @@ pub(super) fn move_to_larger(p: &mut Progress<'_>, states: &mut States) -> Res<u
     p.forget_progressions();
     let old_first = p.first_var as u32;
     loop {
-        if !p.ws.grow() {
-            return Err(Fail::Error(TranslateError::OutOfNodes(p.ws.nodes)));
-        }
+        p.ws.grow().map_err(Fail::Error)?;
         match rebuild(p, &portable, old_first) {
             Ok((functions, before)) => {
                 let first = if states.initial_indexed { 0 } else { 1 };
@@ -277,7 +312,7 @@ mod tests {
     #[test]
     fn a_full_node_table_is_retried_larger_with_the_same_result() {
         let (_, _, alphabet) = nth_last(0);
-        let roomy = run(&mut Workspace::new(&alphabet), 7).unwrap();
+        let roomy = run(&mut Workspace::new(&alphabet, MemoryBudget::UNLIMITED), 7).unwrap();
         let mut tight = Workspace::with_nodes(&alphabet, 16, 1 << 20);
         let retried = run(&mut tight, 7).unwrap();
         assert!(
@@ -351,10 +386,10 @@ mod tests {
     #[test]
     fn runs_sharing_a_workspace_equal_runs_in_fresh_ones() {
         let (_, _, alphabet) = nth_last(0);
-        let mut shared = Workspace::new(&alphabet);
+        let mut shared = Workspace::new(&alphabet, MemoryBudget::UNLIMITED);
         for n in [3, 1, 4] {
             let a = run(&mut shared, n).unwrap();
-            let b = run(&mut Workspace::new(&alphabet), n).unwrap();
+            let b = run(&mut Workspace::new(&alphabet, MemoryBudget::UNLIMITED), n).unwrap();
             let (a, b) = (
                 minimize_shared(a, Algorithm::Moore),
                 minimize_shared(b, Algorithm::Moore),
