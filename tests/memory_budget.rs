@@ -119,24 +119,24 @@ fn products_stop_at_the_budget() {
 }
 
 /// A budget the construction fits gives the very automaton of the default budget, by both
-/// strategies (compared with each other as well).
+/// strategies.
 #[test]
 fn a_sufficient_budget_changes_nothing() {
     let formula = "G(a -> F b) & F(c & X[!] X[!] d) & (e U f)";
-    let default = bolt(&["translate", formula, "--format", "json"]);
-    assert!(default.status.success());
     for strategy in ["direct", "compositional"] {
+        let args = [
+            "translate",
+            formula,
+            "--format",
+            "json",
+            "--strategy",
+            strategy,
+        ];
+        let default = bolt(&args);
+        assert!(default.status.success(), "{strategy}");
         for budget in ["64M", "2G"] {
-            let args = [
-                "translate",
-                formula,
-                "--format",
-                "json",
-                "--strategy",
-                strategy,
-                "--max-memory",
-                budget,
-            ];
+            let mut args = args.to_vec();
+            args.extend(["--max-memory", budget]);
             let out = bolt(&args);
             assert!(
                 out.status.success(),
@@ -151,7 +151,7 @@ fn a_sufficient_budget_changes_nothing() {
 #[test]
 fn bad_budgets_are_usage_errors() {
     for bad in ["12parsecs", "0", "1.5G", "-1", "M", "99999999999T"] {
-        let out = bolt(&["translate", "F a", "--max-memory", bad]);
+        let out = bolt(&["translate", "F a", &format!("--max-memory={bad}")]);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{bad}: {stderr}");
         assert!(stderr.contains("--max-memory"), "{bad}: {stderr}");

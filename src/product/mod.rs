@@ -96,7 +96,7 @@ pub enum ProductError {
         right: Vec<String>,
     },
     /// The product would have more states than the configured limit.
-    #[error("the product has more than {limit} states")]
+    #[error("the product has more than {limit} states: raise --max-states or simplify the formula")]
     TooManyStates {
         /// The limit that was exceeded.
         limit: usize,

@@ -12,7 +12,7 @@
 //! states keep their numbers and the obligations their indices.
 //!
 //! Costs: a move copies every state's function once (a pass over their nodes); the tables grow
-//! 2^16 → 2^28 → ×4, so moves are rare, each no larger than the memory budget affords at
+//! 2^16 → 2^28 → ×4, so moves are rare, each no larger than half the memory budget affords at
 //! [`NODE_BYTES`] a node (the node and the memos indexed by it): a table that is full at that
 //! size ends the run with the budget's error, before the allocator is asked for more.
 
@@ -119,7 +119,7 @@ impl Workspace {
     }
 
     /// Drop the full manager so that the next one is larger: as large as the growth rule says,
-    /// but no larger than the memory budget affords ([`NODE_BYTES`] a node); an error when the
+    /// but no larger than half the memory budget affords ([`NODE_BYTES`] a node); an error when the
     /// table is at the node limit or the budget affords no larger one.
     pub(super) fn grow(&mut self) -> Result<(), TranslateError> {
         self.manager = None;
@@ -154,10 +154,10 @@ impl Workspace {
 /// progression indexed by its id (compositions, acceptance, cuts, the state index), up to 48.
 pub(super) const NODE_BYTES: u64 = 64;
 
-/// The most nodes whose table `budget` affords (at least 16, the smallest table oxidd is
-/// given).
+/// The most nodes whose table half of `budget` affords (the other half is for the states and
+/// the transition diagram), at least 16, the smallest table oxidd is given.
 fn affordable_nodes(budget: MemoryBudget) -> usize {
-    usize::try_from(budget.bytes() / NODE_BYTES)
+    usize::try_from(budget.bytes() / 2 / NODE_BYTES)
         .unwrap_or(usize::MAX)
         .max(16)
 }
