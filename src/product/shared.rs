@@ -171,6 +171,12 @@ impl Builder<'_> {
             });
         }
         let id = self.keys.len() as u32;
+        if self.keys.len() == self.keys.capacity() {
+            // Doubled, reserved fallibly: the allocator's refusal is the budget's error.
+            let more = self.keys.len().max(64);
+            self.budget
+                .reserve(&mut self.keys, more, 0, "the product's states")?;
+        }
         self.keys.push(key);
         match key {
             Key::Pair(x, y) => self.index.insert(x, y, id),

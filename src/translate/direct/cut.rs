@@ -63,6 +63,19 @@ impl States {
             .map_err(|e| Fail::Error(e.into()))
     }
 
+    /// Room for one more state's function: when the vector is full it doubles, reserved
+    /// fallibly, so that the allocator's refusal is the budget's error.
+    fn make_room(&mut self) -> Res<()> {
+        let len = self.function.len();
+        if len < self.function.capacity() {
+            return Ok(());
+        }
+        let what = "the states' functions";
+        self.budget
+            .reserve(&mut self.function, len.max(64), 0, what)
+            .map_err(|e| Fail::Error(e.into()))
+    }
+
     /// The leaf of the state whose function is `e`, added if new.
     pub(super) fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
         if let Some(id) = self.index.get(node_id(e)) {
@@ -71,6 +84,7 @@ impl States {
         if self.function.len() >= self.max {
             return Err(Fail::Error(TranslateError::TooManyStates(self.max)));
         }
+        self.make_room()?;
         let id = self.function.len() as u32;
         self.function.push(Dd::from_edge_ref(m, e));
         self.index.insert(node_id(e), id);
@@ -88,6 +102,10 @@ impl States {
                 Some(id) => Ok(Ref::leaf(id)),
                 None => Err(Fail::Error(TranslateError::TooManyStates(self.max))),
             };
+        }
+        if let Err(full) = self.make_room() {
+            m.drop_edge(e);
+            return Err(full);
         }
         let id = self.function.len() as u32;
         self.index.insert(node_id(e.borrowed()), id);
