@@ -176,7 +176,7 @@ impl fmt::Display for Human {
             let whole = self.0 >> shift;
             if whole > 0 {
                 let value = self.0 as f64 / (1u64 << shift) as f64;
-                return if self.0 % (1 << shift) == 0 {
+                return if self.0.is_multiple_of(1 << shift) {
                     write!(f, "{whole} {unit}")
                 } else {
                     write!(f, "{value:.1} {unit}")

@@ -27,7 +27,7 @@ use super::kernel::{DdEdge, Mgr, node_id};
 use super::progression::Progress;
 use super::{Fail, Res};
 use crate::alphabet::Alphabet;
-use crate::budget::MemoryBudget;
+use crate::budget::{MemoryBudget, OutOfMemory};
 use crate::translate::TranslateError;
 
 /// Node tables: a small one first, then a large one when it fills, then 4× larger. oxidd
@@ -137,8 +137,14 @@ impl Workspace {
         .min(self.max_nodes);
         let next = wanted.min(affordable_nodes(self.budget));
         if next <= self.nodes {
-            let needed = (wanted as u64).saturating_mul(NODE_BYTES);
-            self.budget.admit("the BDD node table", needed)?;
+            // The table may take half the budget, so a table of `wanted` nodes needs twice
+            // its bytes: more than the budget, since `wanted` is past what half of it affords.
+            return Err(OutOfMemory {
+                what: "the BDD node table with as much again for its states",
+                needed: (wanted as u64).saturating_mul(2 * NODE_BYTES),
+                budget: self.budget,
+            }
+            .into());
         }
         self.nodes = next;
         Ok(())
@@ -381,6 +387,30 @@ mod tests {
             run(&mut ws, 9),
             Err(TranslateError::OutOfNodes(64))
         ));
+    }
+
+    /// A table that half the budget cannot make larger ends the run with the budget's error
+    /// (neither the node limit's nor a retry at the same size); a budget that suffices changes
+    /// nothing.
+    #[test]
+    fn a_node_table_past_the_budget_is_the_budget_error() {
+        let (_, _, alphabet) = nth_last(0);
+        let mut ws = Workspace::new(&alphabet, MemoryBudget::of_bytes(1 << 20));
+        match run(&mut ws, 12) {
+            Err(TranslateError::OutOfMemory(e)) => {
+                assert!(e.needed > 1 << 20, "{e}");
+                assert!(ws.nodes <= (1 << 20) / 2 / NODE_BYTES as usize);
+            }
+            other => panic!("{:?}", other.map(|d| d.num_states())),
+        }
+        let roomy = run(&mut Workspace::new(&alphabet, MemoryBudget::UNLIMITED), 9).unwrap();
+        let budgeted = run(
+            &mut Workspace::new(&alphabet, MemoryBudget::of_bytes(1 << 30)),
+            9,
+        );
+        let budgeted = budgeted.unwrap();
+        assert_eq!(budgeted.roots, roomy.roots);
+        assert_eq!(budgeted.diagram.nodes(), roomy.diagram.nodes());
     }
 
     #[test]
