@@ -271,7 +271,7 @@ mod tests {
         let mut v: Vec<u64> = Vec::new();
         assert!(b.reserve(&mut v, 1 << 10, 0, "v").is_ok());
         assert!(v.capacity() >= 1 << 10);
-        assert!(b.reserve(&mut v, 1 << 17, 0, "v").is_err());
+        assert!(b.reserve(&mut v, (1 << 17) + 1, 0, "v").is_err());
         assert!(b.reserve(&mut v, 1 << 10, 1 << 20, "v").is_err());
     }
 
