@@ -114,7 +114,7 @@ fn products_stop_at_the_budget() {
     let (out, _) = bolt_limited(dir.path(), &args, Duration::from_secs(120));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("the product needs"), "{stderr}");
+    assert!(stderr.contains("the product"), "{stderr}");
     assert!(out.stdout.is_empty());
 }
 

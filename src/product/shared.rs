@@ -143,7 +143,9 @@ impl Builder<'_> {
         let diagram = (self.diagram.len() as u64).saturating_mul(DIAGRAM_NODE_BYTES);
         let tables = self.index.bytes().saturating_add(self.memo.bytes());
         let needed = states.saturating_add(diagram).saturating_add(tables);
-        Ok(self.budget.admit("the product", needed)?)
+        Ok(self
+            .budget
+            .admit("the product (states, diagram, pair tables)", needed)?)
     }
 
     fn key(&self, x: u32, y: u32) -> Key {
@@ -175,7 +177,7 @@ impl Builder<'_> {
             // Doubled, reserved fallibly: the allocator's refusal is the budget's error.
             let more = self.keys.len().max(64);
             self.budget
-                .reserve(&mut self.keys, more, 0, "the product's states")?;
+                .reserve(&mut self.keys, more, 0, "the product's state table")?;
         }
         self.keys.push(key);
         match key {

@@ -59,7 +59,7 @@ impl States {
         let diagram = (out.diagram.len() as u64).saturating_mul(DIAGRAM_NODE_BYTES);
         let needed = table_bytes.saturating_add(states).saturating_add(diagram);
         self.budget
-            .admit("the states and their transition diagram", needed)
+            .admit("the construction (node table, states, diagram)", needed)
             .map_err(|e| Fail::Error(e.into()))
     }
 
@@ -70,7 +70,7 @@ impl States {
         if len < self.function.capacity() {
             return Ok(());
         }
-        let what = "the states' functions";
+        let what = "the state table";
         self.budget
             .reserve(&mut self.function, len.max(64), 0, what)
             .map_err(|e| Fail::Error(e.into()))
