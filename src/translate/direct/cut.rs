@@ -23,7 +23,8 @@ use super::kernel::{DdEdge, ITE_ABOVE_DEPTH, Mgr, Stop, compose, ite_above, leve
 use super::node_map::{NodeIndex, NodeMap, TripleMap};
 use super::progression::Progress;
 use super::{Fail, Memos, Res};
-use crate::automaton::diagram::{Diagram, Ref};
+use crate::automaton::diagram::{Diagram, Ref, SharedDfa};
+use crate::budget::MemoryBudget;
 use crate::translate::TranslateError;
 
 /// The states found so far, by their function; state 0 (the initial state) is kept apart from
@@ -39,9 +40,42 @@ pub(super) struct States {
     /// and minimization rebuilt its whole diagram through a unique table to merge the two).
     pub(super) initial_indexed: bool,
     pub(super) max: usize,
+    pub(super) budget: MemoryBudget,
 }
 
+/// The bytes a state is counted for: its function's handle, its root and acceptance in the
+/// output, and the slack of their vectors' doubling.
+const STATE_BYTES: u64 = 48;
+
+/// The bytes a transition-diagram node is counted for: the node (12 bytes), its unique-table
+/// slot (8 bytes at most 7/8 full) and the slack of the vector's doubling.
+const DIAGRAM_NODE_BYTES: u64 = 40;
+
 impl States {
+    /// `Ok` while the node table (`table_bytes`), the states and the diagram `out` fit the
+    /// memory budget. Called once per state expanded: a few multiplications.
+    pub(super) fn within_budget(&self, out: &SharedDfa, table_bytes: u64) -> Res<()> {
+        let states = (self.function.len() as u64).saturating_mul(STATE_BYTES);
+        let diagram = (out.diagram.len() as u64).saturating_mul(DIAGRAM_NODE_BYTES);
+        let needed = table_bytes.saturating_add(states).saturating_add(diagram);
+        self.budget
+            .admit("the construction (node table, states, diagram)", needed)
+            .map_err(|e| Fail::Error(e.into()))
+    }
+
+    /// Room for one more state's function: when the vector is full it doubles, reserved
+    /// fallibly, so that the allocator's refusal is the budget's error.
+    fn make_room(&mut self) -> Res<()> {
+        let len = self.function.len();
+        if len < self.function.capacity() {
+            return Ok(());
+        }
+        let what = "the state table";
+        self.budget
+            .reserve(&mut self.function, len.max(64), 0, what)
+            .map_err(|e| Fail::Error(e.into()))
+    }
+
     /// The leaf of the state whose function is `e`, added if new.
     pub(super) fn leaf<'id>(&mut self, m: &Mgr<'id>, e: DdRef<'_, DdEdge<'id>>) -> Res<Ref> {
         if let Some(id) = self.index.get(node_id(e)) {
@@ -50,6 +84,7 @@ impl States {
         if self.function.len() >= self.max {
             return Err(Fail::Error(TranslateError::TooManyStates(self.max)));
         }
+        self.make_room()?;
         let id = self.function.len() as u32;
         self.function.push(Dd::from_edge_ref(m, e));
         self.index.insert(node_id(e), id);
@@ -67,6 +102,10 @@ impl States {
                 Some(id) => Ok(Ref::leaf(id)),
                 None => Err(Fail::Error(TranslateError::TooManyStates(self.max))),
             };
+        }
+        if let Err(full) = self.make_room() {
+            m.drop_edge(e);
+            return Err(full);
         }
         let id = self.function.len() as u32;
         self.index.insert(node_id(e.borrowed()), id);
