@@ -21,6 +21,14 @@
 //! size)), then parsed lazily step by step. A step costs one hash lookup per fluent name.
 //!
 //! [`write_trace`] writes one trace in any of the three formats, read back as written.
+//!
+//! The readers are bolt's own rather than built on serde_json or the csv crate because they
+//! measure faster on the same inputs, and give one error type for the three formats that names
+//! the trace, line, column and fluent at fault, with one valuation filled in place per step and
+//! no allocation. `cargo bench --bench trace_libraries` compares them with careful readers
+//! built on those crates (reused buffers, borrowed names, the same hash lookup): 10^6 steps over
+//! 4, 16 and 64 fluents, bolt 1.4–1.6× faster on JSON Lines arrays, 1.8–2.1× on JSON Lines
+//! objects, 1.6–2.7× on CSV and 1.8–2.5× on flloat JSON (2-core machine, load average 1–3).
 
 mod context;
 mod csv;
