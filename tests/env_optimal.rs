@@ -1,8 +1,7 @@
 //! Exact breadth-first search over (environment state × DFA states) for the small
 //! environments: the shortest action sequence after which every DFA of the default spec
-//! accepts. The expected lengths are those computed independently in
-//! `/work/shared/reference/environments.md` (Manhattan tours plus one action per bip, get and
-//! deliver); the plan found is then replayed through a [`Bolt`] (whose compiled tables are
+//! accepts. The expected lengths are computed by hand, independently of the search (Manhattan
+//! tours plus one action per bip, get and deliver; see docs/environments.md); the plan found is then replayed through a [`Bolt`] (whose compiled tables are
 //! another implementation of the DFA step) and must end the episode with the goal reward.
 
 use std::collections::VecDeque;
