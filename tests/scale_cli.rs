@@ -229,13 +229,13 @@ fn a_spec_document_scales_along_its_parameter() {
 #[test]
 fn a_timeout_kills_the_child_and_ends_the_family() {
     let dir = out_dir("timeout");
-    // conj_f 16 has 65,536 states: many seconds of work, far over the half-second limit.
+    // counter 17 has 262,145 states: seconds of construction, far over the half-second limit.
     let o = bolt(&[
         "scale",
-        "conj_f",
+        "counter",
         "xn",
         "--n",
-        "1,16,17",
+        "1,17,18",
         "--timeout",
         "0.5",
         "--repeat",
@@ -249,13 +249,13 @@ fn a_timeout_kills_the_child_and_ends_the_family() {
         .iter()
         .map(|r| (cell(r, "subject"), cell(r, "n"), cell(r, "status")))
         .collect();
-    assert_eq!(got[0], ("conj_f", "1", "ok"));
-    assert_eq!(got[1], ("conj_f", "16", "timeout"));
+    assert_eq!(got[0], ("counter", "1", "ok"));
+    assert_eq!(got[1], ("counter", "17", "timeout"));
     assert_eq!(cell(&rows[1], "states"), "");
-    // 17 is not tried; xn goes on (its members are tiny).
+    // 18 is not tried; xn goes on (its members are tiny).
     assert_eq!(
         &got[2..],
-        [("xn", "1", "ok"), ("xn", "16", "ok"), ("xn", "17", "ok")]
+        [("xn", "1", "ok"), ("xn", "17", "ok"), ("xn", "18", "ok")]
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
