@@ -315,6 +315,8 @@ pub fn config(
         minimization: minimization.parse().map_err(errors::bad_option)?,
         order: VariableOrder::FirstAppearance,
         max_states,
+        // The memory budget of the command line's default: half the machine's or cgroup's.
+        ..TranslateConfig::default()
     })
 }
 
