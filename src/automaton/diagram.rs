@@ -32,7 +32,7 @@ pub(crate) struct Ref(u32);
 
 impl Ref {
     /// The leaf of state `target`.
-    pub(crate) fn leaf(target: u32) -> Ref {
+    pub(crate) const fn leaf(target: u32) -> Ref {
         debug_assert!(target < LEAF);
         Ref(target | LEAF)
     }

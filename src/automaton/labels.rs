@@ -7,23 +7,21 @@
 //! path follows from counting paths top-down through the state's nodes, and their cubes come
 //! from one walk of the nodes reached by a single path (a tree).
 //!
-//! A target reached by several paths gets a cover built bottom-up over the nodes that reach it
-//! (found upwards through parent lists): the cover of a node testing `v` is made from its
-//! children's covers `A` (false side) and `B` (true side) by pulling up what holds on both
-//! sides: cubes in both `A` and `B` are kept once without `v`; a cube of one side whose rest
-//! (all but its first literal) is a cube of the other side is kept without `v` (it lies inside
-//! that cube); when one side is the target itself (the cube `true`), every cube of the other
-//! side holds on both sides and is kept without `v`; the rest get the literal `¬v` or `v`. The cover of a node is a function of the node's indicator
-//! function alone (nodes with equal indicators get equal covers, by induction from the leaves),
-//! so sub-covers shared by both children are found by comparing cubes, and a disjunction over
-//! independent parts stays one cube per part: the letters leading from `G(p_i → (q_i U r_i))`'s
-//! initial state to its rejecting sink are 12 cubes `p_i & !q_i & !r_i` for n = 12, where the
-//! paths are 5.6 million. Cubes of one label may overlap; labels of one state never do.
+//! A target reached by several paths gets an irredundant cover of prime cubes (Minato–Morreale,
+//! [`super::isop`]) of its indicator function: the function that is true on the letters leading
+//! there, rebuilt in a scratch diagram from the nodes that reach the target (found upwards
+//! through parent lists). No cube of such a label can be dropped or widened, so a disjunction
+//! over independent parts is one cube per part: the letters leading from
+//! `G(p_i → (q_i U r_i))`'s initial state to its rejecting sink are the 12 cubes
+//! `p_i & !q_i & !r_i` for n = 12, where the paths are 5.6 million; Breakout's "a brick above a
+//! hole" over 128 columns is 1,143 two-literal cubes, where its prime implicants are 72,018.
+//! Cubes of one label may overlap; labels of one state never do.
 //!
-//! Cost per multi-path target: O(its ancestors × cover sizes) (cubes are shared tails, so adding
-//! a literal is O(1)); nothing is kept between targets.
+//! Cost per multi-path target: the target's ancestors once, then the cover's (see
+//! [`super::isop`]); nothing is kept between targets.
 
 use super::diagram::{Diagram, Ref, Walk};
+use super::isop::{self, Isop};
 
 /// A literal: `var << 1 | value`.
 pub(crate) fn literal_var(lit: u32) -> u16 {
@@ -54,17 +52,6 @@ impl<'a> Cubes<'a> {
     }
 }
 
-/// A cube as a chain: its first literal and the rest; [`TRUE`] ends every chain.
-#[derive(Clone, Copy)]
-struct Cell {
-    lit: u32,
-    tail: u32,
-    hash: u64,
-}
-
-/// The empty cube.
-const TRUE: u32 = 0;
-
 /// How many paths reach a node: none, one, or several.
 const MANY: u8 = 2;
 
@@ -86,12 +73,9 @@ pub(crate) struct Labeller {
     mark: Vec<u32>,
     generation: u32,
     ancestors: Vec<u32>,
-    cover: Vec<(u32, u32)>,
-    ids: Vec<u32>,
-    cells: Vec<Cell>,
-    keyed: Vec<(u64, u32)>,
-    keyed_hi: Vec<(u64, u32)>,
-    common: Vec<bool>,
+    /// Per local node: its indicator function in `isop`'s scratch diagram.
+    indicator: Vec<Ref>,
+    isop: Isop,
     lits: Vec<u32>,
     ends: Vec<u32>,
 }
@@ -114,12 +98,8 @@ impl Labeller {
             mark: Vec::new(),
             generation: 0,
             ancestors: Vec::new(),
-            cover: Vec::new(),
-            ids: Vec::new(),
-            cells: Vec::new(),
-            keyed: Vec::new(),
-            keyed_hi: Vec::new(),
-            common: Vec::new(),
+            indicator: Vec::new(),
+            isop: Isop::default(),
             lits: Vec::new(),
             ends: Vec::new(),
         }
@@ -326,12 +306,12 @@ impl Labeller {
         self.mark.clear();
         self.mark.resize(n, 0);
         self.generation = 0;
-        self.cover.clear();
-        self.cover.resize(n, (0, 0));
+        self.indicator.clear();
+        self.indicator.resize(n, isop::FALSE);
     }
 
-    /// The cover of the leaf at position `leaf` (see the module documentation), into `lits`
-    /// and `ends`.
+    /// The irredundant cover of the leaf at position `leaf` (see the module documentation),
+    /// into `lits` and `ends`.
     fn multi_path_cover(&mut self, diagram: &Diagram, leaf: usize, target: u32) {
         self.generation += 1;
         let g = self.generation;
@@ -355,174 +335,39 @@ impl Labeller {
                 }
             }
         }
-        // Children before parents: the walk's post-order.
-        self.ancestors.sort_unstable();
-        self.cells.clear();
-        self.cells.push(Cell {
-            lit: u32::MAX,
-            tail: u32::MAX,
-            hash: 0x9e37_79b9_7f4a_7c15,
-        });
-        self.ids.clear();
-        let ancestors = std::mem::take(&mut self.ancestors);
-        for &a in &ancestors {
+        // Children before parents: the walk's post-order, by a scan of the marks when the
+        // ancestors are a large part of the state's nodes, by sorting them otherwise.
+        let n = self.walk.order.len();
+        if self.ancestors.len() * 16 > n {
+            self.ancestors.clear();
+            self.ancestors
+                .extend((0..n as u32).filter(|&a| self.mark[a as usize] == g));
+        } else {
+            self.ancestors.sort_unstable();
+        }
+        self.isop.clear();
+        for &a in &self.ancestors {
             let node = diagram.node(Ref::node(self.walk.order[a as usize]));
-            let side = |c: Ref, this: &Labeller| -> (u32, u32, bool) {
-                match c.target() {
-                    Some(t) if t == target => (0, 0, true),
-                    Some(_) => (0, 0, false),
-                    None => {
-                        let local = this.walk.local[c.index()] as usize;
-                        if this.mark[local] == g {
-                            let (s, e) = this.cover[local];
-                            (s, e, false)
-                        } else {
-                            (0, 0, false)
-                        }
+            let side = |c: Ref| match c.target() {
+                Some(t) if t == target => isop::TRUE,
+                Some(_) => isop::FALSE,
+                None => {
+                    let local = self.walk.local[c.index()] as usize;
+                    if self.mark[local] == g {
+                        self.indicator[local]
+                    } else {
+                        isop::FALSE
                     }
                 }
             };
-            let lo = side(node.lo, self);
-            let hi = side(node.hi, self);
-            let start = self.ids.len() as u32;
-            self.combine(node.var, lo, hi);
-            self.cover[a as usize] = (start, self.ids.len() as u32);
+            let (lo, hi) = (side(node.lo), side(node.hi));
+            self.indicator[a as usize] = self.isop.bdd.mk(node.var, lo, hi);
         }
-        self.ancestors = ancestors;
         let root = self.walk.order.len() - 1;
-        let (s, e) = self.cover[root];
         self.lits.clear();
         self.ends.clear();
-        for k in s..e {
-            let mut c = self.ids[k as usize];
-            while c != TRUE {
-                let cell = self.cells[c as usize];
-                self.lits.push(cell.lit);
-                c = cell.tail;
-            }
-            self.ends.push(self.lits.len() as u32);
-        }
-    }
-
-    fn cell(&mut self, lit: u32, tail: u32) -> u32 {
-        let mut h =
-            (self.cells[tail as usize].hash ^ u64::from(lit)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        h ^= h >> 31;
-        self.cells.push(Cell { lit, tail, hash: h });
-        self.cells.len() as u32 - 1
-    }
-
-    fn same_cube(&self, mut x: u32, mut y: u32) -> bool {
-        loop {
-            if x == y {
-                return true;
-            }
-            if x == TRUE || y == TRUE {
-                return false;
-            }
-            let (a, b) = (self.cells[x as usize], self.cells[y as usize]);
-            if a.hash != b.hash || a.lit != b.lit {
-                return false;
-            }
-            x = a.tail;
-            y = b.tail;
-        }
-    }
-
-    /// Append to `ids` the cover of a node testing `var` whose false side has cover
-    /// `ids[lo.0 .. lo.1]` (or is the target itself when `lo.2`) and true side likewise.
-    fn combine(&mut self, var: u16, lo: (u32, u32, bool), hi: (u32, u32, bool)) {
-        let neg = u32::from(var) << 1;
-        let pos = neg | 1;
-        match (lo, hi) {
-            ((_, _, true), (s, e, _)) => {
-                let c = self.cell(neg, TRUE);
-                self.ids.push(c);
-                for k in s..e {
-                    let id = self.ids[k as usize];
-                    self.ids.push(id);
-                }
-            }
-            ((s, e, _), (_, _, true)) => {
-                for k in s..e {
-                    let id = self.ids[k as usize];
-                    self.ids.push(id);
-                }
-                let c = self.cell(pos, TRUE);
-                self.ids.push(c);
-            }
-            ((ls, le, _), (hs, he, _)) if ls == le || hs == he => {
-                let (s, e, lit) = if ls == le {
-                    (hs, he, pos)
-                } else {
-                    (ls, le, neg)
-                };
-                for k in s..e {
-                    let id = self.ids[k as usize];
-                    let c = self.cell(lit, id);
-                    self.ids.push(c);
-                }
-            }
-            ((ls, le, _), (hs, he, _)) => {
-                // Cubes on both sides hold whatever `var` is; so does a cube whose rest (all
-                // but its first literal) is a cube of the other side. Found by hash, then
-                // compared.
-                let keyed = |out: &mut Vec<(u64, u32)>, cells: &[Cell], ids: &[u32], s, e| {
-                    out.clear();
-                    out.extend((s..e).map(|k: u32| (cells[ids[k as usize] as usize].hash, k)));
-                    out.sort_unstable();
-                };
-                keyed(&mut self.keyed, &self.cells, &self.ids, ls, le);
-                keyed(&mut self.keyed_hi, &self.cells, &self.ids, hs, he);
-                self.common.clear();
-                self.common.resize((le - ls + he - hs) as usize, false);
-                for k in hs..he {
-                    let id = self.ids[k as usize];
-                    let taken = |j: u32, this: &Labeller| this.common[(j - ls) as usize];
-                    if let Some(j) = self.find(&self.keyed, id, taken) {
-                        self.common[(j - ls) as usize] = true;
-                        self.common[(le - ls + k - hs) as usize] = true;
-                    }
-                }
-                for k in ls..le {
-                    let id = self.ids[k as usize];
-                    let tail = self.cells[id as usize].tail;
-                    let kept = self.common[(k - ls) as usize]
-                        || self.find(&self.keyed_hi, tail, |_, _| false).is_some();
-                    let c = if kept { id } else { self.cell(neg, id) };
-                    self.ids.push(c);
-                }
-                for k in hs..he {
-                    if !self.common[(le - ls + k - hs) as usize] {
-                        let id = self.ids[k as usize];
-                        let tail = self.cells[id as usize].tail;
-                        let kept = self.find(&self.keyed, tail, |_, _| false).is_some();
-                        let c = if kept { id } else { self.cell(pos, id) };
-                        self.ids.push(c);
-                    }
-                }
-            }
-        }
-    }
-
-    /// The index (into `ids`) of a cube in `keyed` (hashes and indices, sorted) equal to cube
-    /// `id` and not `taken`.
-    fn find(
-        &self,
-        keyed: &[(u64, u32)],
-        id: u32,
-        taken: impl Fn(u32, &Labeller) -> bool,
-    ) -> Option<u32> {
-        if id == u32::MAX {
-            return None;
-        }
-        let h = self.cells[id as usize].hash;
-        let from = keyed.partition_point(|&(kh, _)| kh < h);
-        keyed[from..]
-            .iter()
-            .take_while(|&&(kh, _)| kh == h)
-            .find(|&&(_, j)| !taken(j, self) && self.same_cube(self.ids[j as usize], id))
-            .map(|&(_, j)| j)
+        self.isop
+            .cover(self.indicator[root], &mut self.lits, &mut self.ends);
     }
 }
 
@@ -584,8 +429,10 @@ mod tests {
         assert_eq!(got, want);
     }
 
-    /// Every label's cubes cover exactly the letters that lead to its target (checked on every
-    /// letter), on translated DFAs whose states reach targets by several paths.
+    /// Every label's cubes cover exactly the letters that lead to its target, and none can be
+    /// dropped (each covers a letter no other cube of its label covers), checked on every letter,
+    /// on translated DFAs whose states reach targets by several paths (the Breakout rule "a
+    /// brick only above a full row" over 4 × 2 and 3 × 4 bricks among them).
     #[test]
     fn labels_cover_exactly_the_letters_of_their_target() {
         for text in [
@@ -593,6 +440,8 @@ mod tests {
             "G(p1 -> (q1 U r1)) & G(p2 -> (q2 U r2))",
             "F((a & b) | (c & d))",
             "(a U b) | G(c -> X d)",
+            "G((b12 | b22 | b32 | b42) -> (b11 & b21 & b31 & b41))",
+            "G((b12 | b22 | b32) -> (b11 & b21 & b31)) & G((b13 | b23 | b33) -> (b12 & b22 & b32)) & G((b14 | b24 | b34) -> (b13 & b23 & b33))",
         ] {
             let mut arena = Arena::new();
             let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
@@ -615,6 +464,24 @@ mod tests {
                         .map(|&(t, _)| t)
                         .collect();
                     assert_eq!(hit, vec![dfa.step(s, &letter).0], "{text}");
+                }
+                for (t, cubes) in &edges {
+                    for (i, cube) in cubes.iter().enumerate() {
+                        let needed = (0..1u32 << n).any(|bits| {
+                            let letter: Vec<bool> = (0..n).map(|i| bits >> i & 1 == 1).collect();
+                            let holds = |c: &[u32]| {
+                                c.iter().all(|&l| {
+                                    letter[literal_var(l) as usize] == literal_value(l)
+                                })
+                            };
+                            holds(cube)
+                                && !cubes
+                                    .iter()
+                                    .enumerate()
+                                    .any(|(j, other)| j != i && holds(other))
+                        });
+                        assert!(needed, "{text}: a redundant cube into {t}");
+                    }
                 }
             }
         }

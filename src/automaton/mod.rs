@@ -31,6 +31,7 @@ pub(crate) mod bdd_util;
 mod builder;
 pub(crate) mod diagram;
 mod guards;
+mod isop;
 pub(crate) mod labels;
 mod queries;
 
