@@ -131,6 +131,9 @@ impl Labeller {
         let multi = self.leaf_paths.contains(&MANY);
         if multi {
             self.parent_lists(diagram);
+            // The covers of one state's targets share sub-functions (the same condition on
+            // other fluents under different tests), so they share one scratch diagram and memo.
+            self.isop.clear();
         }
         for leaf in 0..self.walk.leaves.len() {
             let target = self.walk.leaves[leaf];
@@ -345,7 +348,6 @@ impl Labeller {
         } else {
             self.ancestors.sort_unstable();
         }
-        self.isop.clear();
         for &a in &self.ancestors {
             let node = diagram.node(Ref::node(self.walk.order[a as usize]));
             let side = |c: Ref| match c.target() {
