@@ -43,8 +43,11 @@ fn plan() -> Vec<(String, usize, &'static [&'static str])> {
         ("xn", 20, all),
         ("nth_last", 10, all),
         ("breakout_r2", 10, all),
+        ("breakout_r2", 128, all),
         ("breakout_r3", 10, all),
+        ("breakout_r3", 128, all),
         ("breakout_ev_r2", 10, all),
+        ("breakout_ev_r2", 64, all),
         ("sapientino", 10, all),
     ]
     .into_iter()

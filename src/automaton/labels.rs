@@ -472,9 +472,8 @@ mod tests {
                         let needed = (0..1u32 << n).any(|bits| {
                             let letter: Vec<bool> = (0..n).map(|i| bits >> i & 1 == 1).collect();
                             let holds = |c: &[u32]| {
-                                c.iter().all(|&l| {
-                                    letter[literal_var(l) as usize] == literal_value(l)
-                                })
+                                c.iter()
+                                    .all(|&l| letter[literal_var(l) as usize] == literal_value(l))
                             };
                             holds(cube)
                                 && !cubes
