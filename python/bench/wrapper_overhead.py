@@ -1,7 +1,7 @@
 """The restraining wrapper's cost per environment step, and a temprl-style comparison, on
 Taxi-v3, printed as a table.
 
-    python bench/wrapper_overhead.py [--steps 200000] [--repeat 5]
+    python bench/wrapper_overhead.py [--steps 200000] [--repeat 5] [--clock wall|cpu]
 
 Rows (env steps per second and µs per step, medians of `--repeat` alternating runs of the same
 pre-drawn actions):
@@ -100,21 +100,25 @@ class PythomataWrapper(gymnasium.Wrapper):
         return (obs, tuple(self.states)), reward, terminated, truncated, info
 
 
-def run(env, actions) -> float:
+def run(env, actions, clock) -> float:
     env.reset(seed=0)
-    start = time.perf_counter()
+    start = clock()
     for a in actions:
         _, _, terminated, truncated, _ = env.step(a)
         if terminated or truncated:
             env.reset()
-    return time.perf_counter() - start
+    return clock() - start
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=200_000)
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument(
+        "--clock", choices=("wall", "cpu"), default="wall",
+        help="wall: elapsed time; cpu: this process's CPU time (steadier on a loaded machine)")
     args = parser.parse_args()
+    clock = time.perf_counter if args.clock == "wall" else time.process_time
     actions = [int(a) for a in np.random.default_rng(0).integers(0, 6, size=args.steps)]
     constant = frozenset({"in_taxi"})
     spec = bolt.Spec(SPEC)
@@ -135,7 +139,7 @@ def main() -> None:
     for _ in range(args.repeat):
         for name, env in envs.items():
             k = pythomata_steps if name.startswith("pythomata") else args.steps
-            times[name].append(run(env, actions[:k]) / k)
+            times[name].append(run(env, actions[:k], clock) / k)
     print(f"{'environment':32} {'steps/s':>10} {'µs/step':>8} {'overhead µs':>11}")
     for name, ts in times.items():
         bare = statistics.median(times["bare null env" if "null" in name else "bare Taxi-v3"])
