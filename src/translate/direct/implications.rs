@@ -1,10 +1,10 @@
 //! Obligations and the implications between them.
 //!
 //! An obligation is a formula with a kind ([`Kind`]), one BDD variable each. When obligation `a`
-//! implies obligation `b` at every position with a letter (checked syntactically, soundly,
-//! by [`implies_at_letters`]), only assignments with `a → b` occur, and an obligation enters a
-//! BDD as its *closed literal*: its variable or'ed with the obligations known, transitively, to
-//! imply it. A function built from closed literals is unchanged when each variable is replaced by
+//! implies obligation `b` at every position with a letter (checked syntactically, soundly, by
+//! [`implies_at_letters`](super::entailment::implies_at_letters)), only assignments with
+//! `a → b` occur, and an obligation enters a BDD as its *closed literal*: its variable or'ed
+//! with the obligations known, transitively, to imply it. A function built from closed literals is unchanged when each variable is replaced by
 //! its closed literal, so two states that agree on every assignment consistent with the
 //! implications are the same BDD and so one state — nested untils would otherwise give 2^n
 //! propositionally distinct states.
@@ -30,6 +30,7 @@ use oxidd::{BooleanFunction, Function};
 use rustc_hash::FxHashMap;
 
 use super::Res;
+use super::entailment::{IMPLICATION_DEPTH, Side, implies_at_letters, reach};
 use super::kernel::node_id;
 use super::progression::Progress;
 use crate::syntax::{Arena, Formula, Node};
@@ -43,9 +44,6 @@ pub(super) enum Kind {
     Weak,
     Plain,
 }
-
-/// How many steps down the two formulas [`implies_at_letters`] takes before it gives up.
-pub(super) const IMPLICATION_DEPTH: u32 = 8;
 
 /// The implications known between obligations, and an index that finds the pairs worth
 /// checking without trying every pair.
@@ -92,52 +90,6 @@ impl Tarjan {
         self.on_stack[v] = true;
         self.calls.push((v, 0));
     }
-}
-
-/// The two directions of [`Implications`]' reach.
-#[derive(Clone, Copy)]
-pub(super) enum Side {
-    /// From the implying formula: into a conjunct, under `G`, `F`, `X[!]` and `WX`, to the
-    /// second operand of `U`, `R` and `M`.
-    Down,
-    /// From the implied formula: into a disjunct, under `F`, `G`, `X[!]` and `WX`, to the
-    /// second operand of `U` and `W`.
-    Up,
-}
-
-/// The nodes `f` reaches on `side` within [`IMPLICATION_DEPTH`] steps, and whether one of them
-/// is the constant a proof can end on there (false down, true up).
-pub(super) fn reach(arena: &Arena, f: Formula, side: Side) -> (Vec<Formula>, bool) {
-    let mut seen = rustc_hash::FxHashSet::default();
-    seen.insert(f);
-    let mut all = vec![f];
-    let mut layer = 0..1;
-    for _ in 0..IMPLICATION_DEPTH {
-        for i in layer.clone() {
-            let g = all[i];
-            let mut step = |h: Formula| {
-                if seen.insert(h) {
-                    all.push(h);
-                }
-            };
-            match (side, arena.node(g)) {
-                (Side::Down, Node::And(cs)) | (Side::Up, Node::Or(cs)) => {
-                    cs.iter().for_each(|&c| step(c))
-                }
-                (_, Node::Always(x) | Node::Eventually(x) | Node::Next(x) | Node::WeakNext(x))
-                | (_, Node::Until(_, x))
-                | (Side::Down, Node::Release(_, x) | Node::StrongRelease(_, x))
-                | (Side::Up, Node::WeakUntil(_, x)) => step(*x),
-                _ => {}
-            }
-        }
-        layer = layer.end..all.len();
-    }
-    let constant = all.iter().any(|&g| match side {
-        Side::Down => matches!(arena.node(g), Node::Ff | Node::False),
-        Side::Up => matches!(arena.node(g), Node::Tt | Node::True),
-    });
-    (all, constant)
 }
 
 impl Implications {
@@ -306,44 +258,6 @@ impl Implications {
             list.iter_mut().for_each(|i| *i = new_of[*i]);
         }
         self.mark.iter_mut().for_each(|m| *m = usize::MAX);
-    }
-}
-
-/// Does `a` imply `b` at every position that has a letter (i < n)? A sound, incomplete
-/// syntactic check (monotonicity of the temporal operators and the unfolding laws), bounded in
-/// depth so that it stays cheap.
-pub(super) fn implies_at_letters(arena: &Arena, a: Formula, b: Formula, depth: u32) -> bool {
-    if a == b {
-        return true;
-    }
-    if depth == 0 {
-        return false;
-    }
-    let d = depth - 1;
-    let rec = |x: Formula, y: Formula| implies_at_letters(arena, x, y, d);
-    match arena.node(b) {
-        Node::Tt | Node::True => return true,
-        Node::Or(cs) if cs.iter().any(|&c| rec(a, c)) => return true,
-        Node::Until(_, y) | Node::WeakUntil(_, y) | Node::Eventually(y) if rec(a, *y) => {
-            return true;
-        }
-        _ => {}
-    }
-    match (arena.node(a), arena.node(b)) {
-        (Node::Ff | Node::False, _) => true,
-        (Node::And(cs), _) if cs.iter().any(|&c| rec(c, b)) => true,
-        (Node::Always(x), _) if rec(*x, b) => true,
-        (Node::Release(_, y) | Node::StrongRelease(_, y), _) if rec(*y, b) => true,
-        (Node::Until(x1, y1), Node::Until(x2, y2) | Node::WeakUntil(x2, y2)) => {
-            rec(*x1, *x2) && rec(*y1, *y2)
-        }
-        (Node::Until(_, y1), Node::Eventually(y2)) => rec(*y1, *y2),
-        (Node::Eventually(x), Node::Eventually(y)) | (Node::Always(x), Node::Always(y)) => {
-            rec(*x, *y)
-        }
-        (Node::Next(x), Node::Next(y) | Node::WeakNext(y))
-        | (Node::WeakNext(x), Node::WeakNext(y)) => rec(*x, *y),
-        _ => false,
     }
 }
 
@@ -558,13 +472,15 @@ mod tests {
         assert!(checked > 100, "{checked} implications checked");
     }
 
-    /// In chains of n untils and of n releases every obligation implies the next, so each
-    /// state is a closed literal and each unfolding is absorbed: the nodes made stay linear in
-    /// n (quadratic when every pair of the chain's literals is joined).
+    /// In chains of n untils, of n releases and of n eventualities (`sequence`) every
+    /// obligation implies the next, so each state is a closed literal and each unfolding of an
+    /// until or a release is absorbed: the nodes made stay linear in n (quadratic when every
+    /// pair of the chain's literals is joined, or when the eventualities seen so far are a
+    /// disjunction of their own).
     #[test]
     fn chains_of_untils_and_releases_make_linear_nodes() {
         use crate::scale::Family;
-        for family in [Family::NestedUntil, Family::ReleaseChain] {
+        for family in [Family::NestedUntil, Family::ReleaseChain, Family::Sequence] {
             for n in [100, 400] {
                 let mut arena = Arena::new();
                 let f = family.build(&mut arena, n, 0);

@@ -77,7 +77,7 @@ pub(super) fn split(f: &Dd) -> Option<(usize, Dd, Dd)> {
 /// The closed literal of an obligation `b` (`closed_of` names its node) composes to `δ(b)`
 /// itself, with no if-then-else: it is `b` or'ed with the obligations `a` known to imply it,
 /// whose progressions lie below `δ(b)`. For every rule of
-/// [`implies_at_letters`](super::implications::implies_at_letters) that proves `a ⇒ b`,
+/// [`implies_at_letters`](super::entailment::implies_at_letters) that proves `a ⇒ b`,
 /// `δ(a) ≤ δ(b)` follows from the same rule for the operands (`δ` is monotone in them) and,
 /// where it reaches an obligation (`X[!] x ⇒ X[!] y`, `a U b ⇒ c U d`, …), from the closed
 /// literals themselves (that of `x` lies below that of `y` when `x ⇒ y` is recorded). A state

@@ -13,6 +13,8 @@
 //!
 //! The parts, one idea per file:
 //! - [`progression`]: `δ` and the end-of-trace value of a formula, acceptance of a state;
+//! - [`entailment`]: the syntactic proof that one formula implies another at the positions
+//!   with a letter;
 //! - [`implications`]: the obligations, the implications between them, closed literals and the
 //!   order of the obligations' variables;
 //! - [`absorb`]: unfolding a fixpoint without walking the obligations its literal absorbs;
@@ -42,6 +44,7 @@
 
 mod absorb;
 mod cut;
+mod entailment;
 mod implications;
 mod kernel;
 mod node_map;
