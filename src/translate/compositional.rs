@@ -11,8 +11,11 @@
 //! last position when the whole formula is pure past (`F(last ∧ ·)` distributes over the Boolean
 //! connectives on non-empty traces, and ε is fixed at the end).
 
+mod pool;
+
 use std::sync::Arc;
 
+use self::pool::{Pool, union};
 use super::direct::{Construction, Workspace, translate_direct};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
@@ -59,35 +62,30 @@ impl Parts<'_> {
     /// alone forms products of unrelated eventualities (2^k states) and takes 0.02–2.5 s
     /// erratically from n = 96 to 128.
     fn fold(&mut self, cs: &[Formula], op: BoolOp) -> Result<SharedDfa, TranslateError> {
-        let mut pool = Vec::with_capacity(cs.len());
+        let mut pool = Pool::new(self.alphabet.len());
+        let size = |d: &SharedDfa| (d.num_states(), d.diagram.len());
         for &c in cs {
             let d = self.dfa(c)?;
             let s = support(&d, self.alphabet.len());
-            pool.push((d, s));
+            let n = size(&d);
+            pool.push(d, n, s);
         }
-        let size = |d: &SharedDfa| (d.num_states(), d.diagram.len());
         loop {
-            let Some(x) = (0..pool.len()).min_by_key(|&i| size(&pool[i].0)) else {
+            let Some((dx, sx)) = pool.take_smallest() else {
                 return Err(TranslateError::Product(
                     crate::product::ProductError::NoOperands,
                 ));
             };
-            let (dx, sx) = pool.remove(x);
-            let shares = |s: &[u64]| s.iter().zip(&sx).any(|(a, b)| a & b != 0);
-            let y = (0..pool.len())
-                .filter(|&i| shares(&pool[i].1))
-                .min_by_key(|&i| size(&pool[i].0))
-                .or_else(|| (0..pool.len()).min_by_key(|&i| size(&pool[i].0)));
-            let Some(y) = y else {
+            let Some((dy, sy)) = pool.take_partner(&sx) else {
                 return Ok(dx);
             };
-            let (dy, sy) = pool.remove(y);
             let p = self.combine(&dx, &dy, op)?;
             if op == BoolOp::And && !p.accepting.iter().any(|&acc| acc) {
                 return Ok(p);
             }
-            let s = sx.iter().zip(&sy).map(|(a, b)| a | b).collect();
-            pool.push((p, s));
+            let s = union(&sx, &sy);
+            let n = size(&p);
+            pool.push(p, n, s);
         }
     }
 
@@ -131,15 +129,23 @@ impl Parts<'_> {
     }
 }
 
-/// The fluents that `d`'s transitions read (the variables of its diagram), as a bit set over
-/// `fluents` variables.
-fn support(d: &SharedDfa, fluents: usize) -> Vec<u64> {
+/// The fluents that `d`'s transitions read (the variables of its diagram), sorted, out of
+/// `fluents`.
+fn support(d: &SharedDfa, fluents: usize) -> Vec<u32> {
     let mut s = vec![0u64; fluents.div_ceil(64)];
     for n in d.diagram.nodes() {
         let v = usize::from(n.var);
         s[v / 64] |= 1 << (v % 64);
     }
-    s
+    let mut out = Vec::new();
+    for (w, &bits) in s.iter().enumerate() {
+        let mut bits = bits;
+        while bits != 0 {
+            out.push((w * 64) as u32 + bits.trailing_zeros());
+            bits &= bits - 1;
+        }
+    }
+    out
 }
 
 /// `dfa` with the empty word accepted iff `accept`, kept minimal. When the verdict on ε must

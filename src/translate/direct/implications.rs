@@ -33,7 +33,7 @@ use super::Res;
 use super::entailment::{IMPLICATION_DEPTH, Side, implies_at_letters, reach};
 use super::kernel::node_id;
 use super::progression::Progress;
-use crate::syntax::{Arena, Formula, Node};
+use crate::syntax::Formula;
 
 /// The kind of an obligation, which decides only its value at the end of the trace: strong
 /// (`X[!]ψ`, false there), weak (`WX ψ`, true there) or plain (LDLf `<ϕ>ψ`: ψ at the next
@@ -388,6 +388,7 @@ impl<'a> Progress<'a> {
 mod tests {
     use super::*;
     use crate::alphabet::Alphabet;
+    use crate::syntax::{Arena, Node};
     use crate::translate::TranslateConfig;
     use crate::translate::direct::test_util::{fresh, with_progress_of};
     use std::sync::Arc;

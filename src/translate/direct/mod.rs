@@ -64,7 +64,7 @@ use std::sync::Arc;
 use self::cut::{Cuts, States};
 use self::implications::Kind;
 use self::kernel::node_id;
-use self::node_map::{NodeIndex, NodeMap};
+use self::node_map::NodeMap;
 use self::past::{expand, memory_of};
 use self::progression::Progress;
 use self::workspace::move_to_larger;
@@ -180,7 +180,10 @@ impl Run<'_> {
         p.discover(self.root)?;
         p.seal()?;
         let root_obligation = p.obligation(self.root, root_kind)?;
-        let accepts_at_end = p.accepting(&root_obligation, &mut NodeMap::default());
+        let mut memos = std::mem::take(&mut p.ws.spare.memos);
+        let accepts_at_end = p.accepting(&root_obligation, &mut memos.accepted);
+        // With past, acceptance reads the memory, here that of the first position.
+        memos.accepted.clear();
         let initial_accepting = match self.config.empty_trace {
             EmptyTrace::Exclude => false,
             EmptyTrace::Include => accepts_at_end,
@@ -194,7 +197,7 @@ impl Run<'_> {
         }
 
         let initial_indexed = accepts_at_end == initial_accepting;
-        let mut index = NodeIndex::default();
+        let mut index = std::mem::take(&mut p.ws.spare.index);
         if initial_indexed {
             index.insert(initial_state.with_manager_shared(|_, e| node_id(e)), 0);
         }
@@ -206,7 +209,6 @@ impl Run<'_> {
             budget: self.config.max_memory,
         };
         let mut out = SharedDfa::default();
-        let mut memos = Memos::default();
         let mut nodes_before = nodes_before;
         let mut moves = 0;
         let mut next = 0;
@@ -242,7 +244,7 @@ impl Run<'_> {
                     // far (those its partial cut found included: it finds them again, with the
                     // same numbers) and none of the diagram nodes its partial cut made.
                     out.diagram.truncate(done);
-                    memos = Memos::default();
+                    memos.clear();
                     nodes_before = move_to_larger(&mut p, &mut states)?;
                     moves += 1;
                 }
@@ -252,6 +254,7 @@ impl Run<'_> {
         let nodes_after =
             p.ws.manager()?
                 .with_manager_shared(|m| m.approx_num_inner_nodes());
+        p.keep_tables(memos, states.index);
         Ok((
             out,
             Construction {
@@ -277,6 +280,12 @@ struct Memos {
 }
 
 impl Memos {
+    /// Empty every memo, at the cost of what it holds (see [`node_map`]).
+    fn clear(&mut self) {
+        self.forget_compositions();
+        self.accepted.clear();
+    }
+
     fn forget_compositions(&mut self) {
         self.composed.clear();
         self.cuts.top.clear();

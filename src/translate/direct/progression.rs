@@ -97,6 +97,8 @@ impl<'a> Progress<'a> {
         let (tt, ff, tt_id, nodes_before) = ws.constants()?;
         let first_var = ws.var.len();
         ws.add_vars(1 + memory.len())?;
+        let closed_of = std::mem::take(&mut ws.spare.closed_of);
+        let restricted = std::mem::take(&mut ws.spare.restricted);
         let p = Progress {
             arena,
             ws,
@@ -112,10 +114,10 @@ impl<'a> Progress<'a> {
             implications: Implications::default(),
             sealed: false,
             closed: Vec::new(),
-            closed_of: NodeIndex::default(),
+            closed_of,
             past: FxHashMap::default(),
             mention_memo: FxHashMap::default(),
-            restricted: Default::default(),
+            restricted,
             implications_changed: false,
             cache: FxHashMap::default(),
             replacement: Vec::new(),

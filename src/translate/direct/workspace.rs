@@ -8,8 +8,15 @@
 //! makes one with a larger table, rebuilds them there with its block right after the fluents, and
 //! goes on.
 //!
+//! The tables keyed by node ids that a run fills (its memos, the state index, the closed
+//! literals' nodes) are kept here, emptied, for the next run: their slots reach the manager's
+//! largest node id, which grows with every run of a translation, so tables made anew per run
+//! would cost each of the compositional strategy's parts the size of all the parts before it
+//! (breakout_r2 n = 1,280: 1,280 parts, ten thousand nodes, and a third of its time in making,
+//! zeroing and freeing tables that each part filled with a few dozen entries).
+//!
 //! Invariants: a variable's level is its index (the manager never reorders); after a move the
-//! states keep their numbers and the obligations their indices.
+//! states keep their numbers and the obligations their indices; the kept tables are empty.
 //!
 //! Costs: a move copies every state's function once (a pass over their nodes); the tables grow
 //! 2^16 → 2^28 → ×4, so moves are rare, each no larger than half the memory budget affords at
@@ -24,8 +31,9 @@ use rustc_hash::FxHashMap;
 
 use super::cut::States;
 use super::kernel::{DdEdge, Mgr, node_id};
+use super::node_map::{NodeIndex, NodeMap};
 use super::progression::Progress;
-use super::{Fail, Res};
+use super::{Fail, Memos, Res};
 use crate::alphabet::Alphabet;
 use crate::budget::{MemoryBudget, OutOfMemory};
 use crate::translate::TranslateError;
@@ -58,6 +66,37 @@ pub(crate) struct Workspace {
     pub(super) manager: Option<BDDManagerRef>,
     /// The function of each variable (its level: the manager never reorders).
     pub(super) var: Vec<Dd>,
+    /// Empty tables for the next run (see the module documentation).
+    pub(super) spare: Spare,
+}
+
+/// The tables keyed by node ids of one run, empty between runs: the memos of the expansion,
+/// the state index, the nodes of the closed literals and the restrictions of progressions.
+#[derive(Default)]
+pub(super) struct Spare {
+    pub(super) memos: Memos,
+    pub(super) index: NodeIndex,
+    pub(super) closed_of: NodeIndex,
+    pub(super) restricted: [NodeMap<Dd>; 2],
+}
+
+impl Progress<'_> {
+    /// Give the run's tables back to the workspace, emptied (each clear costs what the run set
+    /// in it), for its next run.
+    pub(super) fn keep_tables(&mut self, mut memos: Memos, mut index: NodeIndex) {
+        memos.clear();
+        index.clear();
+        let mut closed_of = std::mem::take(&mut self.closed_of);
+        closed_of.clear();
+        let mut restricted = std::mem::take(&mut self.restricted);
+        restricted.iter_mut().for_each(NodeMap::clear);
+        self.ws.spare = Spare {
+            memos,
+            index,
+            closed_of,
+            restricted,
+        };
+    }
 }
 
 impl Workspace {
@@ -78,6 +117,7 @@ impl Workspace {
             budget: MemoryBudget::UNLIMITED,
             manager: None,
             var: Vec::new(),
+            spare: Spare::default(),
         }
     }
 
