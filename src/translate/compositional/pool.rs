@@ -16,11 +16,21 @@
 
 use std::collections::BTreeSet;
 
+/// A part's size: states, then diagram nodes.
+type Size = (usize, usize);
+
+/// A part waiting, with its size and the fluents it reads.
+struct Waiting<T> {
+    part: T,
+    size: Size,
+    support: Vec<u32>,
+}
+
 /// Parts `T` by size, with the fluents each reads (sorted variable indices).
 pub(super) struct Pool<T> {
-    /// Each part by the order it entered, until taken: the part, its size and its fluents.
-    parts: Vec<Option<(T, (usize, usize), Vec<u32>)>>,
-    by_size: BTreeSet<((usize, usize), usize)>,
+    /// Each part by the order it entered, until taken.
+    parts: Vec<Option<Waiting<T>>>,
+    by_size: BTreeSet<(Size, usize)>,
     readers: Vec<Vec<usize>>,
 }
 
@@ -36,13 +46,17 @@ impl<T> Pool<T> {
 
     /// Add a part of `size` (states, diagram nodes) that reads `support` (sorted, each fluent
     /// below the pool's count).
-    pub(super) fn push(&mut self, part: T, size: (usize, usize), support: Vec<u32>) {
+    pub(super) fn push(&mut self, part: T, size: Size, support: Vec<u32>) {
         let id = self.parts.len();
         for &v in &support {
             self.readers[v as usize].push(id);
         }
         self.by_size.insert((size, id));
-        self.parts.push(Some((part, size, support)));
+        self.parts.push(Some(Waiting {
+            part,
+            size,
+            support,
+        }));
     }
 
     /// Take the smallest part, with its fluents.
@@ -54,13 +68,13 @@ impl<T> Pool<T> {
     /// Take the smallest part that reads one of `support`'s fluents, or the smallest part when
     /// none does.
     pub(super) fn take_partner(&mut self, support: &[u32]) -> Option<(T, Vec<u32>)> {
-        let mut best: Option<((usize, usize), usize)> = None;
+        let mut best: Option<(Size, usize)> = None;
         for &v in support {
             let parts = &self.parts;
             let list = &mut self.readers[v as usize];
             list.retain(|&id| parts[id].is_some());
             for &id in list.iter() {
-                let key = (parts[id].as_ref().expect("kept above").1, id);
+                let key = (parts[id].as_ref().expect("kept above").size, id);
                 best = Some(best.map_or(key, |b| b.min(key)));
             }
         }
@@ -74,9 +88,7 @@ impl<T> Pool<T> {
     }
 
     fn take(&mut self, id: usize) -> Option<(T, Vec<u32>)> {
-        self.parts[id]
-            .take()
-            .map(|(part, _, support)| (part, support))
+        self.parts[id].take().map(|w| (w.part, w.support))
     }
 }
 
