@@ -12,7 +12,7 @@
 //! literals' nodes) are kept here, emptied, for the next run: their slots reach the manager's
 //! largest node id, which grows with every run of a translation, so tables made anew per run
 //! would cost each of the compositional strategy's parts the size of all the parts before it
-//! (breakout_r2 n = 1,280: 1,280 parts, ten thousand nodes, and a third of its time in making,
+//! (breakout_r2 n = 1,280: 1,280 parts, ten thousand nodes, and a quarter of its time in making,
 //! zeroing and freeing tables that each part filled with a few dozen entries).
 //!
 //! Invariants: a variable's level is its index (the manager never reorders); after a move the
