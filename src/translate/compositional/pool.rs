@@ -10,9 +10,9 @@
 //! taken that reads fluent `v` (and, until the next look, parts taken since).
 //!
 //! Costs: a choice is a few ordered-set operations and a look at the parts reading the
-//! fluents of the smallest part, which reads few: a pass over the whole pool per choice, and
-//! over each part's fluents as a bit set, made the choice quadratic in the number of operands
-//! (1,280 conjuncts of breakout_r2 over 2,560 fluents: two fifths of its time).
+//! fluents of the smallest part, which reads few. A pass over the whole pool per choice, and
+//! over each part's fluents as a bit set, would make the choice quadratic in the number of
+//! operands (1,280 conjuncts of breakout_r2 over 2,560 fluents: two fifths of its time).
 
 use std::collections::BTreeSet;
 
