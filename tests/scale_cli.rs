@@ -223,6 +223,31 @@ fn a_spec_document_scales_along_its_parameter() {
         .collect();
     assert_eq!(got, want);
     assert!(rows.iter().all(|r| cell(r, "subject") == "cols.bolt"));
+
+    // A parameter the document does not declare, or a document that does not parse, is an
+    // input error before any member runs: exit 2, the reason, nothing written.
+    let broken = dir.join("broken.bolt");
+    std::fs::write(&broken, "param cols = 3;\nformula f reward 1: F (;\n").unwrap();
+    let fresh = dir.join("refused");
+    for (subject, param, says) in [
+        (&spec, "rows", "no parameter `rows` (it declares cols)"),
+        (&broken, "cols", "broken.bolt:2:"),
+    ] {
+        let o = bolt(&[
+            "scale",
+            subject.to_str().unwrap(),
+            "--param",
+            param,
+            "--n",
+            "1..2",
+            "--out",
+            fresh.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(says), "{err}");
+        assert!(!fresh.exists(), "{err}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -25,10 +25,12 @@ use bolt::scale::{
     Cancel, Family, SpecSubject, Status, StudyConfig, StudyRow, Subject, emit, measure,
     measure_with, parse_sizes, run_study_with, write_csv, write_png,
 };
+use bolt::spec::Document;
 use bolt::syntax::Dialect;
 use bolt::translate::{Strategy, TranslateConfig};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::diagnostic::render;
 use super::interrupt::{INTERRUPTED, Interrupt};
 use super::output::Target;
 
@@ -112,6 +114,22 @@ fn subjects(args: &Args) -> anyhow::Result<Vec<Subject>> {
             let Some(param) = args.param.clone() else {
                 bail!("{s}: a spec document needs --param NAME (the parameter to scale)");
             };
+            // Refused before any member runs: a document that does not parse, or does not
+            // declare the parameter, would fail every member alike.
+            let document = Document::parse(&text).map_err(|e| {
+                let shown = render(s, &text, e.span, &e.message, &e.expected);
+                let shown = shown.trim_end();
+                anyhow::anyhow!("{}", shown.strip_prefix("error: ").unwrap_or(shown))
+            })?;
+            let params = document.params();
+            if !params.contains(&param.as_str()) {
+                let declared = if params.is_empty() {
+                    "it declares none".to_owned()
+                } else {
+                    format!("it declares {}", params.join(", "))
+                };
+                bail!("{s}: --param {param}: the document has no parameter `{param}` ({declared})");
+            }
             let name = path
                 .file_name()
                 .map_or_else(|| s.clone(), |n| n.to_string_lossy().into_owned());
