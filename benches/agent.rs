@@ -88,7 +88,7 @@ fn product_steps(c: &mut Criterion) {
         let mut world = GridWorld::new(SIZE);
         let mut b = chain_bolt(30, &world);
         // Runs are deterministic, so one run gives the exact step count of every run.
-        let probe = train(&mut world, &mut b, &learner(algorithm), &run()).unwrap();
+        let probe = train(&mut world, &mut b, &learner(algorithm), &run(), None).unwrap();
         eprintln!(
             "{algorithm:?}: {} env steps, {} updates ({:.1} per step) per iteration",
             probe.env_steps,
@@ -98,7 +98,7 @@ fn product_steps(c: &mut Criterion) {
         g.throughput(Throughput::Elements(probe.env_steps));
         g.bench_function(format!("{algorithm:?}"), |bch| {
             bch.iter(|| {
-                train(&mut world, &mut b, &learner(algorithm), &run())
+                train(&mut world, &mut b, &learner(algorithm), &run(), None)
                     .unwrap()
                     .env_steps
             })
@@ -112,7 +112,7 @@ fn crm_scaling(c: &mut Criterion) {
     for states in [4usize, 8, 16, 32, 64] {
         let mut world = GridWorld::new(SIZE);
         let mut b = chain_bolt(states, &world);
-        let probe = train(&mut world, &mut b, &learner(Algorithm::Crm), &run()).unwrap();
+        let probe = train(&mut world, &mut b, &learner(Algorithm::Crm), &run(), None).unwrap();
         eprintln!(
             "CRM, {states} DFA states: {:.1} updates per real step",
             probe.updates as f64 / probe.env_steps as f64
@@ -120,7 +120,7 @@ fn crm_scaling(c: &mut Criterion) {
         g.throughput(Throughput::Elements(probe.env_steps));
         g.bench_with_input(BenchmarkId::from_parameter(states), &states, |bch, _| {
             bch.iter(|| {
-                train(&mut world, &mut b, &learner(Algorithm::Crm), &run())
+                train(&mut world, &mut b, &learner(Algorithm::Crm), &run(), None)
                     .unwrap()
                     .env_steps
             })

@@ -14,10 +14,10 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use bolt::alphabet::Alphabet;
-use bolt::minimize::{Algorithm, minimize};
+use bolt::minimize::{Algorithm, MinimizeConfig, minimize};
 use bolt::scale::Family;
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 #[path = "../tests/support/counter.rs"]
 mod counter;
@@ -44,7 +44,11 @@ fn measure(arena: &Arena, f: Formula, algorithm: Algorithm) -> (usize, f64, f64)
     let (mut wall, mut cpu, mut states) = (f64::INFINITY, f64::INFINITY, 0);
     for _ in 0..3 {
         let (w, c) = (Instant::now(), cpu_seconds());
-        let dfa = translate_with_alphabet(arena, f, &alphabet, &config).expect("translates");
+        let dfa = Translator::new(config.clone())
+            .alphabet(alphabet.clone())
+            .translate(arena, f)
+            .map(|t| t.dfa)
+            .expect("translates");
         wall = wall.min(w.elapsed().as_secs_f64());
         cpu = cpu.min(cpu_seconds() - c);
         states = dfa.num_states();
@@ -88,9 +92,16 @@ fn counter_table(sizes: std::ops::RangeInclusive<usize>) {
             assert_eq!(states, counter::counter_states(n));
             let config = TranslateConfig::default();
             let alphabet = Arc::new(Alphabet::new(names(&arena, f)).expect("valid"));
-            let minimal = translate_with_alphabet(&arena, f, &alphabet, &config).expect("ok");
+            let minimal = Translator::new(config.clone())
+                .alphabet(alphabet.clone())
+                .translate(&arena, f)
+                .map(|t| t.dfa)
+                .expect("ok");
             let (_, min_cpu) = best_of_three(|| {
-                assert_eq!(minimize(&minimal, algorithm).num_states(), states);
+                assert_eq!(
+                    minimize(&minimal, &MinimizeConfig::new().algorithm(algorithm)).num_states(),
+                    states
+                );
             });
             let per_state = |s: f64| s * 1e6 / states as f64;
             println!(

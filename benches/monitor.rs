@@ -25,7 +25,7 @@ use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::monitor::{Monitor, MonitorConfig};
 use bolt::syntax::{Arena, Dialect, parse_formula};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -50,7 +50,10 @@ fn dfas(fluents: &[String], formulas: &[String]) -> Vec<Dfa> {
         .map(|text| {
             let f = parse_formula(&mut arena, text, Dialect::Default)
                 .expect("benchmark formulas parse");
-            translate_with_alphabet(&arena, f, &alphabet, &TranslateConfig::default())
+            Translator::new(TranslateConfig::default())
+                .alphabet(alphabet.clone())
+                .translate(&arena, f)
+                .map(|t| t.dfa)
                 .expect("benchmark formulas translate")
         })
         .collect()

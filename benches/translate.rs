@@ -6,10 +6,10 @@
 use std::sync::Arc;
 
 use bolt::alphabet::Alphabet;
-use bolt::minimize::{Algorithm, minimize};
+use bolt::minimize::{Algorithm, MinimizeConfig, minimize};
 use bolt::scale::Family;
 use bolt::syntax::Arena;
-use bolt::translate::{Strategy, TranslateConfig, translate, translate_unminimized};
+use bolt::translate::{Strategy, TranslateConfig, Translator, translate};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 
 const CASES: [(Family, usize); 9] = [
@@ -62,14 +62,19 @@ fn minimization(c: &mut Criterion) {
         let Ok(alphabet) = Alphabet::new(names) else {
             continue;
         };
-        let Ok(raw) =
-            translate_unminimized(&arena, f, &Arc::new(alphabet), &TranslateConfig::default())
+        let Ok(raw) = Translator::new(TranslateConfig::default())
+            .alphabet(Arc::new(alphabet).clone())
+            .minimize(false)
+            .translate(&arena, f)
+            .map(|t| t.dfa)
         else {
             continue;
         };
         for algorithm in [Algorithm::Auto, Algorithm::Moore, Algorithm::Hopcroft] {
             let id = BenchmarkId::new(format!("{}/{algorithm:?}", family.name()), n);
-            group.bench_function(id, |b| b.iter(|| minimize(&raw, algorithm).num_states()));
+            group.bench_function(id, |b| {
+                b.iter(|| minimize(&raw, &MinimizeConfig::new().algorithm(algorithm)).num_states())
+            });
         }
     }
     group.finish();

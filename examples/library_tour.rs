@@ -6,7 +6,7 @@ use std::sync::Arc;
 use bolt::alphabet::Alphabet;
 use bolt::monitor::{Monitor, MonitorConfig, Verdict};
 use bolt::syntax::{Arena, Dialect, parse_formula};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut arena = Arena::new();
@@ -14,9 +14,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let other = parse_formula(&mut arena, "G(request -> X[!] grant)", Dialect::Default)?;
     let names = ["request".to_string(), "grant".to_string()];
     let fluents = Arc::new(Alphabet::new(&names)?); // the letters' order: [request, grant]
-    let config = TranslateConfig::default();
-    let dfa = translate_with_alphabet(&arena, spec, &fluents, &config)?; // minimal, complete
-    let strict = translate_with_alphabet(&arena, other, &fluents, &config)?;
+    let translator = Translator::new(TranslateConfig::default()).alphabet(fluents);
+    let dfa = translator.translate(&arena, spec)?.dfa; // minimal, complete
+    let strict = translator.translate(&arena, other)?.dfa;
     assert_eq!(dfa.num_states(), 3);
     assert!(dfa.accepts(&[vec![true, false], vec![false, true]])); // {request} then {grant}
     let mut monitor = Monitor::new([&dfa], &MonitorConfig::default())?;

@@ -21,7 +21,7 @@ use bolt::alphabet::Alphabet;
 use bolt::export;
 use bolt::scale::Family;
 use bolt::syntax::{Arena, Dialect, parse_formula, print};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 const FORMATS: [&str; 5] = ["stats", "json", "mona", "hoa", "dot"];
 /// Formats whose size follows the diagram, not the edges.
@@ -89,7 +89,10 @@ fn child(family: &str, n: usize, format: &str, path: &Path) -> Result<(), String
         .map(|a| arena.atom_name(a).to_owned())
         .collect();
     let ab = Arc::new(Alphabet::new(names).map_err(|e| e.to_string())?);
-    let dfa = translate_with_alphabet(&arena, f, &ab, &TranslateConfig::default())
+    let dfa = Translator::new(TranslateConfig::default())
+        .alphabet(ab.clone())
+        .translate(&arena, f)
+        .map(|t| t.dfa)
         .map_err(|e| e.to_string())?;
     let core = start.elapsed().as_secs_f64();
     let start = Instant::now();

@@ -259,7 +259,7 @@ fn trained(algorithm: Algorithm, shaping: bool, seed: u64) -> Learner {
         eval_every: 0,
         ..RunConfig::default()
     };
-    train(&mut env, &mut b, &config(algorithm), &run)
+    train(&mut env, &mut b, &config(algorithm), &run, None)
         .unwrap()
         .learner
 }
@@ -362,7 +362,7 @@ fn one_seed_one_curve() {
             eval_every: 50,
             ..RunConfig::default()
         };
-        let mut rows = train(&mut env, &mut b, &config(Algorithm::NStepSarsa), &run)
+        let mut rows = train(&mut env, &mut b, &config(Algorithm::NStepSarsa), &run, None)
             .unwrap()
             .curve;
         for r in &mut rows {
@@ -390,7 +390,8 @@ fn stop_on_goal_ends_right_after_the_first_greedy_success() {
             stop_on_goal,
             ..RunConfig::default()
         };
-        let mut result = train(&mut env, &mut b, &config(Algorithm::QLearning), &run).unwrap();
+        let mut result =
+            train(&mut env, &mut b, &config(Algorithm::QLearning), &run, None).unwrap();
         for r in &mut result.curve {
             r.seconds = 0.0;
         }
@@ -481,7 +482,9 @@ fn n_step_sarsa_with_per_state_epsilon_converges() {
         eval_every: 0,
         ..RunConfig::default()
     };
-    let learner = train(&mut env, &mut b, &config, &run).unwrap().learner;
+    let learner = train(&mut env, &mut b, &config, &run, None)
+        .unwrap()
+        .learner;
     let got = m.rollout(|s| learner.greedy(agent_state(s)).0);
     assert!(
         (got - optimum).abs() < 1e-9,

@@ -14,7 +14,7 @@ use bolt::automaton::Dfa;
 use bolt::export::read_automata;
 use bolt::product::equivalent;
 use bolt::spec::Spec;
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 fn bolt(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_bolt"))
@@ -43,9 +43,11 @@ fn library(path: &str) -> Vec<(String, f64, Dfa)> {
     spec.formulas
         .iter()
         .map(|nf| {
-            let d =
-                translate_with_alphabet(&spec.arena, nf.formula, &ab, &TranslateConfig::default())
-                    .unwrap();
+            let d = Translator::new(TranslateConfig::default())
+                .alphabet(ab.clone())
+                .translate(&spec.arena, nf.formula)
+                .map(|t| t.dfa)
+                .unwrap();
             (nf.name.clone(), nf.reward, d)
         })
         .collect()

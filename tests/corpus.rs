@@ -8,7 +8,7 @@ use bolt::alphabet::Alphabet;
 use bolt::monitor::{Monitor, MonitorConfig};
 use bolt::semantics::{EmptyTrace, holds};
 use bolt::syntax::{Arena, Atom, Dialect, parse_formula};
-use bolt::translate::{Strategy, TranslateConfig, translate_unminimized, translate_with_alphabet};
+use bolt::translate::{Strategy, TranslateConfig, Translator};
 
 struct Row {
     line: usize,
@@ -98,13 +98,22 @@ fn every_engine_gives_the_hand_worked_verdict() {
                 empty_trace: row.mode,
                 ..TranslateConfig::default()
             };
-            let raw = translate_unminimized(&arena, f, &alphabet, &config).unwrap();
+            let raw = Translator::new(config.clone())
+                .alphabet(alphabet.clone())
+                .minimize(false)
+                .translate(&arena, f)
+                .map(|t| t.dfa)
+                .unwrap();
             assert_eq!(
                 raw.accepts(&letters),
                 row.expected,
                 "unminimized {strategy:?}, {at}"
             );
-            let dfa = translate_with_alphabet(&arena, f, &alphabet, &config).unwrap();
+            let dfa = Translator::new(config.clone())
+                .alphabet(alphabet.clone())
+                .translate(&arena, f)
+                .map(|t| t.dfa)
+                .unwrap();
             assert_eq!(
                 dfa.accepts(&letters),
                 row.expected,

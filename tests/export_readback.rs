@@ -20,7 +20,7 @@ use bolt::scale::Family;
 use bolt::spec::Spec;
 use bolt::syntax::random::{RandomConfig, random_formula};
 use bolt::syntax::{Arena, Formula};
-use bolt::translate::{TranslateConfig, TranslateError, translate, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, TranslateError, Translator, translate};
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
 
@@ -56,7 +56,11 @@ fn random_formulas_export_and_read_back() {
         let f = random_formula(&mut arena, &mut rng, &config);
         let names: Vec<String> = (0..config.atoms).map(|k| format!("p{k}")).collect();
         let ab = Arc::new(Alphabet::new(&names).unwrap());
-        let dfa = match translate_with_alphabet(&arena, f, &ab, &TranslateConfig::default()) {
+        let dfa = match Translator::new(TranslateConfig::default())
+            .alphabet(ab.clone())
+            .translate(&arena, f)
+            .map(|t| t.dfa)
+        {
             Ok(d) => d,
             Err(TranslateError::FutureUnderPast) => continue,
             Err(e) => panic!("{e}"),
@@ -74,9 +78,11 @@ fn spec_dfas(text: &str) -> Vec<(String, f64, Dfa)> {
     spec.formulas
         .iter()
         .map(|nf| {
-            let d =
-                translate_with_alphabet(&spec.arena, nf.formula, &ab, &TranslateConfig::default())
-                    .unwrap();
+            let d = Translator::new(TranslateConfig::default())
+                .alphabet(ab.clone())
+                .translate(&spec.arena, nf.formula)
+                .map(|t| t.dfa)
+                .unwrap();
             (nf.name.clone(), nf.reward, d)
         })
         .collect()

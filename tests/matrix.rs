@@ -59,7 +59,7 @@ use bolt::export::{from_json, to_dot, to_hoa, to_json, to_mona};
 use bolt::minimize::Algorithm;
 use bolt::monitor::{CompileConfig, Monitor, MonitorConfig};
 use bolt::product::equivalent;
-use bolt::translate::{Strategy, TranslateConfig, translate_unminimized, translate_with_alphabet};
+use bolt::translate::{Strategy, TranslateConfig, Translator};
 
 use rows::Row;
 use skips::{Facts, SKIPS, TABLE_ENTRIES};
@@ -94,12 +94,21 @@ fn config(s: &Subject, strategy: Strategy, minimization: Algorithm) -> Translate
 
 fn translate(s: &Subject, strategy: Strategy, minimization: Algorithm) -> Result<Dfa, String> {
     let config = config(s, strategy, minimization);
-    translate_with_alphabet(&s.arena, s.f, &s.alphabet, &config).map_err(|e| e.to_string())
+    Translator::new(config.clone())
+        .alphabet(s.alphabet.clone())
+        .translate(&s.arena, s.f)
+        .map(|t| t.dfa)
+        .map_err(|e| e.to_string())
 }
 
 fn translate_raw(s: &Subject, strategy: Strategy) -> Result<Dfa, String> {
     let config = config(s, strategy, Algorithm::default());
-    translate_unminimized(&s.arena, s.f, &s.alphabet, &config).map_err(|e| e.to_string())
+    Translator::new(config.clone())
+        .alphabet(s.alphabet.clone())
+        .minimize(false)
+        .translate(&s.arena, s.f)
+        .map(|t| t.dfa)
+        .map_err(|e| e.to_string())
 }
 
 /// A shortest word one DFA accepts and the other does not, if any.

@@ -12,12 +12,12 @@ use std::sync::Arc;
 use biodivine_lib_bdd::Bdd;
 use bolt::alphabet::{Alphabet, FluentId};
 use bolt::automaton::{Dfa, StateId};
-use bolt::minimize::{Algorithm, minimize};
+use bolt::minimize::{Algorithm, MinimizeConfig, minimize};
 use bolt::product::equivalent;
 use bolt::syntax::print::display;
 use bolt::syntax::random::{RandomConfig, random_formula};
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula};
-use bolt::translate::{Strategy, TranslateConfig, translate_unminimized, translate_with_alphabet};
+use bolt::translate::{Strategy, TranslateConfig, Translator};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -67,7 +67,10 @@ fn all_states_distinct(d: &Dfa) -> bool {
 /// check when small. Returns the number of states.
 fn check_all(input: &Dfa, what: &str) -> usize {
     input.validate().unwrap();
-    let results: Vec<Dfa> = ALGORITHMS.iter().map(|&a| minimize(input, a)).collect();
+    let results: Vec<Dfa> = ALGORITHMS
+        .iter()
+        .map(|&a| minimize(input, &MinimizeConfig::new().algorithm(a)))
+        .collect();
     let states = results[0].num_states();
     for (m, &algorithm) in results.iter().zip(&ALGORITHMS) {
         m.validate().unwrap();
@@ -81,7 +84,7 @@ fn check_all(input: &Dfa, what: &str) -> usize {
             states,
             "{what}: {algorithm:?} against Moore"
         );
-        let again = minimize(m, algorithm);
+        let again = minimize(m, &MinimizeConfig::new().algorithm(algorithm));
         assert_eq!(again.num_states(), states, "{what}: {algorithm:?} twice");
         assert_eq!(
             equivalent(&again, m).unwrap(),
@@ -112,7 +115,12 @@ fn raw(arena: &Arena, f: Formula) -> Option<Dfa> {
         max_states: 5_000,
         ..TranslateConfig::default()
     };
-    translate_unminimized(arena, f, &alphabet_of(arena, f), &config).ok()
+    Translator::new(config.clone())
+        .alphabet(alphabet_of(arena, f).clone())
+        .minimize(false)
+        .translate(arena, f)
+        .map(|t| t.dfa)
+        .ok()
 }
 
 #[test]
@@ -229,7 +237,11 @@ fn counter_has_its_closed_form_size() {
                 minimization: algorithm,
                 ..TranslateConfig::default()
             };
-            let d = translate_with_alphabet(&arena, f, &alphabet, &config).unwrap();
+            let d = Translator::new(config.clone())
+                .alphabet(alphabet.clone())
+                .translate(&arena, f)
+                .map(|t| t.dfa)
+                .unwrap();
             assert_eq!(
                 d.num_states(),
                 counter::counter_states(n),

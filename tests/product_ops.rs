@@ -8,10 +8,7 @@ use std::sync::Arc;
 
 use bolt::alphabet::{Alphabet, FluentId};
 use bolt::automaton::{Dfa, StateId};
-use bolt::product::{
-    BoolOp, ProductConfig, ProductError, equivalent, intersect_all, intersect_all_with, product,
-    product_with_config,
-};
+use bolt::product::{BoolOp, ProductConfig, ProductError, equivalent, product};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -97,9 +94,8 @@ fn products_agree_with_both_operands_on_random_words() {
         let (x, y) = (random_dfa(&ab, &mut rng, 6), random_dfa(&ab, &mut rng, 6));
         for op in BoolOp::ALL {
             for collapse in [true, false] {
-                let p =
-                    product_with_config(&x, &y, op, &ProductConfig::new().collapse_sinks(collapse))
-                        .unwrap();
+                let config = ProductConfig::new().op(op).collapse_sinks(collapse);
+                let p = product([&x, &y], &config).unwrap();
                 p.validate().unwrap();
                 assert!(p.num_states() <= x.num_states() * y.num_states() + 2);
                 for _ in 0..60 {
@@ -123,7 +119,7 @@ fn products_agree_with_both_operands_on_every_short_word() {
     for _ in 0..15 {
         let (x, y) = (random_dfa(&ab, &mut rng, 5), random_dfa(&ab, &mut rng, 5));
         for op in BoolOp::ALL {
-            let p = product(&x, &y, op).unwrap();
+            let p = product([&x, &y], &ProductConfig::new().op(op)).unwrap();
             p.validate().unwrap();
             for w in &words {
                 assert_eq!(
@@ -142,7 +138,7 @@ fn product_numbering_is_breadth_first_from_the_initial_pair() {
     let mut rng = Pcg64::seed_from_u64(3);
     for _ in 0..20 {
         let (x, y) = (random_dfa(&ab, &mut rng, 5), random_dfa(&ab, &mut rng, 5));
-        let p = product(&x, &y, BoolOp::Xor).unwrap();
+        let p = product([&x, &y], &ProductConfig::new().op(BoolOp::Xor)).unwrap();
         // Breadth-first numbering is a fixed point of renumbering breadth-first.
         let order: Vec<u32> = p.bfs_order().iter().map(|s| s.0).collect();
         assert_eq!(order, (0..p.num_states() as u32).collect::<Vec<_>>());
@@ -170,22 +166,16 @@ fn collapsing_sinks_merges_decided_pairs() {
     y.set_accepting(StateId(1), true);
     let y = y.build().unwrap();
     // Without collapsing, all four pairs are reachable from (0, 0) by one letter each.
-    let plain = product_with_config(
-        &x,
-        &y,
-        BoolOp::And,
-        &ProductConfig::new().collapse_sinks(false),
-    )
-    .unwrap();
+    let plain = product([&x, &y], &ProductConfig::new().collapse_sinks(false)).unwrap();
     assert_eq!(plain.num_states(), 4);
     // (1, 0) and (1, 1) are both decided false for And: one sink remains, with (0, 0), (0, 1).
-    let collapsed = product(&x, &y, BoolOp::And).unwrap();
+    let collapsed = product([&x, &y], &ProductConfig::new()).unwrap();
     collapsed.validate().unwrap();
     assert_eq!(collapsed.num_states(), 3);
     assert_eq!(collapsed.rejecting_sinks().len(), 1);
     assert_eq!(equivalent(&plain, &collapsed).unwrap(), None);
     // For Or, (0, 1) and (1, 1) are decided true (y accepts forever) and merge instead.
-    let or = product(&x, &y, BoolOp::Or).unwrap();
+    let or = product([&x, &y], &ProductConfig::new().op(BoolOp::Or)).unwrap();
     assert_eq!(or.num_states(), 3);
     assert_eq!(or.accepting_sinks().len(), 1);
 }
@@ -199,12 +189,12 @@ fn a_dfa_is_equivalent_to_itself_and_to_renumbered_copies() {
         assert_eq!(equivalent(&x, &x).unwrap(), None);
         assert_eq!(equivalent(&x, &x.reachable_part()).unwrap(), None);
         assert_eq!(
-            equivalent(&x, &product(&x, &x, BoolOp::And).unwrap()).unwrap(),
+            equivalent(&x, &product([&x, &x], &ProductConfig::new()).unwrap()).unwrap(),
             None
         );
         // x ↔ x accepts everything, so it is the complement of x xor x.
-        let all = product(&x, &x, BoolOp::Equiv).unwrap();
-        let none = product(&x, &x, BoolOp::Xor).unwrap();
+        let all = product([&x, &x], &ProductConfig::new().op(BoolOp::Equiv)).unwrap();
+        let none = product([&x, &x], &ProductConfig::new().op(BoolOp::Xor)).unwrap();
         assert!(none.is_empty());
         assert_eq!(equivalent(&all, &none.complement()).unwrap(), None);
     }
@@ -216,13 +206,14 @@ fn de_morgan_holds_for_products() {
     let mut rng = Pcg64::seed_from_u64(13);
     for _ in 0..30 {
         let (x, y) = (random_dfa(&ab, &mut rng, 6), random_dfa(&ab, &mut rng, 6));
-        let or = product(&x, &y, BoolOp::Or).unwrap();
-        let not_and_not = product(&x.complement(), &y.complement(), BoolOp::And)
+        let or = product([&x, &y], &ProductConfig::new().op(BoolOp::Or)).unwrap();
+        let not_and_not = product([&x.complement(), &y.complement()], &ProductConfig::new())
             .unwrap()
             .complement();
         assert_eq!(equivalent(&or, &not_and_not).unwrap(), None);
-        let implies = product(&x, &y, BoolOp::Implies).unwrap();
-        let not_x_or_y = product(&x.complement(), &y, BoolOp::Or).unwrap();
+        let implies = product([&x, &y], &ProductConfig::new().op(BoolOp::Implies)).unwrap();
+        let not_x_or_y =
+            product([&x.complement(), &y], &ProductConfig::new().op(BoolOp::Or)).unwrap();
         assert_eq!(equivalent(&implies, &not_x_or_y).unwrap(), None);
     }
 }
@@ -282,7 +273,7 @@ fn alphabets_must_match() {
     let ba = Arc::new(Alphabet::new(["b", "a"]).unwrap());
     let x = counter(&ab, "a", 2);
     let y = counter(&ba, "a", 2);
-    let err = product(&x, &y, BoolOp::And).unwrap_err();
+    let err = product([&x, &y], &ProductConfig::new()).unwrap_err();
     assert_eq!(
         err,
         ProductError::AlphabetMismatch {
@@ -295,7 +286,7 @@ fn alphabets_must_match() {
         Err(ProductError::AlphabetMismatch { .. })
     ));
     assert!(matches!(
-        intersect_all(&[x, y]),
+        product([&x, &y], &ProductConfig::new()),
         Err(ProductError::AlphabetMismatch { .. })
     ));
 }
@@ -304,7 +295,11 @@ fn alphabets_must_match() {
 fn equal_alphabets_in_other_arcs_combine_with_the_left_arc() {
     let ab1 = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let ab2 = Arc::new(Alphabet::new(["a", "b"]).unwrap());
-    let p = product(&counter(&ab1, "a", 2), &counter(&ab2, "b", 3), BoolOp::And).unwrap();
+    let p = product(
+        [&counter(&ab1, "a", 2), &counter(&ab2, "b", 3)],
+        &ProductConfig::new(),
+    )
+    .unwrap();
     assert!(Arc::ptr_eq(p.alphabet(), &ab1));
     assert_eq!(p.num_states(), 6);
 }
@@ -314,11 +309,11 @@ fn the_state_limit_is_enforced() {
     let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let (x, y) = (counter(&ab, "a", 3), counter(&ab, "b", 4));
     assert_eq!(
-        product_with_config(&x, &y, BoolOp::And, &ProductConfig::new().max_states(11)).unwrap_err(),
+        product([&x, &y], &ProductConfig::new().max_states(11)).unwrap_err(),
         ProductError::TooManyStates { limit: 11 }
     );
     assert_eq!(
-        product_with_config(&x, &y, BoolOp::And, &ProductConfig::new().max_states(12))
+        product([&x, &y], &ProductConfig::new().max_states(12))
             .unwrap()
             .num_states(),
         12
@@ -326,62 +321,75 @@ fn the_state_limit_is_enforced() {
 }
 
 #[test]
-fn intersect_all_is_the_conjunction() {
+fn a_product_of_many_is_the_fold_of_its_operator() {
     let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
     let mut rng = Pcg64::seed_from_u64(19);
-    for _ in 0..20 {
-        let k = rng.random_range(1..=4);
-        let dfas: Vec<Dfa> = (0..k).map(|_| random_dfa(&ab, &mut rng, 4)).collect();
-        let all = intersect_all(&dfas).unwrap();
-        all.validate().unwrap();
-        for _ in 0..100 {
-            let w = random_word(&ab, &mut rng, 8);
-            assert_eq!(all.accepts(&w), dfas.iter().all(|d| d.accepts(&w)), "{w:?}");
+    for op in [BoolOp::And, BoolOp::Or, BoolOp::Xor, BoolOp::Equiv] {
+        for _ in 0..20 {
+            let k = rng.random_range(1..=4);
+            let dfas: Vec<Dfa> = (0..k).map(|_| random_dfa(&ab, &mut rng, 4)).collect();
+            let all = product(&dfas, &ProductConfig::new().op(op)).unwrap();
+            all.validate().unwrap();
+            for _ in 0..100 {
+                let w = random_word(&ab, &mut rng, 8);
+                let fold = dfas
+                    .iter()
+                    .map(|d| d.accepts(&w))
+                    .reduce(|x, y| op.apply(x, y));
+                assert_eq!(Some(all.accepts(&w)), fold, "{op:?} on {w:?}");
+            }
         }
     }
-    assert_eq!(intersect_all(&[]).unwrap_err(), ProductError::NoOperands);
+    assert_eq!(
+        product([], &ProductConfig::new()).unwrap_err(),
+        ProductError::NoOperands
+    );
+    let x = random_dfa(&ab, &mut rng, 4);
+    let implies = ProductConfig::new().op(BoolOp::Implies);
+    assert_eq!(
+        product([&x, &x, &x], &implies).unwrap_err(),
+        ProductError::NotBinary(3)
+    );
 }
 
 #[test]
-fn intersect_all_multiplies_the_smallest_first() {
-    // Counters over independent fluents: every product of a k1- and a k2-state counter has
-    // exactly k1 * k2 reachable states and no sink, so the sizes reveal the order. Given in
-    // the order 5, 2, 3, smallest first gives 2 * 3 = 6, then 6 * 5 = 30.
+fn a_product_of_many_multiplies_the_smallest_first() {
+    // Counters over independent fluents: the product of the two smallest (2 and 3 states) is
+    // multiplied with the 5-state counter, the earlier operand on the left; a left-to-right
+    // fold would number the states differently.
     let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
-    let dfas = [
+    let (c5, c2, c3) = (
         counter(&ab, "a", 5),
         counter(&ab, "b", 2),
         counter(&ab, "c", 3),
-    ];
-    let mut sizes = Vec::new();
-    let all = intersect_all_with(&dfas, &ProductConfig::new(), |d| {
-        sizes.push(d.num_states());
-        d
-    })
-    .unwrap();
-    assert_eq!(sizes, vec![6, 30]);
+    );
+    let config = ProductConfig::new();
+    let all = product([&c5, &c2, &c3], &config).unwrap();
+    let smallest_first = product([&c5, &product([&c2, &c3], &config).unwrap()], &config).unwrap();
+    let in_order = product([&product([&c5, &c2], &config).unwrap(), &c3], &config).unwrap();
+    // The state each short word reaches: equal numberings reach equal states.
+    let words = all_words(3, 3);
+    let reached = |d: &Dfa| words.iter().map(|w| d.run(w)).collect::<Vec<StateId>>();
     assert_eq!(all.num_states(), 30);
+    assert_eq!(reached(&all), reached(&smallest_first));
+    assert_ne!(reached(&all), reached(&in_order));
 }
 
 #[test]
-fn intersect_all_stops_at_an_empty_product() {
+fn a_conjunction_stops_at_an_empty_product() {
+    // Without sink collapsing, the empty product of the two 2-state DFAs has 2 states and its
+    // product with the 3-state counter 6, past the limit of 5: the conjunction succeeds only
+    // because it stops at the empty product.
     let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
     let x = counter(&ab, "a", 2);
-    let dfas = [
-        x.clone(),
-        x.complement(),
-        counter(&ab, "b", 3),
-        counter(&ab, "a", 4),
-    ];
-    let mut products = 0;
-    let all = intersect_all_with(&dfas, &ProductConfig::new(), |d| {
-        products += 1;
-        d
-    })
-    .unwrap();
-    // The two 2-state DFAs are multiplied first and their product is empty.
+    let (xc, c3, c4) = (x.complement(), counter(&ab, "b", 3), counter(&ab, "a", 4));
+    let config = ProductConfig::new().collapse_sinks(false).max_states(5);
+    let all = product([&x, &xc, &c3, &c4], &config).unwrap();
     assert!(all.is_empty());
-    assert_eq!(products, 1);
+    assert_eq!(
+        product([&x, &x, &c3, &c4], &config).unwrap_err(),
+        ProductError::TooManyStates { limit: 5 }
+    );
 }
 
 #[test]

@@ -8,14 +8,12 @@ use std::sync::Arc;
 
 use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
-use bolt::minimize::{Algorithm, minimize};
+use bolt::minimize::{Algorithm, MinimizeConfig, minimize};
 use bolt::monitor::{Monitor, MonitorConfig, Verdict};
 use bolt::semantics::{EmptyTrace, holds};
 use bolt::syntax::random::{RandomConfig, atom_pool, random_formula, random_trace};
 use bolt::syntax::{Arena, Atom, Formula};
-use bolt::translate::{
-    TranslateConfig, TranslateError, translate_unminimized, translate_with_alphabet,
-};
+use bolt::translate::{TranslateConfig, TranslateError, Translator};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -49,13 +47,12 @@ fn case(rng: &mut Pcg64, config: &RandomConfig) -> Case {
 
 /// The translation of a case, or `None` when the formula has a past operator over a future one
 /// (which the translator rejects by design); any other error fails the test.
-fn translated(
-    c: &Case,
-    config: &TranslateConfig,
-    translate: fn(&Arena, Formula, &Arc<Alphabet>, &TranslateConfig) -> Result<Dfa, TranslateError>,
-) -> Option<Dfa> {
-    match translate(&c.arena, c.f, &c.alphabet, config) {
-        Ok(d) => Some(d),
+fn translated(c: &Case, config: &TranslateConfig, minimize: bool) -> Option<Dfa> {
+    let translator = Translator::new(config.clone())
+        .alphabet(c.alphabet.clone())
+        .minimize(minimize);
+    match translator.translate(&c.arena, c.f) {
+        Ok(t) => Some(t.dfa),
         Err(TranslateError::FutureUnderPast) => None,
         Err(e) => panic!("translation of formula #{} failed: {e}", c.f.index()),
     }
@@ -71,7 +68,7 @@ fn check_against_evaluator(seed: u64, formulas: usize, config: &RandomConfig) ->
                 empty_trace: mode,
                 ..TranslateConfig::default()
             };
-            let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
+            let Some(dfa) = translated(&c, &tc, true) else {
                 continue;
             };
             // A DFA steps on its shared diagram; its on-demand per-edge guards must give the
@@ -200,24 +197,24 @@ fn minimization_laws() {
     for _ in 0..400 {
         let c = case(&mut rng, &config);
         let tc = TranslateConfig::default();
-        let Some(raw) = translated(&c, &tc, translate_unminimized) else {
+        let Some(raw) = translated(&c, &tc, false) else {
             continue;
         };
         raw.validate().unwrap();
-        let moore = minimize(&raw, Algorithm::Moore);
-        let hop = minimize(&raw, Algorithm::Hopcroft);
+        let moore = minimize(&raw, &MinimizeConfig::new().algorithm(Algorithm::Moore));
+        let hop = minimize(&raw, &MinimizeConfig::new().algorithm(Algorithm::Hopcroft));
         moore.validate().unwrap();
         hop.validate().unwrap();
         // The minimal DFA is unique: both algorithms find the same size, never more than the input.
         assert_eq!(moore.num_states(), hop.num_states());
         assert!(moore.num_states() <= raw.num_states());
         // Minimizing a minimal DFA changes nothing (the path that renames leaves in place).
-        let again = minimize(&moore, Algorithm::Moore);
+        let again = minimize(&moore, &MinimizeConfig::new().algorithm(Algorithm::Moore));
         again.validate().unwrap();
         assert_eq!(again.num_states(), moore.num_states());
         assert_eq!(bolt::product::equivalent(&again, &moore).unwrap(), None);
         assert_eq!(
-            minimize(&hop, Algorithm::Hopcroft).num_states(),
+            minimize(&hop, &MinimizeConfig::new().algorithm(Algorithm::Hopcroft)).num_states(),
             hop.num_states()
         );
         same_language_on_random_words(&raw, &moore, &mut rng);
@@ -252,10 +249,14 @@ fn direct_and_compositional_strategies_agree() {
                 strategy: Strategy::Compositional,
                 ..direct.clone()
             };
-            let Some(a) = translated(&c, &direct, translate_with_alphabet) else {
+            let Some(a) = translated(&c, &direct, true) else {
                 continue;
             };
-            let b = translate_with_alphabet(&c.arena, c.f, &c.alphabet, &comp).unwrap();
+            let b = Translator::new(comp.clone())
+                .alphabet(c.alphabet.clone())
+                .translate(&c.arena, c.f)
+                .map(|t| t.dfa)
+                .unwrap();
             b.validate().unwrap();
             assert_eq!(
                 equivalent(&a, &b).unwrap(),
@@ -299,7 +300,7 @@ fn monitor_agrees_with_the_evaluator_on_every_prefix() {
                 empty_trace: mode,
                 ..TranslateConfig::default()
             };
-            let Some(dfa) = translated(&c, &tc, translate_with_alphabet) else {
+            let Some(dfa) = translated(&c, &tc, true) else {
                 continue;
             };
             let mut monitor = Monitor::new([&dfa], &MonitorConfig::default()).unwrap();

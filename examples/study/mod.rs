@@ -147,7 +147,8 @@ pub fn run(
                 stop_on_goal: true,
                 ..RunConfig::default()
             };
-            let result = train(&mut *env, &mut bolt, &config, &run).map_err(|e| e.to_string())?;
+            let result =
+                train(&mut *env, &mut bolt, &config, &run, None).map_err(|e| e.to_string())?;
             Ok(SeedOutcome::of(seed, &result))
         };
         let outcomes = run_seeds(&seeds, jobs, one, |_| {})

@@ -18,7 +18,7 @@ use bolt::scale::{Family, emit};
 use bolt::semantics::EmptyTrace;
 use bolt::spec::Spec;
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula, print};
-use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
+use bolt::translate::{Strategy, TranslateConfig, VariableOrder, Translator};
 
 use crate::errors::{self, ParseError, SpecError, TranslateError};
 
@@ -345,7 +345,10 @@ pub fn translate_all(
     for (name, formula, reward) in &loaded.formulas {
         let (result, seconds) = py.detach(|| {
             let start = std::time::Instant::now();
-            let r = translate_with_alphabet(&loaded.arena, *formula, &alphabet, config);
+            let r = Translator::new(config.clone())
+.alphabet(alphabet.clone())
+.translate(&loaded.arena, *formula)
+.map(|t| t.dfa);
             (r, start.elapsed().as_secs_f64())
         });
         let dfa = result.map_err(|e| {

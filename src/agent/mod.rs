@@ -25,7 +25,7 @@ pub use learner::{Learner, Transition};
 pub use qtable::QTable;
 pub use recipe::Recipe;
 pub use seeds::{GoalReached, SeedOutcome, Spread, all_cores, run_seeds};
-pub use train::{CurveRow, RunConfig, TrainResult, evaluate, train, train_with};
+pub use train::{CurveRow, Observer, RunConfig, TrainResult, evaluate, train};
 
 /// Which learning rule.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

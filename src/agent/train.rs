@@ -11,7 +11,7 @@
 //!
 //! A run ends when its episode, step or time budget is spent, or, with
 //! [`RunConfig::stop_on_goal`], right after its first greedy evaluation episode at the goal, or
-//! when the observer of [`train_with`] asks it to stop after an episode.
+//! when the observer given to [`train`] asks it to stop after an episode.
 
 use std::ops::ControlFlow;
 use std::time::Instant;
@@ -56,6 +56,56 @@ impl Default for RunConfig {
             eval_episodes: 1,
             stop_on_goal: false,
         }
+    }
+}
+
+impl RunConfig {
+    /// The defaults: 1000 episodes, no time or step budget, seed 0, one greedy evaluation
+    /// every 100 episodes, the whole budget spent.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Set the number of training episodes.
+    pub fn episodes(mut self, n: u64) -> Self {
+        self.episodes = n;
+        self
+    }
+
+    /// Set the wall-clock budget, seconds.
+    pub fn max_seconds(mut self, seconds: f64) -> Self {
+        self.max_seconds = Some(seconds);
+        self
+    }
+
+    /// Set the budget of training environment steps.
+    pub fn max_env_steps(mut self, steps: u64) -> Self {
+        self.max_env_steps = Some(steps);
+        self
+    }
+
+    /// Set the seed.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// Evaluate greedily after every `n` training episodes (0: never).
+    pub fn eval_every(mut self, n: u64) -> Self {
+        self.eval_every = n;
+        self
+    }
+
+    /// Set the number of greedy episodes per evaluation.
+    pub fn eval_episodes(mut self, n: u64) -> Self {
+        self.eval_episodes = n;
+        self
+    }
+
+    /// End the run at the first greedy evaluation episode at the goal, or not.
+    pub fn stop_on_goal(mut self, yes: bool) -> Self {
+        self.stop_on_goal = yes;
+        self
     }
 }
 
@@ -110,7 +160,14 @@ impl TrainResult {
     }
 }
 
-/// Train a learner on `env` restrained by `bolt`. See [`train_with`] to watch progress.
+/// Called by [`train`] after every episode with its curve row; [`ControlFlow::Break`] ends the
+/// run there.
+pub type Observer<'a> = dyn FnMut(&CurveRow) -> ControlFlow<()> + 'a;
+
+/// Train a learner configured by `config` on `env` restrained by `bolt`, with the budgets and
+/// evaluations of `run`. `on_row`, when given, is called after every episode (for progress
+/// bars); when it returns [`ControlFlow::Break`] the run ends there, with that episode in the
+/// curve (for Ctrl-C).
 ///
 /// ```
 /// use bolt::agent::{train, Algorithm, LearnerConfig, RunConfig};
@@ -119,8 +176,8 @@ impl TrainResult {
 /// let mut world = GridWorld::new(3);
 /// let mut bolt = Bolt::new(builtin_rules("rgb").unwrap(), BoltConfig::default(), &world.info().fluents).unwrap();
 /// let learner = LearnerConfig::with_algorithm(Algorithm::Crm);
-/// let run = RunConfig { episodes: 200, eval_every: 50, ..RunConfig::default() };
-/// let result = train(&mut world, &mut bolt, &learner, &run).unwrap();
+/// let run = RunConfig::new().episodes(200).eval_every(50);
+/// let result = train(&mut world, &mut bolt, &learner, &run, None).unwrap();
 /// assert!(result.curve.iter().any(|r| r.greedy && r.goal));
 /// ```
 pub fn train<E: Environment + ?Sized>(
@@ -128,19 +185,13 @@ pub fn train<E: Environment + ?Sized>(
     bolt: &mut Bolt,
     config: &LearnerConfig,
     run: &RunConfig,
+    mut on_row: Option<&mut Observer<'_>>,
 ) -> Result<TrainResult, AgentError> {
-    train_with(env, bolt, config, run, &mut |_| ControlFlow::Continue(()))
-}
-
-/// [`train`], calling `on_row` after every episode (for progress bars); when it returns
-/// [`ControlFlow::Break`] the run ends there, with that episode in the curve (for Ctrl-C).
-pub fn train_with<E: Environment + ?Sized>(
-    env: &mut E,
-    bolt: &mut Bolt,
-    config: &LearnerConfig,
-    run: &RunConfig,
-    on_row: &mut dyn FnMut(&CurveRow) -> ControlFlow<()>,
-) -> Result<TrainResult, AgentError> {
+    let mut on_row = |row: &CurveRow| {
+        on_row
+            .as_mut()
+            .map_or(ControlFlow::Continue(()), |f| f(row))
+    };
     if bolt.config().max_episode_steps.is_none() && !bolt.config().end_with_env {
         return Err(AgentError::BadConfig(
             "with no step cap and environment endings ignored, episodes could run forever".into(),

@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use super::{Bolt, BoltConfig, BoltError, Rule};
 use crate::spec::Spec;
-use crate::translate::{TranslateConfig, translate_with_alphabet};
+use crate::translate::{TranslateConfig, Translator};
 
 /// The rules of a spec document, one per named formula, in document order.
 ///
@@ -32,7 +32,10 @@ pub fn rules_from_spec(spec: &Spec, config: &TranslateConfig) -> Result<Vec<Rule
     spec.formulas
         .iter()
         .map(|f| {
-            let dfa = translate_with_alphabet(&spec.arena, f.formula, &alphabet, config)
+            let dfa = Translator::new(config.clone())
+                .alphabet(alphabet.clone())
+                .translate(&spec.arena, f.formula)
+                .map(|t| t.dfa)
                 .map_err(|e| BoltError::Spec(format!("formula `{}`: {e}", f.name)))?;
             Ok(Rule {
                 name: f.name.clone(),

@@ -31,7 +31,7 @@ use bolt::monitor::{Explanation, Monitor, MonitorConfig, Verdict};
 use bolt::semantics::EmptyTrace;
 use bolt::spec::fluent_order;
 use bolt::trace::{TraceEvent, TraceFormat, TraceReader, UnknownFluents};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 use super::input::{SourceOptions, StateLimit};
 use super::output;
@@ -215,7 +215,10 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
     let mut names = Vec::with_capacity(input.formulas.len());
     let mut dfas = Vec::with_capacity(input.formulas.len());
     for nf in &input.formulas {
-        let dfa = translate_with_alphabet(&input.arena, nf.formula, &alphabet, &config)
+        let dfa = Translator::new(config.clone())
+            .alphabet(alphabet.clone())
+            .translate(&input.arena, nf.formula)
+            .map(|t| t.dfa)
             .with_context(|| format!("{}: formula `{}`", args.spec, nf.name))?;
         names.push(nf.name.clone());
         dfas.push(dfa);

@@ -17,7 +17,7 @@ use bolt::env::{EnvOptions, make_env};
 use bolt::monitor::{Monitor, MonitorConfig};
 use bolt::spec::Spec;
 use bolt::syntax::{Dialect, print};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 const SPEC: &str = include_str!("../../specs/cocktail.bolt");
 
@@ -39,12 +39,10 @@ pub fn run() -> anyhow::Result<ExitCode> {
     outln!("2. Each formula translated to its minimal DFA:");
     for nf in &spec.formulas {
         let start = Instant::now();
-        let dfa = translate_with_alphabet(
-            &spec.arena,
-            nf.formula,
-            &alphabet,
-            &TranslateConfig::default(),
-        )?;
+        let dfa = Translator::default()
+            .alphabet(alphabet.clone())
+            .translate(&spec.arena, nf.formula)?
+            .dfa;
         let text = print::to_string(&spec.arena, nf.formula, Dialect::Default);
         let shown: String = if text.chars().count() > 70 {
             text.chars().take(67).chain("...".chars()).collect()
@@ -90,12 +88,8 @@ pub fn run() -> anyhow::Result<ExitCode> {
         &fluents,
     )?;
     let learner = LearnerConfig::with_algorithm(Algorithm::Crm);
-    let run = RunConfig {
-        episodes: 300,
-        eval_every: 50,
-        ..RunConfig::default()
-    };
-    let result = train(env.as_mut(), &mut bolt, &learner, &run)?;
+    let run = RunConfig::new().episodes(300).eval_every(50);
+    let result = train(env.as_mut(), &mut bolt, &learner, &run, None)?;
     let goal = result
         .curve
         .iter()

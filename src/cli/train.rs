@@ -21,9 +21,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, bail};
 use bolt::agent::policy::{BoltSource, Policy, PolicyMeta};
-use bolt::agent::{
-    Epsilon, LearnerConfig, Recipe, RunConfig, StepSize, TrainResult, curve, train_with,
-};
+use bolt::agent::{Epsilon, LearnerConfig, Recipe, RunConfig, StepSize, TrainResult, curve, train};
 use bolt::bolt::{Bolt, BoltConfig, RewardMode, Rule};
 use bolt::env::{EnvOptions, Environment, make_env, registry};
 use bolt::export::read_automata;
@@ -308,12 +306,12 @@ impl Plan {
             seed,
             ..self.run.clone()
         };
-        Ok(train_with(
+        Ok(train(
             setup.env.as_mut(),
             &mut setup.bolt,
             &self.learner,
             &run,
-            on_row,
+            Some(on_row),
         )?)
     }
 

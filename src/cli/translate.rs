@@ -26,7 +26,7 @@ use bolt::minimize::Algorithm;
 use bolt::semantics::EmptyTrace;
 use bolt::spec::fluent_order;
 use bolt::syntax::{Arena, Formula, parse_formula};
-use bolt::translate::{Strategy, TranslateConfig, VariableOrder, translate_with_alphabet};
+use bolt::translate::{Strategy, TranslateConfig, Translator, VariableOrder};
 
 use super::input::{OrderList, SourceOptions, StateLimit};
 use super::interrupt::Interrupt;
@@ -253,7 +253,10 @@ fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
 fn translate(job: &Job<'_>, config: &TranslateConfig) -> anyhow::Result<(Dfa, f64)> {
     let start = Instant::now();
     let alphabet = Arc::new(Alphabet::new(&job.fluents)?);
-    let dfa = translate_with_alphabet(job.arena, job.formula, &alphabet, config)?;
+    let dfa = Translator::new(config.clone())
+        .alphabet(alphabet.clone())
+        .translate(job.arena, job.formula)
+        .map(|t| t.dfa)?;
     Ok((dfa, start.elapsed().as_secs_f64()))
 }
 

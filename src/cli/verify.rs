@@ -29,10 +29,10 @@ use std::sync::Arc;
 use anyhow::{Context, anyhow, bail};
 use bolt::alphabet::Alphabet;
 use bolt::automaton::{Dfa, StateId};
-use bolt::product::{BoolOp, equivalent, product};
+use bolt::product::{ProductConfig, equivalent, product};
 use bolt::semantics::EmptyTrace;
 use bolt::trace::{TraceFormat, write_trace};
-use bolt::translate::{TranslateConfig, translate_with_alphabet};
+use bolt::translate::{TranslateConfig, Translator};
 
 use super::input::{Input, SourceOptions};
 
@@ -172,7 +172,11 @@ fn dfa_of(
         bail!("{name}: the document has no `formula` statement");
     }
     let f = input.arena.and(input.formulas.iter().map(|nf| nf.formula));
-    translate_with_alphabet(&input.arena, f, alphabet, config).with_context(|| name.to_owned())
+    Translator::new(config.clone())
+        .alphabet(alphabet.clone())
+        .translate(&input.arena, f)
+        .map(|t| t.dfa)
+        .with_context(|| name.to_owned())
 }
 
 /// The traces a formula speaks of: every one, or (standard LTLf) every non-empty one.
@@ -200,7 +204,7 @@ fn one(question: Question, args: &OneArgs) -> anyhow::Result<ExitCode> {
         Question::Sat => f.shortest_accepted_word(),
         _ => {
             let all = every_trace(&alphabet, o.empty_trace);
-            product(&all, &f.complement(), BoolOp::And)?.shortest_accepted_word()
+            product([&all, &f.complement()], &ProductConfig::new())?.shortest_accepted_word()
         }
     };
     let holds = trace.is_some() == (question == Question::Sat);
@@ -225,7 +229,7 @@ fn two(question: Question, args: &TwoArgs) -> anyhow::Result<ExitCode> {
     let b = dfa_of(second, &args.second, &alphabet, &config)?;
     let trace = match question {
         Question::Equiv => equivalent(&a, &b)?,
-        _ => product(&a, &b.complement(), BoolOp::And)?.shortest_accepted_word(),
+        _ => product([&a, &b.complement()], &ProductConfig::new())?.shortest_accepted_word(),
     };
     let verdicts = trace.as_ref().map(|t| (a.accepts(t), b.accepts(t)));
     report(

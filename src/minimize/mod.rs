@@ -6,7 +6,8 @@
 //! diagrams rebuilt with their leaves renamed, in hash-consed tables where equality is one
 //! integer comparison.
 //!
-//! Three algorithms, selectable by [`Algorithm`], all giving the unique minimal complete DFA of
+//! One entry point, [`minimize`], configured by a [`MinimizeConfig`]. Three algorithms,
+//! selectable by [`Algorithm`], all giving the unique minimal complete DFA of
 //! the reachable part (states renumbered breadth-first when converted back to a `Dfa`). With
 //! `n` states and `N` diagram nodes:
 //!
@@ -79,13 +80,39 @@ impl std::str::FromStr for Algorithm {
     }
 }
 
-/// The minimal DFA equivalent to `dfa` (which must be valid).
+/// Options of a minimization: plain data, with builder-style setters.
+///
+/// ```
+/// use bolt::minimize::{Algorithm, MinimizeConfig};
+/// let config = MinimizeConfig::new().algorithm(Algorithm::Hopcroft);
+/// assert_eq!(config.algorithm, Algorithm::Hopcroft);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub struct MinimizeConfig {
+    /// Which refinement algorithm.
+    pub algorithm: Algorithm,
+}
+
+impl MinimizeConfig {
+    /// The defaults: [`Algorithm::Auto`].
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Set the refinement algorithm.
+    pub fn algorithm(mut self, algorithm: Algorithm) -> Self {
+        self.algorithm = algorithm;
+        self
+    }
+}
+
+/// The minimal DFA equivalent to `dfa` (which must be valid), numbered breadth-first.
 ///
 /// ```
 /// use std::sync::Arc;
 /// use bolt::alphabet::Alphabet;
 /// use bolt::automaton::{Dfa, StateId};
-/// use bolt::minimize::{minimize, Algorithm};
+/// use bolt::minimize::{minimize, Algorithm, MinimizeConfig};
 /// // Two accepting states that behave alike collapse into one.
 /// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
 /// let mut d = Dfa::builder(ab.clone(), 3, StateId(0));
@@ -96,11 +123,12 @@ impl std::str::FromStr for Algorithm {
 /// d.set_accepting(StateId(2), true);
 /// let d = d.build().unwrap();
 /// for algorithm in [Algorithm::Moore, Algorithm::Hopcroft, Algorithm::Auto] {
-///     assert_eq!(minimize(&d, algorithm).num_states(), 2);
+///     let config = MinimizeConfig::new().algorithm(algorithm);
+///     assert_eq!(minimize(&d, &config).num_states(), 2);
 /// }
 /// ```
-pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
-    minimize_shared(SharedDfa::from_dfa(dfa), algorithm).into_dfa(dfa.alphabet())
+pub fn minimize(dfa: &Dfa, config: &MinimizeConfig) -> Dfa {
+    minimize_shared(SharedDfa::from_dfa(dfa), config.algorithm).into_dfa(dfa.alphabet())
 }
 
 /// The minimal DFA of a shared-diagram DFA. Unreachable states may be present: they are

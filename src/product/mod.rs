@@ -1,5 +1,6 @@
-//! Boolean combinations of DFAs: synchronous products, equivalence checking, and the
-//! smallest-first conjunction used by the compositional translator.
+//! Boolean combinations of DFAs: synchronous products ([`product`], configured by a
+//! [`ProductConfig`]: the operator, the limits, sink collapsing) and equivalence checking
+//! ([`equivalent`]). Both walk the diagrams of `shared`, the product the translator uses.
 //!
 //! A product state is a pair (state of `a`, state of `b`); only pairs reachable from the initial
 //! pair are built, breadth-first, so the numbering is stable (state 0 is the initial pair, then
@@ -23,6 +24,7 @@
 mod pair_map;
 pub(crate) mod shared;
 
+use std::borrow::Cow;
 use std::collections::VecDeque;
 
 use rustc_hash::{FxHashMap, FxHashSet};
@@ -104,20 +106,25 @@ pub enum ProductError {
     /// The product's tables would pass the memory budget.
     #[error(transparent)]
     OutOfMemory(#[from] crate::budget::OutOfMemory),
-    /// [`intersect_all`] was given no automaton.
-    #[error("a conjunction of DFAs needs at least one DFA")]
+    /// [`product`] was given no automaton.
+    #[error("a product of DFAs needs at least one DFA")]
     NoOperands,
+    /// [`BoolOp::Implies`] was given other than two automata (it is not associative).
+    #[error("`implies` combines exactly two automata, not {0}")]
+    NotBinary(usize),
 }
 
 /// Options of the product construction.
 ///
 /// ```
-/// use bolt::product::ProductConfig;
-/// let config = ProductConfig::new().max_states(10_000).collapse_sinks(false);
+/// use bolt::product::{BoolOp, ProductConfig};
+/// let config = ProductConfig::new().op(BoolOp::Or).max_states(10_000).collapse_sinks(false);
 /// assert_eq!(config.max_states, Some(10_000));
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ProductConfig {
+    /// The operator combining the operands' verdicts (default: [`BoolOp::And`]).
+    pub op: BoolOp,
     /// Fail with [`ProductError::TooManyStates`] rather than build more states than this.
     pub max_states: Option<usize>,
     /// Replace decided pairs by one sink per verdict (see the module documentation).
@@ -130,6 +137,7 @@ pub struct ProductConfig {
 impl Default for ProductConfig {
     fn default() -> Self {
         ProductConfig {
+            op: BoolOp::And,
             max_states: None,
             collapse_sinks: true,
             max_memory: MemoryBudget::default(),
@@ -138,9 +146,15 @@ impl Default for ProductConfig {
 }
 
 impl ProductConfig {
-    /// No state limit, sinks collapsed, half the machine's memory.
+    /// Conjunction, no state limit, sinks collapsed, half the machine's memory.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Set the operator.
+    pub fn op(mut self, op: BoolOp) -> Self {
+        self.op = op;
+        self
     }
 
     /// Set the state limit.
@@ -162,13 +176,26 @@ impl ProductConfig {
     }
 }
 
-/// The product of two DFAs under a Boolean operator, with the default [`ProductConfig`].
+/// The product of DFAs under the operator of `config`: the automaton accepting a word iff the
+/// operator, applied to the operands' verdicts, accepts it.
+///
+/// Two operands give `a op b`. More are multiplied two at a time, the two with the fewest
+/// states first (earliest on ties), which for the associative and commutative operators (all
+/// but [`BoolOp::Implies`], which takes exactly two) is the same language as any other order;
+/// within each product the operand given earlier is the left one, so its alphabet `Arc` is the
+/// result's and the numbering follows it. A conjunction stops as soon as a product is empty
+/// (its initial state is a rejecting sink), since then the whole conjunction is. One operand is
+/// returned as it is.
+///
+/// # Errors
+/// No operand, operands over different alphabets, `Implies` with other than two operands, or
+/// a limit of `config` passed.
 ///
 /// ```
 /// use std::sync::Arc;
 /// use bolt::alphabet::Alphabet;
 /// use bolt::automaton::{Dfa, StateId};
-/// use bolt::product::{product, BoolOp};
+/// use bolt::product::{product, BoolOp, ProductConfig};
 /// let ab = Arc::new(Alphabet::new(["a", "b"]).unwrap());
 /// // "the last letter has fluent f"
 /// let last = |f: &str| {
@@ -181,13 +208,62 @@ impl ProductConfig {
 ///     d.set_accepting(StateId(1), true);
 ///     d.build().unwrap()
 /// };
-/// let both = product(&last("a"), &last("b"), BoolOp::And).unwrap();
+/// let (a, b) = (last("a"), last("b"));
+/// let both = product([&a, &b], &ProductConfig::new()).unwrap();
 /// both.validate().unwrap();
 /// assert!(both.accepts(&[vec![true, true]]));
 /// assert!(!both.accepts(&[vec![true, false]]));
+/// let either = product([&a, &b], &ProductConfig::new().op(BoolOp::Or)).unwrap();
+/// assert!(either.accepts(&[vec![true, false]]));
+/// // A conjunction with the complement is empty.
+/// let none = product([&a, &b, &a.complement()], &ProductConfig::new()).unwrap();
+/// assert!(none.is_empty());
 /// ```
-pub fn product(a: &Dfa, b: &Dfa, op: BoolOp) -> Result<Dfa, ProductError> {
-    product_with_config(a, b, op, &ProductConfig::default())
+pub fn product<'a>(
+    operands: impl IntoIterator<Item = &'a Dfa>,
+    config: &ProductConfig,
+) -> Result<Dfa, ProductError> {
+    let operands: Vec<&Dfa> = operands.into_iter().collect();
+    let Some(first) = operands.first() else {
+        return Err(ProductError::NoOperands);
+    };
+    for d in &operands[1..] {
+        check_alphabets(first, d)?;
+    }
+    if config.op == BoolOp::Implies && operands.len() != 2 {
+        return Err(ProductError::NotBinary(operands.len()));
+    }
+    // Each DFA carries a sequence number: it breaks ties between equal sizes, so the order of
+    // multiplication is a function of the input alone, and orders the two sides of a product.
+    let mut pool: Vec<(usize, Cow<'_, Dfa>)> = operands
+        .iter()
+        .map(|&d| Cow::Borrowed(d))
+        .enumerate()
+        .collect();
+    let mut next = pool.len();
+    while let Some(x) = take_smallest(&mut pool) {
+        let Some(y) = take_smallest(&mut pool) else {
+            return Ok(x.1.into_owned());
+        };
+        let (left, right) = if x.0 < y.0 { (x.1, y.1) } else { (y.1, x.1) };
+        let p = product2(&left, &right, config)?;
+        if pool.is_empty() || (config.op == BoolOp::And && p.is_empty()) {
+            return Ok(p);
+        }
+        pool.push((next, Cow::Owned(p)));
+        next += 1;
+    }
+    Err(ProductError::NoOperands)
+}
+
+/// Remove and return the DFA with the fewest states (earliest on ties) and its sequence number.
+fn take_smallest<'a>(pool: &mut Vec<(usize, Cow<'a, Dfa>)>) -> Option<(usize, Cow<'a, Dfa>)> {
+    let i = pool
+        .iter()
+        .enumerate()
+        .min_by_key(|(_, (seq, d))| (d.num_states(), *seq))
+        .map(|(i, _)| i)?;
+    Some(pool.swap_remove(i))
 }
 
 fn check_alphabets(a: &Dfa, b: &Dfa) -> Result<(), ProductError> {
@@ -201,14 +277,8 @@ fn check_alphabets(a: &Dfa, b: &Dfa) -> Result<(), ProductError> {
     }
 }
 
-/// The product under a Boolean operator with explicit options.
-pub fn product_with_config(
-    a: &Dfa,
-    b: &Dfa,
-    op: BoolOp,
-    config: &ProductConfig,
-) -> Result<Dfa, ProductError> {
-    check_alphabets(a, b)?;
+/// The product of two DFAs over one alphabet.
+fn product2(a: &Dfa, b: &Dfa, config: &ProductConfig) -> Result<Dfa, ProductError> {
     let (va, vb) = if config.collapse_sinks {
         (a.decided_verdicts(), b.decided_verdicts())
     } else {
@@ -218,7 +288,7 @@ pub fn product_with_config(
     let p = shared::product_of(
         Operand::dfa(a),
         Operand::dfa(b),
-        op,
+        config.op,
         (max_states, config.max_memory),
         va,
         vb,
@@ -335,72 +405,4 @@ fn witness(
     }
     word.reverse();
     word
-}
-
-/// The conjunction of several DFAs, multiplying the two smallest (by states) first, with the
-/// default [`ProductConfig`].
-///
-/// Returns early with the product so far when it is empty (its initial state is a rejecting
-/// sink), since then the whole conjunction is empty.
-///
-/// ```
-/// use std::sync::Arc;
-/// use bolt::alphabet::Alphabet;
-/// use bolt::automaton::{Dfa, StateId};
-/// use bolt::product::intersect_all;
-/// let ab = Arc::new(Alphabet::new(["a"]).unwrap());
-/// let mut b = Dfa::builder(ab.clone(), 1, StateId(0));
-/// b.add_edge(StateId(0), ab.tt(), StateId(0));
-/// b.set_accepting(StateId(0), true);
-/// let all = b.build().unwrap();
-/// let both = intersect_all(&[all.clone(), all.complement()]).unwrap();
-/// assert!(both.is_empty());
-/// ```
-pub fn intersect_all(dfas: &[Dfa]) -> Result<Dfa, ProductError> {
-    intersect_all_with(dfas, &ProductConfig::default(), |d| d)
-}
-
-/// [`intersect_all`] with explicit options and a `reduce` step applied to every intermediate
-/// and the final product (pass a minimizer to keep intermediate products small, or `|d| d`).
-pub fn intersect_all_with(
-    dfas: &[Dfa],
-    config: &ProductConfig,
-    mut reduce: impl FnMut(Dfa) -> Dfa,
-) -> Result<Dfa, ProductError> {
-    let Some(first) = dfas.first() else {
-        return Err(ProductError::NoOperands);
-    };
-    for d in &dfas[1..] {
-        check_alphabets(first, d)?;
-    }
-    // Each DFA carries a sequence number that breaks ties between equal sizes, so the order of
-    // multiplication is a function of the input alone.
-    let mut pool: Vec<(usize, Dfa)> = dfas.iter().cloned().enumerate().collect();
-    let mut next = pool.len();
-    loop {
-        let x = take_smallest(&mut pool);
-        let y = take_smallest(&mut pool);
-        match (x, y) {
-            (Some(x), Some(y)) => {
-                let p = reduce(product_with_config(&x, &y, BoolOp::And, config)?);
-                if pool.is_empty() || p.is_empty() {
-                    return Ok(p);
-                }
-                pool.push((next, p));
-                next += 1;
-            }
-            (Some(x), None) => return Ok(reduce(x)),
-            (None, _) => return Err(ProductError::NoOperands),
-        }
-    }
-}
-
-/// Remove and return the DFA with the fewest states (earliest on ties).
-fn take_smallest(pool: &mut Vec<(usize, Dfa)>) -> Option<Dfa> {
-    let i = pool
-        .iter()
-        .enumerate()
-        .min_by_key(|(_, (seq, d))| (d.num_states(), *seq))
-        .map(|(i, _)| i)?;
-    Some(pool.swap_remove(i).1)
 }

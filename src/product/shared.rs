@@ -6,7 +6,7 @@
 //! whole product, keyed by the pair of references, so a sub-diagram pair shared by several
 //! states is combined once). Leaves pair up into product states. Decided pairs — where one side
 //! is a sink that fixes the verdict, or both are sinks — are replaced by one sink per verdict,
-//! as in [`super::product_with_config`]. Letters are never enumerated.
+//! as in [`super::product`]. Letters are never enumerated.
 //!
 //! *Distinct by construction*: the operands' diagrams are reduced and hash-consed, so a
 //! reference names one function from letters to operand states, and different references name
@@ -350,10 +350,14 @@ mod tests {
 
     fn translated(ab: &Arc<Alphabet>, text: &str) -> SharedDfa {
         use crate::syntax::{Arena, Dialect, parse_formula};
-        use crate::translate::{TranslateConfig, translate_with_alphabet};
+        use crate::translate::{TranslateConfig, Translator};
         let mut arena = Arena::new();
         let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
-        let d = translate_with_alphabet(&arena, f, ab, &TranslateConfig::default()).unwrap();
+        let d = Translator::new(TranslateConfig::default())
+            .alphabet(ab.clone())
+            .translate(&arena, f)
+            .map(|t| t.dfa)
+            .unwrap();
         SharedDfa::from_dfa(&d)
     }
 

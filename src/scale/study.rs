@@ -28,7 +28,7 @@ use std::time::{Duration, Instant};
 use crate::alphabet::Alphabet;
 use crate::spec::{Spec, fluent_order};
 use crate::syntax::{Arena, Atom, Formula};
-use crate::translate::{Strategy, TranslateConfig, translate_with_stats};
+use crate::translate::{Strategy, TranslateConfig, Translation, Translator};
 
 use super::Family;
 use super::jobs::run_study_with;
@@ -278,8 +278,10 @@ fn translate_member(subject: &Subject, n: usize, config: &StudyConfig) -> RunRes
     let alphabet_seconds = start.elapsed().as_secs_f64();
     for (name, f) in formulas {
         let start = Instant::now();
-        let (dfa, stats) =
-            translate_with_stats(&arena, f, &alphabet, &config.translate).map_err(|e| {
+        let Translation { dfa, stats } = Translator::new(config.translate.clone())
+            .alphabet(alphabet.clone())
+            .translate(&arena, f)
+            .map_err(|e| {
                 if name.is_empty() {
                     e.to_string()
                 } else {

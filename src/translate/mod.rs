@@ -7,7 +7,8 @@
 //!   each temporal part is translated directly and minimized, and the parts are combined by
 //!   products, smallest first, stopping early when a conjunction becomes empty.
 //!
-//! Every result is minimized with [`crate::minimize`] and numbered breadth-first from the
+//! [`Translator`] is the one entry point ([`translate`] its short form with the defaults). Every
+//! result is minimized with [`crate::minimize`] and numbered breadth-first from the
 //! initial state, so two runs give identical automata. Potentially exponential steps have a limit
 //! in [`TranslateConfig`] and fail with a typed error instead of exhausting memory: the state
 //! limit, and the memory budget ([`crate::budget`]) that the node table, the states, the
@@ -85,6 +86,50 @@ impl Default for TranslateConfig {
     }
 }
 
+impl TranslateConfig {
+    /// The defaults: compositional, empty trace excluded, auto minimization, fluents in order
+    /// of appearance, 4·10^6 states, half the machine's memory.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Set the strategy.
+    pub fn strategy(mut self, strategy: Strategy) -> Self {
+        self.strategy = strategy;
+        self
+    }
+
+    /// Set how the empty trace is decided.
+    pub fn empty_trace(mut self, mode: EmptyTrace) -> Self {
+        self.empty_trace = mode;
+        self
+    }
+
+    /// Set the minimization algorithm.
+    pub fn minimization(mut self, algorithm: Algorithm) -> Self {
+        self.minimization = algorithm;
+        self
+    }
+
+    /// Set the order of the fluents' BDD variables.
+    pub fn order(mut self, order: VariableOrder) -> Self {
+        self.order = order;
+        self
+    }
+
+    /// Set the state limit.
+    pub fn max_states(mut self, limit: usize) -> Self {
+        self.max_states = limit;
+        self
+    }
+
+    /// Set the memory budget.
+    pub fn max_memory(mut self, budget: MemoryBudget) -> Self {
+        self.max_memory = budget;
+        self
+    }
+}
+
 /// Why a translation failed.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
@@ -112,8 +157,131 @@ pub enum TranslateError {
     Alphabet(#[from] AlphabetError),
 }
 
-/// Translate a formula into its minimal DFA over the fluents it mentions, ordered by
-/// `config.order`.
+/// The translator: a [`TranslateConfig`] and the choices that are not plain data (the alphabet
+/// to translate over, whether to minimize), applied to formulas by [`Translator::translate`].
+///
+/// Without [`Translator::alphabet`], each formula is translated over the fluents it mentions,
+/// ordered by [`TranslateConfig::order`]; with it, over the given alphabet (which may have more
+/// fluents than the formula mentions, for example every fluent of a spec document). Without
+/// [`Translator::minimize`]`(false)`, the result is minimal, by [`TranslateConfig::minimization`].
+///
+/// ```
+/// use std::sync::Arc;
+/// use bolt::{alphabet::Alphabet, syntax::Arena};
+/// use bolt::translate::{Strategy, TranslateConfig, Translator};
+/// let mut arena = Arena::new();
+/// let p = arena.atom_formula("p");
+/// let f = arena.eventually(p);
+/// let ab = Arc::new(Alphabet::new(["p", "q"]).unwrap());
+/// let translator = Translator::new(TranslateConfig::new().strategy(Strategy::Direct)).alphabet(ab);
+/// let translation = translator.translate(&arena, f).unwrap();
+/// assert_eq!(translation.dfa.num_states(), 2);
+/// assert_eq!(translation.dfa.alphabet().len(), 2);
+/// assert!(translation.stats.raw_states >= 2);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Translator {
+    config: TranslateConfig,
+    alphabet: Option<Arc<Alphabet>>,
+    minimize: bool,
+}
+
+/// What [`Translator::translate`] returns: the DFA and what its construction cost.
+#[derive(Clone, Debug)]
+pub struct Translation {
+    /// The DFA (minimal and numbered breadth-first unless [`Translator::minimize`] is off).
+    pub dfa: Dfa,
+    /// What the construction cost.
+    pub stats: TranslateStats,
+}
+
+impl Default for Translator {
+    /// [`Translator::new`] with the default [`TranslateConfig`].
+    fn default() -> Self {
+        Translator::new(TranslateConfig::default())
+    }
+}
+
+impl Translator {
+    /// A translator with these options, over each formula's own fluents, minimizing.
+    pub fn new(config: TranslateConfig) -> Self {
+        Translator {
+            config,
+            alphabet: None,
+            minimize: true,
+        }
+    }
+
+    /// Translate over `alphabet` instead of the fluents each formula mentions.
+    pub fn alphabet(mut self, alphabet: Arc<Alphabet>) -> Self {
+        self.alphabet = Some(alphabet);
+        self
+    }
+
+    /// Minimize the result (the default), or keep the construction's automaton as built, for
+    /// tests and studies of the construction itself.
+    pub fn minimize(mut self, yes: bool) -> Self {
+        self.minimize = yes;
+        self
+    }
+
+    /// The options.
+    pub fn config(&self) -> &TranslateConfig {
+        &self.config
+    }
+
+    /// Translate `f`, a formula of `arena`.
+    ///
+    /// # Errors
+    /// A fluent outside the given alphabet, a past operator over a future one, or a limit of
+    /// the [`TranslateConfig`] passed (see [`TranslateError`]).
+    pub fn translate(&self, arena: &Arena, f: Formula) -> Result<Translation, TranslateError> {
+        let config = &self.config;
+        let alphabet = match &self.alphabet {
+            Some(alphabet) => alphabet.clone(),
+            None => Arc::new(Alphabet::new(config.order.arrange(arena, f)?)?),
+        };
+        let start = std::time::Instant::now();
+        let (raw, construction) = match config.strategy {
+            Strategy::Direct => {
+                let at_last = arena.is_pure_past(f);
+                let mut ws = direct::Workspace::new(&alphabet, config.max_memory);
+                direct::translate_direct(
+                    &mut ws,
+                    &mut arena.clone(),
+                    f,
+                    &alphabet,
+                    config,
+                    at_last,
+                )?
+            }
+            Strategy::Compositional => {
+                compositional::translate_compositional(arena, f, &alphabet, config)?
+            }
+        };
+        let construct_seconds = start.elapsed().as_secs_f64();
+        let start = std::time::Instant::now();
+        let raw_states = raw.num_states();
+        let dfa = if construction.minimal || !self.minimize {
+            raw.into_dfa(&alphabet)
+        } else {
+            minimize::minimize_shared(raw, config.minimization).into_dfa(&alphabet)
+        };
+        debug_assert_eq!(dfa.validate(), Ok(()));
+        let stats = TranslateStats {
+            raw_states,
+            peak_bdd_nodes: construction.peak_bdd_nodes,
+            obligations: construction.obligations,
+            construct_seconds,
+            minimize_seconds: start.elapsed().as_secs_f64(),
+        };
+        Ok(Translation { dfa, stats })
+    }
+}
+
+/// The minimal DFA of `f` over the fluents it mentions: exactly
+/// `Translator::new(config.clone()).translate(arena, f)` with the stats dropped, the short form
+/// for the common case (see [`Translator`] for a given alphabet, the stats, or no minimization).
 ///
 /// ```
 /// use bolt::syntax::Arena;
@@ -131,20 +299,9 @@ pub fn translate(
     f: Formula,
     config: &TranslateConfig,
 ) -> Result<Dfa, TranslateError> {
-    let names = config.order.arrange(arena, f)?;
-    let alphabet = Arc::new(Alphabet::new(names)?);
-    translate_with_alphabet(arena, f, &alphabet, config)
-}
-
-/// Translate a formula into its minimal DFA over a given alphabet (which may have more fluents
-/// than the formula mentions, for example every fluent of a spec document).
-pub fn translate_with_alphabet(
-    arena: &Arena,
-    f: Formula,
-    alphabet: &Arc<Alphabet>,
-    config: &TranslateConfig,
-) -> Result<Dfa, TranslateError> {
-    translate_with_stats(arena, f, alphabet, config).map(|(dfa, _)| dfa)
+    Translator::new(config.clone())
+        .translate(arena, f)
+        .map(|t| t.dfa)
 }
 
 /// What a translation cost, for scaling studies.
@@ -161,79 +318,8 @@ pub struct TranslateStats {
     pub construct_seconds: f64,
     /// Wall time of the final minimization, seconds: zero when the construction's result is
     /// minimal already, as the compositional strategy's usually is (it minimizes every part
-    /// and product, counted in `construct_seconds`).
+    /// and product, counted in `construct_seconds`), or when minimization is off.
     pub minimize_seconds: f64,
-}
-
-/// [`translate_with_alphabet`], also returning what the construction cost.
-///
-/// ```
-/// use std::sync::Arc;
-/// use bolt::{alphabet::Alphabet, syntax::Arena};
-/// use bolt::translate::{translate_with_stats, TranslateConfig};
-/// let mut arena = Arena::new();
-/// let p = arena.atom_formula("p");
-/// let f = arena.eventually(p);
-/// let ab = Arc::new(Alphabet::new(["p"]).unwrap());
-/// let (dfa, stats) = translate_with_stats(&arena, f, &ab, &TranslateConfig::default()).unwrap();
-/// assert_eq!(dfa.num_states(), 2);
-/// assert!(stats.raw_states >= 2);
-/// ```
-pub fn translate_with_stats(
-    arena: &Arena,
-    f: Formula,
-    alphabet: &Arc<Alphabet>,
-    config: &TranslateConfig,
-) -> Result<(Dfa, TranslateStats), TranslateError> {
-    let start = std::time::Instant::now();
-    let (raw, construction) = match config.strategy {
-        Strategy::Direct => {
-            let at_last = arena.is_pure_past(f);
-            let mut ws = direct::Workspace::new(alphabet, config.max_memory);
-            direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)?
-        }
-        Strategy::Compositional => {
-            compositional::translate_compositional(arena, f, alphabet, config)?
-        }
-    };
-    let construct_seconds = start.elapsed().as_secs_f64();
-    let start = std::time::Instant::now();
-    let raw_states = raw.num_states();
-    let minimal = if construction.minimal {
-        raw.into_dfa(alphabet)
-    } else {
-        minimize::minimize_shared(raw, config.minimization).into_dfa(alphabet)
-    };
-    debug_assert_eq!(minimal.validate(), Ok(()));
-    let stats = TranslateStats {
-        raw_states,
-        peak_bdd_nodes: construction.peak_bdd_nodes,
-        obligations: construction.obligations,
-        construct_seconds,
-        minimize_seconds: start.elapsed().as_secs_f64(),
-    };
-    Ok((minimal, stats))
-}
-
-/// Translate without minimizing (for tests and studies of the construction itself).
-pub fn translate_unminimized(
-    arena: &Arena,
-    f: Formula,
-    alphabet: &Arc<Alphabet>,
-    config: &TranslateConfig,
-) -> Result<Dfa, TranslateError> {
-    match config.strategy {
-        Strategy::Direct => {
-            let at_last = arena.is_pure_past(f);
-            let mut ws = direct::Workspace::new(alphabet, config.max_memory);
-            direct::translate_direct(&mut ws, &mut arena.clone(), f, alphabet, config, at_last)
-                .map(|(d, _)| d.into_dfa(alphabet))
-        }
-        Strategy::Compositional => {
-            compositional::translate_compositional(arena, f, alphabet, config)
-                .map(|(d, _)| d.into_dfa(alphabet))
-        }
-    }
 }
 
 #[cfg(test)]
