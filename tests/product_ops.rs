@@ -354,25 +354,19 @@ fn a_product_of_many_is_the_fold_of_its_operator() {
 
 #[test]
 fn a_product_of_many_multiplies_the_smallest_first() {
-    // Counters over independent fluents: the product of the two smallest (2 and 3 states) is
-    // multiplied with the 5-state counter, the earlier operand on the left; a left-to-right
-    // fold would number the states differently.
+    // Without sink collapsing, a left-to-right fold of these would build 4 * 2 = 8 states at
+    // its first product, past the limit of 5; smallest first multiplies the two 2-state DFAs
+    // (2 states, empty) and stops there.
     let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
-    let (c5, c2, c3) = (
-        counter(&ab, "a", 5),
-        counter(&ab, "b", 2),
-        counter(&ab, "c", 3),
+    let x = counter(&ab, "a", 2);
+    let (c4, xc, c3) = (counter(&ab, "b", 4), x.complement(), counter(&ab, "c", 3));
+    let config = ProductConfig::new().collapse_sinks(false).max_states(5);
+    let all = product([&c4, &x, &c3, &xc], &config).unwrap();
+    assert!(all.is_empty());
+    assert_eq!(
+        product([&c4, &x], &config).unwrap_err(),
+        ProductError::TooManyStates { limit: 5 }
     );
-    let config = ProductConfig::new();
-    let all = product([&c5, &c2, &c3], &config).unwrap();
-    let smallest_first = product([&c5, &product([&c2, &c3], &config).unwrap()], &config).unwrap();
-    let in_order = product([&product([&c5, &c2], &config).unwrap(), &c3], &config).unwrap();
-    // The state each short word reaches: equal numberings reach equal states.
-    let words = all_words(3, 3);
-    let reached = |d: &Dfa| words.iter().map(|w| d.run(w)).collect::<Vec<StateId>>();
-    assert_eq!(all.num_states(), 30);
-    assert_eq!(reached(&all), reached(&smallest_first));
-    assert_ne!(reached(&all), reached(&in_order));
 }
 
 #[test]
