@@ -15,6 +15,7 @@ pub(crate) mod precedence;
 pub mod print;
 pub mod random;
 pub mod simplify;
+mod walk;
 
 pub use arena::{Arena, Atom, Formula, Node, Regex, RegexNode};
 pub use ast::MAX_DEPTH;
