@@ -1,63 +1,17 @@
 //! The bolt on hand-written fluent traces: rewards in each mode, shaping values worked out by
 //! hand, termination, step caps, DFA states against `Dfa::step`, and counterfactual replay.
 
+mod common;
+
 use std::sync::Arc;
 
 use bolt::alphabet::Alphabet;
 use bolt::automaton::{Dfa, StateId};
 use bolt::bolt::{AgentState, Bolt, BoltConfig, BoltStep, RewardMode, Rule, sequence_dfa};
-use bolt::env::{ActionId, EnvInfo, Environment, FluentView, Observation, StepResult};
+use bolt::env::{ActionId, Environment, FluentView, Observation};
+use common::playback::Playback;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
-
-/// An environment that plays back a fixed list of letters, one per step.
-struct TraceEnv {
-    info: EnvInfo,
-    trace: Vec<Vec<bool>>,
-    t: usize,
-}
-
-impl TraceEnv {
-    fn new(fluents: &[&str], trace: Vec<Vec<bool>>) -> Self {
-        TraceEnv {
-            info: EnvInfo {
-                name: "trace".into(),
-                num_actions: 1,
-                action_names: vec!["next".into()],
-                num_observations: trace.len() as u64 + 1,
-                fluents: fluents.iter().map(|s| s.to_string()).collect(),
-            },
-            trace,
-            t: 0,
-        }
-    }
-}
-
-impl Environment for TraceEnv {
-    fn info(&self) -> &EnvInfo {
-        &self.info
-    }
-    fn reset(&mut self, _seed: u64) -> Observation {
-        self.t = 0;
-        Observation(0)
-    }
-    fn step(&mut self, _action: ActionId) -> StepResult {
-        self.t = (self.t + 1).min(self.trace.len());
-        StepResult {
-            observation: Observation(self.t as u64),
-            reward: 0.0,
-            terminated: false,
-            truncated: false,
-        }
-    }
-    fn sense(&self, fluents: &mut [bool]) {
-        let letter = &self.trace[self.t.saturating_sub(1)];
-        fluents.copy_from_slice(letter);
-    }
-    fn render(&self) -> String {
-        self.t.to_string()
-    }
-}
 
 fn letter(fluents: &[&str], true_ones: &[&str]) -> Vec<bool> {
     fluents.iter().map(|f| true_ones.contains(f)).collect()
@@ -94,7 +48,7 @@ fn rules() -> Vec<Rule> {
 
 fn run(config: BoltConfig, trace: &[&[&str]]) -> Vec<BoltStep> {
     let letters = trace.iter().map(|l| letter(&ABC, l)).collect();
-    let mut env = TraceEnv::new(&ABC, letters);
+    let mut env = Playback::new(&ABC, letters);
     let mut bolt = Bolt::new(rules(), config, &env.info().fluents).unwrap();
     env.reset(0);
     bolt.reset();
@@ -225,7 +179,7 @@ fn potential_is_the_hand_computed_phi_and_gives_the_shaping_term() {
     // bolt reports before and after the step.
     let trace: [&[&str]; 4] = [&["a"], &["c"], &[], &["b"]];
     let letters = trace.iter().map(|l| letter(&ABC, l)).collect();
-    let mut env = TraceEnv::new(&ABC, letters);
+    let mut env = Playback::new(&ABC, letters);
     env.reset(0);
     bolt.reset();
     for _ in trace {
@@ -284,7 +238,7 @@ fn dfa_states_follow_dfa_step_for_tables_and_bdds() {
             .iter()
             .map(|l| l.iter().rev().copied().collect())
             .collect();
-        let mut env = TraceEnv::new(&sensed, sensor_trace);
+        let mut env = Playback::new(&sensed, sensor_trace);
         let config = BoltConfig {
             end_when_all_accept: false,
             max_episode_steps: None,
@@ -343,7 +297,7 @@ fn score_counts_new_live_dfa_states() {
         .iter()
         .map(|l| letter(&ABC, l))
         .collect();
-    let mut env = TraceEnv::new(&ABC, letters);
+    let mut env = Playback::new(&ABC, letters);
     let config = BoltConfig {
         end_on_rejecting_sink: false,
         ..BoltConfig::default()

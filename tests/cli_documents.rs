@@ -7,14 +7,10 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::Arc;
 
-use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::export::read_automata;
 use bolt::product::equivalent;
-use bolt::spec::Spec;
-use bolt::translate::{TranslateConfig, Translator};
 
 fn bolt(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_bolt"))
@@ -38,19 +34,7 @@ fn scratch(name: &str) -> PathBuf {
 /// The spec's formulas as the library translates them: (name, reward, DFA).
 fn library(path: &str) -> Vec<(String, f64, Dfa)> {
     let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap();
-    let spec = Spec::parse(&text, &[]).unwrap();
-    let ab = Arc::new(Alphabet::new(&spec.fluents).unwrap());
-    spec.formulas
-        .iter()
-        .map(|nf| {
-            let d = Translator::new(TranslateConfig::default())
-                .alphabet(ab.clone())
-                .translate(&spec.arena, nf.formula)
-                .map(|t| t.dfa)
-                .unwrap();
-            (nf.name.clone(), nf.reward, d)
-        })
-        .collect()
+    common::spec_dfas(&text)
 }
 
 const SPEC: &str = "specs/minecraft.bolt";

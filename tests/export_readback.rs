@@ -12,12 +12,10 @@ use std::sync::Arc;
 use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
 use bolt::export::{
-    DotSet, JsonSet, from_json, read_automata, stats, to_dot, to_hoa, to_json, to_mona,
-    write_hoa_named, write_json, write_mona,
+    DotSet, JsonSet, read_automata, stats, to_json, write_hoa_named, write_json, write_mona,
 };
 use bolt::product::equivalent;
 use bolt::scale::Family;
-use bolt::spec::Spec;
 use bolt::syntax::random::{RandomConfig, random_formula};
 use bolt::syntax::{Arena, Formula};
 use bolt::translate::{TranslateConfig, TranslateError, Translator, translate};
@@ -26,20 +24,17 @@ use rand_pcg::Pcg64;
 
 /// Each export of `dfa` read back is the same language (JSON: the same DFA).
 fn check_exports(dfa: &Dfa, what: &str) {
-    let ab = dfa.alphabet();
-    let same = |back: &Dfa, format: &str| {
+    for format in common::EXPORTS {
+        let back = common::read_back(format, dfa).unwrap();
+        if format == "json" {
+            assert_eq!(&back, dfa, "JSON of {what} reads back to an equal DFA");
+        }
         assert_eq!(
-            equivalent(back, dfa).unwrap(),
+            equivalent(&back, dfa).unwrap(),
             None,
             "{format} of {what} read back accepts another language"
         );
-    };
-    same(&common::read_hoa(&to_hoa(dfa), ab), "HOA");
-    same(&common::read_mona(&to_mona(dfa).unwrap(), ab), "MONA");
-    same(&common::read_dot(&to_dot(dfa), ab, None), "DOT");
-    let json = from_json(&to_json(dfa)).unwrap();
-    assert_eq!(&json, dfa, "JSON of {what} reads back to an equal DFA");
-    same(&json, "JSON");
+    }
 }
 
 #[test]
@@ -71,26 +66,9 @@ fn random_formulas_export_and_read_back() {
     assert!(checked > 60, "only {checked} formulas translated");
 }
 
-/// The named formulas of a spec document, translated over its fluents.
-fn spec_dfas(text: &str) -> Vec<(String, f64, Dfa)> {
-    let spec = Spec::parse(text, &[]).unwrap();
-    let ab = Arc::new(Alphabet::new(&spec.fluents).unwrap());
-    spec.formulas
-        .iter()
-        .map(|nf| {
-            let d = Translator::new(TranslateConfig::default())
-                .alphabet(ab.clone())
-                .translate(&spec.arena, nf.formula)
-                .map(|t| t.dfa)
-                .unwrap();
-            (nf.name.clone(), nf.reward, d)
-        })
-        .collect()
-}
-
 #[test]
 fn documents_of_several_automata_read_back() {
-    let automata = spec_dfas(include_str!("../specs/minecraft.bolt"));
+    let automata = common::spec_dfas(include_str!("../specs/minecraft.bolt"));
     assert!(automata.len() >= 3);
     // JSON: one set document, names, rewards and DFAs in order.
     let mut out = Vec::new();

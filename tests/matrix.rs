@@ -39,8 +39,6 @@ mod common;
 
 #[path = "matrix/cli.rs"]
 mod cli;
-#[path = "matrix/playback.rs"]
-mod playback;
 #[path = "matrix/rows.rs"]
 mod rows;
 #[path = "matrix/skips.rs"]
@@ -55,7 +53,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use bolt::automaton::{Dfa, StateId};
 use bolt::bolt::{Bolt, BoltConfig, Rule};
-use bolt::export::{from_json, to_dot, to_hoa, to_json, to_mona};
 use bolt::minimize::Algorithm;
 use bolt::monitor::{CompileConfig, Monitor, MonitorConfig};
 use bolt::product::equivalent;
@@ -114,23 +111,6 @@ fn translate_raw(s: &Subject, strategy: Strategy) -> Result<Dfa, String> {
 /// A shortest word one DFA accepts and the other does not, if any.
 fn difference(a: &Dfa, b: &Dfa) -> Result<Option<Word>, String> {
     equivalent(a, b).map_err(|e| e.to_string())
-}
-
-/// The export formats, each written and read back.
-const EXPORTS: [&str; 4] = ["json", "hoa", "mona", "dot"];
-
-fn read_back(format: &str, d: &Dfa) -> Result<Dfa, String> {
-    let ab = d.alphabet();
-    match format {
-        "json" => from_json(&to_json(d)).map_err(|e| e.to_string()),
-        "hoa" => Ok(common::read_hoa(&to_hoa(d), ab)),
-        "mona" => Ok(common::read_mona(
-            &to_mona(d).map_err(|e| e.to_string())?,
-            ab,
-        )),
-        "dot" => Ok(common::read_dot(&to_dot(d), ab, None)),
-        other => Err(format!("no export {other}")),
-    }
 }
 
 /// The monitor's stepping forms.
@@ -394,9 +374,9 @@ fn run_row(tally: &mut Tally, index: usize, row: &Row) {
     }
     let support = monitor("diagram", &d, &d).map_or(usize::MAX, |(m, _)| m.dfa(0).support().len());
     let shape = Some((d.num_states(), support, d.num_edges()));
-    for format in EXPORTS {
+    for format in common::EXPORTS {
         tally.cell(s, index, &format!("export/{format}"), shape, || {
-            let back = read_back(format, &d)?;
+            let back = common::read_back(format, &d)?;
             if d.guards_built() != 0 {
                 return Err("a guard was built (by this export or before it)"
                     .to_owned()

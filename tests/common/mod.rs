@@ -1,6 +1,10 @@
+//! Code shared by the test binaries (each includes it with `mod common;`).
+//!
 //! Test-side readers for the exported formats, written from the format descriptions alone:
 //! HOA and MONA text and DOT edge labels back into [`Dfa`]s (through the checked builder, so
-//! overlapping or incomplete labels fail), for comparison with the DFA that was written.
+//! overlapping or incomplete labels fail), for comparison with the DFA that was written; every
+//! export of a DFA read back ([`read_back`]); a spec document's DFAs as the library translates
+//! them ([`spec_dfas`]); and an environment playing back a trace ([`playback`]).
 
 #![allow(dead_code)]
 
@@ -10,6 +14,42 @@ use std::sync::Arc;
 use biodivine_lib_bdd::Bdd;
 use bolt::alphabet::{Alphabet, FluentId};
 use bolt::automaton::{Dfa, StateId};
+use bolt::export::{from_json, to_dot, to_hoa, to_json, to_mona};
+use bolt::spec::Spec;
+use bolt::translate::{TranslateConfig, Translator};
+
+pub mod playback;
+
+/// The export formats, each written and read back by [`read_back`].
+pub const EXPORTS: [&str; 4] = ["json", "hoa", "mona", "dot"];
+
+/// `d` written in `format` and read back: JSON by the library's reader, the text formats by the
+/// readers of this module.
+pub fn read_back(format: &str, d: &Dfa) -> Result<Dfa, String> {
+    let ab = d.alphabet();
+    match format {
+        "json" => from_json(&to_json(d)).map_err(|e| e.to_string()),
+        "hoa" => Ok(read_hoa(&to_hoa(d), ab)),
+        "mona" => Ok(read_mona(&to_mona(d).map_err(|e| e.to_string())?, ab)),
+        "dot" => Ok(read_dot(&to_dot(d), ab, None)),
+        other => Err(format!("no export {other}")),
+    }
+}
+
+/// The named formulas of a spec document as the library translates them, over the document's
+/// fluents: (name, reward, DFA).
+pub fn spec_dfas(text: &str) -> Vec<(String, f64, Dfa)> {
+    let spec = Spec::parse(text, &[]).unwrap();
+    let ab = Arc::new(Alphabet::new(&spec.fluents).unwrap());
+    let translator = Translator::new(TranslateConfig::default()).alphabet(ab);
+    spec.formulas
+        .iter()
+        .map(|nf| {
+            let d = translator.translate(&spec.arena, nf.formula).unwrap().dfa;
+            (nf.name.clone(), nf.reward, d)
+        })
+        .collect()
+}
 
 /// Every letter over `fluents` fluents.
 pub fn letters(fluents: usize) -> Vec<Vec<bool>> {

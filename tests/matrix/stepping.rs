@@ -7,7 +7,7 @@ use bolt::automaton::{Dfa, StateId};
 use bolt::env::{ActionId, Environment, FluentView};
 use bolt::monitor::Verdict;
 
-use super::playback::Playback;
+use super::common::playback::Playback;
 use super::{Fault, Ran, Subject, bolt_of, fault, monitor};
 
 /// The verdict class of every state, from its successors alone: permanently satisfied when no
@@ -113,7 +113,7 @@ pub fn run_form(s: &Subject, d: &Dfa, classes: &[Verdict], form: &str) -> Result
 pub fn run_bolt(s: &Subject, d: &Dfa, classes: &[Verdict]) -> Result<Ran, Fault> {
     let mut bolt = bolt_of(d, &s.names)?;
     for sample in &s.samples {
-        let mut env = Playback::new(&s.names, &sample.word);
+        let mut env = Playback::new(&s.names, sample.word.clone());
         env.reset(0);
         bolt.reset();
         let mut q = d.initial();

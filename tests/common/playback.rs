@@ -1,5 +1,7 @@
 //! An environment that plays back one word, a letter per step, so that a bolt can be stepped on
-//! the matrix's sampled traces through its public sensor interface. O(fluents) per step.
+//! given traces through its public sensor interface (the bolt's tests and the matrix).
+//! Its observation is the number of letters read; before the first step its sensor reports
+//! every fluent false. O(fluents) per step.
 
 use bolt::env::{ActionId, EnvInfo, Environment, Observation, StepResult};
 
@@ -11,16 +13,17 @@ pub struct Playback {
 }
 
 impl Playback {
-    pub fn new(fluents: &[String], word: &[Vec<bool>]) -> Self {
+    /// Plays back `word` (letters over `fluents`, in sensor order).
+    pub fn new(fluents: &[impl AsRef<str>], word: Vec<Vec<bool>>) -> Self {
         Playback {
             info: EnvInfo {
                 name: "playback".into(),
                 num_actions: 1,
                 action_names: vec!["next".into()],
                 num_observations: word.len() as u64 + 1,
-                fluents: fluents.to_vec(),
+                fluents: fluents.iter().map(|f| f.as_ref().to_owned()).collect(),
             },
-            word: word.to_vec(),
+            word,
             t: 0,
         }
     }
