@@ -18,7 +18,7 @@ use bolt::scale::{Family, emit};
 use bolt::semantics::EmptyTrace;
 use bolt::spec::Spec;
 use bolt::syntax::{Arena, Dialect, Formula, parse_formula, print};
-use bolt::translate::{Strategy, TranslateConfig, VariableOrder, Translator};
+use bolt::translate::{Strategy, TranslateConfig, Translator, VariableOrder};
 
 use crate::errors::{self, ParseError, SpecError, TranslateError};
 
@@ -346,9 +346,9 @@ pub fn translate_all(
         let (result, seconds) = py.detach(|| {
             let start = std::time::Instant::now();
             let r = Translator::new(config.clone())
-.alphabet(alphabet.clone())
-.translate(&loaded.arena, *formula)
-.map(|t| t.dfa);
+                .alphabet(alphabet.clone())
+                .translate(&loaded.arena, *formula)
+                .map(|t| t.dfa);
             (r, start.elapsed().as_secs_f64())
         });
         let dfa = result.map_err(|e| {
