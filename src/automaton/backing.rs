@@ -135,6 +135,13 @@ impl Backing {
 /// the bits is two loads, an or and a store, in passes over a table larger than the caches).
 const VISIT: usize = 2;
 
+/// Sampled states after which their mean cost is projected onto all the states.
+const PROJECT_AFTER: usize = 4;
+
+/// How far past the budget a projection from [`PROJECT_AFTER`] sampled states must reach before
+/// counting is given up on it alone (a margin for samples that happen to be costlier than most).
+const PROJECT_MARGIN: usize = 8;
+
 /// Σ over states of their distinct targets, or `None` if that costs more than `work` visits
 /// (or a sample of the states says it would cost more than twice as many).
 /// Walking each state's diagram costs the sum of the states' diagram sizes, which sharing
@@ -143,6 +150,13 @@ const VISIT: usize = 2;
 /// words, which many states make larger (conj_f). The walks' cost is estimated on a sample of
 /// the states; the bits are used when cheaper, and the walks give way to them once they have
 /// cost as much as the bits would.
+///
+/// The sample is walked in an order spread over the whole range of states, so that its first
+/// few states already stand for all of them: once [`PROJECT_AFTER`] have been walked, their
+/// mean cost times the number of states is a projection of the walks' total, and a projection
+/// [`PROJECT_MARGIN`] times past the budget gives up at once. Where states have diagrams of
+/// 10^5–10^6 nodes each (gf_resp n = 18: 2^18 targets per state), that answers after a few
+/// walks instead of after an eighth of the budget.
 fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_cost = diagram
         .len()
@@ -158,16 +172,23 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states),
     // stopping as soon as the estimate passes the bits' cost.
     let step = (roots.len() / 64).clamp(1, 16);
+    let sample = roots.len().div_ceil(step);
     // The sample is bounded by `work` as well: the visits it made are a lower bound of the
     // walks' total, and an estimate over twice the budget is not worth confirming.
     let mut sampled = 0usize;
-    for &r in roots.iter().step_by(step) {
-        sampled += cost(r, &mut walk).1;
-        let estimate = sampled.saturating_mul(step);
+    for (k, i) in spread(sample).enumerate() {
+        sampled += cost(roots[i * step], &mut walk).1;
+        let mut estimate = sampled.saturating_mul(step);
+        let mut too_many = sampled > work || estimate > work.saturating_mul(2);
+        if k + 1 >= PROJECT_AFTER {
+            let projected = (sampled / (k + 1)).saturating_mul(roots.len());
+            estimate = estimate.max(projected);
+            too_many |= projected / PROJECT_MARGIN > work;
+        }
         if bits_fit && estimate.saturating_mul(VISIT) > bits_cost {
             return Some(count_edges_by_bits(diagram, roots));
         }
-        if !bits_fit && (sampled > work || estimate > work.saturating_mul(2)) {
+        if !bits_fit && too_many {
             return None;
         }
     }
@@ -184,6 +205,23 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
         }
     }
     Some(total)
+}
+
+/// The numbers `0..n`, each once, in an order that spreads every prefix over the whole range: a
+/// stride of about n / φ, coprime with `n`.
+fn spread(n: usize) -> impl Iterator<Item = usize> {
+    let mut stride = ((n as f64 * 0.618_034) as usize).max(1);
+    while gcd(stride, n) > 1 {
+        stride += 1;
+    }
+    (0..n).map(move |k| k * stride % n)
+}
+
+fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
 }
 
 /// Words of state bits per node in one pass of [`count_edges_by_bits`].
@@ -231,6 +269,16 @@ fn count_edges_by_bits(diagram: &Diagram, roots: &[Ref]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sample order visits every state once.
+    #[test]
+    fn spread_is_a_permutation() {
+        for n in 0..300 {
+            let mut seen: Vec<usize> = spread(n).collect();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..n).collect::<Vec<_>>(), "n = {n}");
+        }
+    }
 
     /// Both ways of counting edges agree on random shared diagrams (many leaves, so that the
     /// bit sets span several words and passes).
