@@ -283,6 +283,12 @@ pub(crate) struct SharedDfa {
     pub(crate) accepting: Vec<bool>,
     pub(crate) initial: u32,
     pub(crate) names: Option<Vec<String>>,
+    /// The states are numbered as [`SharedDfa::into_dfa`] numbers them (breadth-first from
+    /// the initial state 0, each state's targets in low-first order) and every node is used
+    /// by some state, so that `into_dfa` has nothing to renumber. Set by whoever builds the
+    /// DFA in that order (the products); any change of states, initial state or leaves must
+    /// clear it. False is always safe.
+    pub(crate) numbered: bool,
 }
 
 impl SharedDfa {
@@ -304,13 +310,32 @@ impl SharedDfa {
             names: (0..dfa.num_states())
                 .map(|i| dfa.state_name(StateId(i as u32)).map(str::to_owned))
                 .collect(),
+            numbered: false,
         }
     }
 
     /// The reachable part as a [`Dfa`] over `alphabet`, states numbered breadth-first from the
     /// initial state (targets of a state in the order a low-first walk of its diagram meets
-    /// them), keeping only the nodes those states use. Cost: O(nodes + states).
+    /// them), keeping only the nodes those states use. Cost: O(nodes + states), nothing when
+    /// the DFA is [`SharedDfa::numbered`] already.
     pub(crate) fn into_dfa(self, alphabet: &Arc<Alphabet>) -> Dfa {
+        if self.numbered {
+            debug_assert!({
+                let (order, _, used) = bfs_numbering(&self.diagram, &self.roots, self.initial);
+                self.initial == 0
+                    && order.iter().enumerate().all(|(i, &s)| s as usize == i)
+                    && order.len() == self.num_states()
+                    && used.iter().all(|&u| u)
+            });
+            return Dfa::from_parts(
+                alphabet.clone(),
+                self.diagram,
+                self.roots,
+                self.accepting,
+                StateId(0),
+                self.names,
+            );
+        }
         // Breadth-first over states, each state's targets in low-first order. A node already
         // visited (from any state) is skipped: every leaf below it is numbered already, so the
         // numbering is the one of walking each state's diagram on its own, at the cost of the

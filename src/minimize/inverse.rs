@@ -135,6 +135,7 @@ mod tests {
             accepting: vec![false, true, false],
             initial: 0,
             names: None,
+            numbered: false,
         };
         let inv = Inverse::new(&dfa);
         let users = |it: &mut dyn Iterator<Item = User>| {

@@ -32,8 +32,14 @@
 //!   (`F(p & X^n last)`: n + 1 rounds, against Hopcroft's log factor at a larger constant).
 //!   Auto costs at most the rounds that doubled, one more, and Hopcroft from their partition.
 //!
+//! Before either, Moore and Auto check Moore's first round with 64-bit fingerprints of the
+//! states' diagrams (`fingerprint.rs`): one pass over the table without hash-consing, which
+//! proves a DFA minimal when it tells every state apart (products of conjunctions are, and
+//! their tables reach 10^7 nodes), and otherwise costs a tenth of a round.
+//!
 //! The quotient (`quotient.rs`) keeps one state per class with its diagram relabelled.
 
+mod fingerprint;
 mod hopcroft;
 mod inverse;
 mod moore;
@@ -105,8 +111,12 @@ pub fn minimize(dfa: &Dfa, algorithm: Algorithm) -> Dfa {
 
 /// The minimal DFA of a shared-diagram DFA. Unreachable states may be present: they are
 /// classified like the others, and [`SharedDfa::into_dfa`] keeps only what the initial state
-/// reaches.
+/// reaches. Moore and Auto first try the fingerprints of Moore's first round
+/// (`fingerprint.rs`): when they tell every state apart the DFA is returned as it is.
 pub(crate) fn minimize_shared(dfa: SharedDfa, algorithm: Algorithm) -> SharedDfa {
+    if algorithm != Algorithm::Hopcroft && fingerprint::minimal_after_one_round(&dfa) {
+        return dfa;
+    }
     let class = classes(&dfa, algorithm);
     if quotient::distinct_count(&class) == dfa.num_states() {
         quotient::renumbered(dfa, &class)
@@ -182,6 +192,7 @@ mod tests {
             accepting,
             initial: 0,
             names: None,
+            numbered: false,
         }
     }
 

@@ -52,6 +52,10 @@ pub(super) fn relabel_all(dfa: &SharedDfa, class: &[u32], mapped: &mut [Ref], ta
 /// place, where [`quotient`] would rebuild it node by node through a unique table — a whole
 /// pass over tables of 10^8 nodes on the conjunction families, whose products are all minimal.
 pub(super) fn renumbered(dfa: SharedDfa, class: &[u32]) -> SharedDfa {
+    if class.iter().enumerate().all(|(s, &c)| c as usize == s) {
+        // The identity (Moore's numbering of a minimal DFA): nothing to rename.
+        return dfa;
+    }
     let n = dfa.num_states();
     let leaf = |r: Ref| r.target().map_or(r, |t| Ref::leaf(class[t as usize]));
     let mut roots = vec![Ref::leaf(0); n];
@@ -73,6 +77,7 @@ pub(super) fn renumbered(dfa: SharedDfa, class: &[u32]) -> SharedDfa {
         accepting,
         initial: class[dfa.initial as usize],
         names,
+        numbered: false,
     }
 }
 

@@ -204,6 +204,7 @@ mod tests {
             accepting: vec![false; 3],
             initial: 0,
             names: None,
+            numbered: false,
         };
         let mut splitter = Splitter::new(&dfa);
         let mut hits = Vec::new();

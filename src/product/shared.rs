@@ -299,6 +299,12 @@ fn build(
         accepting,
         initial: 0,
         names: None,
+        // Pairs are numbered as they are first met, breadth-first over states and low-first
+        // within each state's walk, which is `into_dfa`'s numbering: the walk skips a pair of
+        // references met before, as `into_dfa` skips a node met before, and a pair that
+        // hash-consing merges with an earlier node or reduces away (`lo == hi`) leads only to
+        // states numbered already. Every node is made by the walk of some state.
+        numbered: true,
     })
 }
 
@@ -418,6 +424,28 @@ mod tests {
         }
         assert!(apart >= 50, "only {apart} products kept pairs apart");
         assert!(repeating > 0, "no product needed hash-consing");
+    }
+
+    /// Products say they are numbered as `into_dfa` numbers (which then keeps them as they
+    /// are): the breadth-first numbering of every product, hash-consed or not, is the identity
+    /// and uses every node.
+    #[test]
+    fn products_are_numbered_breadth_first() {
+        let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
+        let texts = ["F a", "G(a -> F b)", "a U b", "X c", "!F(a & b)", "G F c", "b | F a"];
+        let parts: Vec<SharedDfa> = texts.iter().map(|t| translated(&ab, t)).collect();
+        for a in &parts {
+            for b in &parts {
+                for op in BoolOp::ALL {
+                    let p = product_shared(a, b, op, 1000, MemoryBudget::UNLIMITED).unwrap();
+                    assert!(p.numbered);
+                    let (order, _, used) =
+                        crate::automaton::diagram::bfs_numbering(&p.diagram, &p.roots, p.initial);
+                    assert_eq!(order, (0..p.num_states() as u32).collect::<Vec<_>>());
+                    assert!(used.iter().all(|&u| u));
+                }
+            }
+        }
     }
 
     #[test]

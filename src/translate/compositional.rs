@@ -155,6 +155,7 @@ fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
     }
     let root = d.roots[initial];
     let same = (0..d.num_states()).find(|&s| d.roots[s] == root && d.accepting[s] == accept);
+    d.numbered = false;
     if let Some(same) = same {
         d.initial = same as u32;
         return d;
