@@ -165,19 +165,30 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let bits_fit = bits_cost / VISIT <= work;
     let mut walk = Walk::new(diagram.len());
     // Each node is entered once and pushes its two children.
-    let cost = |r: Ref, walk: &mut Walk| {
-        let (leaves, nodes) = walk.count_leaves(diagram, r);
-        (leaves, 2 * nodes + 1)
+    let cost = |r: Ref, walk: &mut Walk, limit: usize| {
+        let (leaves, nodes) = walk.count_leaves(diagram, r, limit)?;
+        Some((leaves, 2 * nodes + 1))
     };
     // The walks' cost estimated on every `step`-th state (a sixteenth, or all of few states),
     // stopping as soon as the estimate passes the bits' cost.
     let step = (roots.len() / 64).clamp(1, 16);
     let sample = roots.len().div_ceil(step);
+    // Visits of the first sampled states past which the projection from the first
+    // `PROJECT_AFTER` of them is sure to give up, whatever the others cost: a walk stops there.
+    let hopeless = work.saturating_mul(PROJECT_MARGIN).saturating_mul(PROJECT_AFTER) / roots.len();
     // The sample is bounded by `work` as well: the visits it made are a lower bound of the
     // walks' total, and an estimate over twice the budget is not worth confirming.
     let mut sampled = 0usize;
     for (k, i) in spread(sample).enumerate() {
-        sampled += cost(roots[i * step], &mut walk).1;
+        let limit = if bits_fit || k >= PROJECT_AFTER || sample < PROJECT_AFTER {
+            usize::MAX
+        } else {
+            hopeless.saturating_sub(sampled) / 2
+        };
+        let Some((_, visits)) = cost(roots[i * step], &mut walk, limit) else {
+            return None;
+        };
+        sampled += visits;
         let mut estimate = sampled.saturating_mul(step);
         let mut too_many = sampled > work || estimate > work.saturating_mul(2);
         if k + 1 >= PROJECT_AFTER {
@@ -194,7 +205,7 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     }
     let (mut visits, mut total) = (0usize, 0usize);
     for &r in roots {
-        let (leaves, v) = cost(r, &mut walk);
+        let (leaves, v) = cost(r, &mut walk, usize::MAX).expect("an unlimited walk finishes");
         visits += v;
         total += leaves;
         if visits.saturating_mul(VISIT) > bits_cost && bits_fit {

@@ -490,8 +490,14 @@ impl Walk {
     }
 
     /// The numbers of distinct leaves and of nodes below `root`, by a plain depth-first search
-    /// (cheaper than [`Walk::walk`], which also records the nodes in post-order).
-    pub(crate) fn count_leaves(&mut self, diagram: &Diagram, root: Ref) -> (usize, usize) {
+    /// (cheaper than [`Walk::walk`], which also records the nodes in post-order); `None` as
+    /// soon as more than `limit` nodes have been met.
+    pub(crate) fn count_leaves(
+        &mut self,
+        diagram: &Diagram,
+        root: Ref,
+        limit: usize,
+    ) -> Option<(usize, usize)> {
         self.next_generation();
         let (mut count, mut nodes) = (0, 0);
         self.stack.clear();
@@ -502,6 +508,9 @@ impl Walk {
                 None if self.seen(r) => {}
                 None => {
                     nodes += 1;
+                    if nodes > limit {
+                        return None;
+                    }
                     self.stamp[r.index()] = self.generation;
                     let n = diagram.node(r);
                     self.stack.push((n.hi, false));
@@ -509,7 +518,7 @@ impl Walk {
                 }
             }
         }
-        (count, nodes)
+        Some((count, nodes))
     }
 
     /// True when every node and leaf below `root` is reached by exactly one path (the state's

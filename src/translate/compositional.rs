@@ -16,7 +16,7 @@ use std::sync::Arc;
 use super::direct::{Construction, Workspace, translate_direct};
 use super::{TranslateConfig, TranslateError};
 use crate::alphabet::Alphabet;
-use crate::automaton::diagram::SharedDfa;
+use crate::automaton::diagram::{Ref, SharedDfa};
 use crate::minimize::minimize_shared;
 use crate::product::BoolOp;
 use crate::product::shared::product_shared;
@@ -155,11 +155,18 @@ fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
     }
     let root = d.roots[initial];
     let same = (0..d.num_states()).find(|&s| d.roots[s] == root && d.accepting[s] == accept);
-    d.numbered = false;
     if let Some(same) = same {
+        d.numbered = false;
         d.initial = same as u32;
         return d;
     }
+    if d.numbered {
+        match prepend_initial(d, accept) {
+            Ok(d) => return d,
+            Err(back) => d = back,
+        }
+    }
+    d.numbered = false;
     d.roots.push(root);
     d.accepting.push(accept);
     d.initial = d.num_states() as u32 - 1;
@@ -167,6 +174,73 @@ fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
         names.push(String::new());
     }
     d
+}
+
+/// A fresh initial state with state 0's transitions and acceptance `accept`, put first so that
+/// a [`SharedDfa::numbered`] DFA stays numbered (`into_dfa` then has nothing to renumber), or
+/// `d` back when its initial state 0 does not reach itself from its own diagram.
+///
+/// The fresh state's walk is the old initial state's walk, with state 0 now new where the walk
+/// first meets it; if `j` targets come before it, they keep their numbers `1..=j`, state 0
+/// becomes `j + 1`, and every later state moves up by one. Cost: a walk of state 0's diagram
+/// up to that leaf, and one pass renaming the table's leaves in place.
+fn prepend_initial(d: SharedDfa, accept: bool) -> Result<SharedDfa, SharedDfa> {
+    debug_assert!(d.numbered && d.initial == 0);
+    let Some(j) = targets_before_itself(&d) else {
+        return Err(d);
+    };
+    let new_id = |s: u32| match s {
+        0 => j + 1,
+        s if s <= j => s,
+        s => s + 1,
+    };
+    let n = d.num_states();
+    let leaf = |r: Ref| r.target().map_or(r, |t| Ref::leaf(new_id(t)));
+    let mut roots = vec![leaf(d.roots[0]); n + 1];
+    let mut accepting = vec![accept; n + 1];
+    for s in 0..n {
+        roots[new_id(s as u32) as usize] = leaf(d.roots[s]);
+        accepting[new_id(s as u32) as usize] = d.accepting[s];
+    }
+    let names = d.names.map(|names| {
+        let mut out = vec![String::new(); n + 1];
+        for (s, name) in names.into_iter().enumerate() {
+            out[new_id(s as u32) as usize] = name;
+        }
+        out
+    });
+    Ok(SharedDfa {
+        diagram: d.diagram.with_leaves_renamed(new_id),
+        roots,
+        accepting,
+        initial: 0,
+        names,
+        numbered: true,
+    })
+}
+
+/// How many distinct targets a low-first walk of state 0's diagram meets before state 0
+/// itself, or `None` if it never does.
+fn targets_before_itself(d: &SharedDfa) -> Option<u32> {
+    let mut visited = vec![false; d.diagram.len()];
+    let mut met = rustc_hash::FxHashSet::default();
+    let mut stack = vec![d.roots[0]];
+    while let Some(r) = stack.pop() {
+        match r.target() {
+            Some(0) => return Some(met.len() as u32),
+            Some(t) => {
+                met.insert(t);
+            }
+            None if visited[r.index()] => {}
+            None => {
+                visited[r.index()] = true;
+                let n = d.diagram.node(r);
+                stack.push(n.hi);
+                stack.push(n.lo);
+            }
+        }
+    }
+    None
 }
 
 pub(crate) fn translate_compositional(
@@ -206,6 +280,7 @@ mod tests {
     use super::*;
     use crate::syntax::{Dialect, parse_formula};
     use crate::translate::{Strategy, translate};
+    use std::sync::Arc;
 
     fn dfa(text: &str, strategy: Strategy, empty_trace: EmptyTrace) -> crate::automaton::Dfa {
         let mut arena = Arena::new();
@@ -261,6 +336,50 @@ mod tests {
         let d = translate(&arena, f, &config).unwrap();
         assert_eq!(d.num_states(), 1);
         assert!(!d.accepts(&[[false; 12]]));
+    }
+
+    /// A fresh initial state put first keeps a product numbered, and gives the very DFA that
+    /// appending it and renumbering breadth-first gives (same numbering, same transitions).
+    #[test]
+    fn a_prepended_initial_state_numbers_like_breadth_first_renumbering() {
+        use crate::product::shared::product_shared;
+        let names = ["a", "b", "c", "d"];
+        let ab = Arc::new(Alphabet::new(names).unwrap());
+        let part = |text: &str| {
+            let mut arena = Arena::new();
+            let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
+            let d = crate::translate::translate_with_alphabet(
+                &arena,
+                f,
+                &ab,
+                &TranslateConfig {
+                    empty_trace: EmptyTrace::Include,
+                    ..TranslateConfig::default()
+                },
+            )
+            .unwrap();
+            SharedDfa::from_dfa(&d)
+        };
+        let mut prepended = 0;
+        for (x, y) in [
+            ("G(a -> F b)", "G(c -> F d)"),
+            ("G(a -> X[!] b)", "F c"),
+            ("G F a", "G(b | X[!] c)"),
+            ("a U b", "G(c -> F d)"),
+        ] {
+            for op in [BoolOp::And, BoolOp::Or, BoolOp::Equiv] {
+                let p = product_shared(&part(x), &part(y), op, 10_000, Default::default())
+                    .unwrap();
+                let accept = !p.accepting[0];
+                let mut appended = p.clone();
+                appended.numbered = false;
+                let expected = with_empty_word(appended, accept).into_dfa(&ab);
+                let got = with_empty_word(p, accept);
+                prepended += usize::from(got.numbered);
+                assert_eq!(got.into_dfa(&ab), expected, "{x} {op:?} {y}");
+            }
+        }
+        assert!(prepended >= 4, "only {prepended} products kept their numbering");
     }
 
     /// `G a` with ε rejected: no state has the initial state's transitions and rejects, so a
