@@ -175,7 +175,10 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     let sample = roots.len().div_ceil(step);
     // Visits of the first sampled states past which the projection from the first
     // `PROJECT_AFTER` of them is sure to give up, whatever the others cost: a walk stops there.
-    let hopeless = work.saturating_mul(PROJECT_MARGIN).saturating_mul(PROJECT_AFTER) / roots.len();
+    let hopeless = work
+        .saturating_mul(PROJECT_MARGIN)
+        .saturating_mul(PROJECT_AFTER)
+        / roots.len().max(1);
     // The sample is bounded by `work` as well: the visits it made are a lower bound of the
     // walks' total, and an estimate over twice the budget is not worth confirming.
     let mut sampled = 0usize;
@@ -185,9 +188,7 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
         } else {
             hopeless.saturating_sub(sampled) / 2
         };
-        let Some((_, visits)) = cost(roots[i * step], &mut walk, limit) else {
-            return None;
-        };
+        let (_, visits) = cost(roots[i * step], &mut walk, limit)?;
         sampled += visits;
         let mut estimate = sampled.saturating_mul(step);
         let mut too_many = sampled > work || estimate > work.saturating_mul(2);

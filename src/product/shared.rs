@@ -432,7 +432,15 @@ mod tests {
     #[test]
     fn products_are_numbered_breadth_first() {
         let ab = Arc::new(Alphabet::new(["a", "b", "c"]).unwrap());
-        let texts = ["F a", "G(a -> F b)", "a U b", "X c", "!F(a & b)", "G F c", "b | F a"];
+        let texts = [
+            "F a",
+            "G(a -> F b)",
+            "a U b",
+            "X c",
+            "!F(a & b)",
+            "G F c",
+            "b | F a",
+        ];
         let parts: Vec<SharedDfa> = texts.iter().map(|t| translated(&ab, t)).collect();
         for a in &parts {
             for b in &parts {

@@ -368,8 +368,7 @@ mod tests {
             ("a U b", "G(c -> F d)"),
         ] {
             for op in [BoolOp::And, BoolOp::Or, BoolOp::Equiv] {
-                let p = product_shared(&part(x), &part(y), op, 10_000, Default::default())
-                    .unwrap();
+                let p = product_shared(&part(x), &part(y), op, 10_000, Default::default()).unwrap();
                 let accept = !p.accepting[0];
                 let mut appended = p.clone();
                 appended.numbered = false;
@@ -379,7 +378,10 @@ mod tests {
                 assert_eq!(got.into_dfa(&ab), expected, "{x} {op:?} {y}");
             }
         }
-        assert!(prepended >= 4, "only {prepended} products kept their numbering");
+        assert!(
+            prepended >= 4,
+            "only {prepended} products kept their numbering"
+        );
     }
 
     /// `G a` with ε rejected: no state has the initial state's transitions and rejects, so a
