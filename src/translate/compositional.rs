@@ -160,11 +160,10 @@ fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
         d.initial = same as u32;
         return d;
     }
-    if d.numbered {
-        match prepend_initial(d, accept) {
-            Ok(d) => return d,
-            Err(back) => d = back,
-        }
+    if d.numbered
+        && let Some(j) = targets_before_itself(&d)
+    {
+        return prepend_initial(d, accept, j);
     }
     d.numbered = false;
     d.roots.push(root);
@@ -177,18 +176,16 @@ fn with_empty_word(mut d: SharedDfa, accept: bool) -> SharedDfa {
 }
 
 /// A fresh initial state with state 0's transitions and acceptance `accept`, put first so that
-/// a [`SharedDfa::numbered`] DFA stays numbered (`into_dfa` then has nothing to renumber), or
-/// `d` back when its initial state 0 does not reach itself from its own diagram.
+/// a [`SharedDfa::numbered`] DFA stays numbered (`into_dfa` then has nothing to renumber);
+/// state 0's own diagram must lead back to it, after `j` other targets
+/// ([`targets_before_itself`]).
 ///
 /// The fresh state's walk is the old initial state's walk, with state 0 now new where the walk
-/// first meets it; if `j` targets come before it, they keep their numbers `1..=j`, state 0
-/// becomes `j + 1`, and every later state moves up by one. Cost: a walk of state 0's diagram
-/// up to that leaf, and one pass renaming the table's leaves in place.
-fn prepend_initial(d: SharedDfa, accept: bool) -> Result<SharedDfa, SharedDfa> {
+/// first meets it: the `j` targets before it keep their numbers `1..=j`, state 0 becomes
+/// `j + 1`, and every later state moves up by one. Cost: one pass renaming the table's leaves
+/// in place.
+fn prepend_initial(d: SharedDfa, accept: bool, j: u32) -> SharedDfa {
     debug_assert!(d.numbered && d.initial == 0);
-    let Some(j) = targets_before_itself(&d) else {
-        return Err(d);
-    };
     let new_id = |s: u32| match s {
         0 => j + 1,
         s if s <= j => s,
@@ -209,14 +206,14 @@ fn prepend_initial(d: SharedDfa, accept: bool) -> Result<SharedDfa, SharedDfa> {
         }
         out
     });
-    Ok(SharedDfa {
+    SharedDfa {
         diagram: d.diagram.with_leaves_renamed(new_id),
         roots,
         accepting,
         initial: 0,
         names,
         numbered: true,
-    })
+    }
 }
 
 /// How many distinct targets a low-first walk of state 0's diagram meets before state 0
