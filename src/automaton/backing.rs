@@ -182,7 +182,7 @@ fn count_edges(diagram: &Diagram, roots: &[Ref], work: usize) -> Option<usize> {
     // The sample is bounded by `work` as well: the visits it made are a lower bound of the
     // walks' total, and an estimate over twice the budget is not worth confirming.
     let mut sampled = 0usize;
-    for (k, i) in spread(sample).enumerate() {
+    for (k, i) in sample_order(sample).enumerate() {
         let limit = if bits_fit || k >= PROJECT_AFTER || sample < PROJECT_AFTER {
             usize::MAX
         } else {
@@ -227,6 +227,18 @@ fn spread(n: usize) -> impl Iterator<Item = usize> {
         stride += 1;
     }
     (0..n).map(move |k| k * stride % n)
+}
+
+/// The sampled states' order: the first few spread over the whole range (for the projection),
+/// then the others in order (walks in order reuse the caches: a spread order throughout cost
+/// nth_last n = 20 a few percent).
+fn sample_order(n: usize) -> impl Iterator<Item = usize> {
+    let head: Vec<usize> = spread(n).take(4 * PROJECT_AFTER).collect();
+    let rest = (0..n).filter({
+        let head = head.clone();
+        move |i| !head.contains(i)
+    });
+    head.into_iter().chain(rest)
 }
 
 fn gcd(mut a: usize, mut b: usize) -> usize {
@@ -287,6 +299,9 @@ mod tests {
     fn spread_is_a_permutation() {
         for n in 0..300 {
             let mut seen: Vec<usize> = spread(n).collect();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..n).collect::<Vec<_>>(), "n = {n}");
+            let mut seen: Vec<usize> = sample_order(n).collect();
             seen.sort_unstable();
             assert_eq!(seen, (0..n).collect::<Vec<_>>(), "n = {n}");
         }

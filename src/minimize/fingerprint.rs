@@ -14,7 +14,8 @@
 //! or the hashes collide); the caller then runs the exact refinement.
 //!
 //! Cost: one pass over the node table, reading children and writing one word per node (no
-//! hashing into a table, no allocation per node), and a sort of one key per state. Products of
+//! hashing into a table, no allocation per node), and a sort of one key per state unless
+//! equal keys show among the first few thousand states (as on DFAs that are not minimal). Products of
 //! conjunctions (conj_f, gf_resp) are minimal and told apart in one round; this replaces the
 //! round's hash-consed rebuild of a table of 10^6–10^7 nodes.
 
@@ -51,16 +52,24 @@ pub(super) fn minimal_after_one_round(dfa: &SharedDfa) -> bool {
         };
         print.push(p);
     }
-    let mut keys: Vec<u64> = dfa
-        .roots
-        .iter()
-        .zip(&dfa.accepting)
-        .map(|(&r, &acc)| of(r, &print).rotate_left(1) ^ u64::from(acc))
-        .collect();
+    let key = |s: usize| of(dfa.roots[s], &print).rotate_left(1) ^ u64::from(dfa.accepting[s]);
+    // A DFA that the first round does not tell apart usually has few classes then (nth_last:
+    // 4 of 2·10^6 states), so equal keys show among the first states: look there before
+    // collecting and sorting every key.
+    let mut first = rustc_hash::FxHashSet::default();
+    for s in 0..n.min(PEEK) {
+        if !first.insert(key(s)) {
+            return false;
+        }
+    }
+    let mut keys: Vec<u64> = (0..n).map(key).collect();
     drop(print);
     keys.sort_unstable();
     keys.windows(2).all(|w| w[0] != w[1])
 }
+
+/// States whose keys are compared in a hash set before all are sorted.
+const PEEK: usize = 4096;
 
 #[cfg(test)]
 mod tests {
