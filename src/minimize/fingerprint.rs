@@ -74,9 +74,10 @@ const PEEK: usize = 4096;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::minimize::MinimizeConfig;
     use crate::minimize::{Algorithm, minimize_shared};
     use crate::syntax::{Arena, Dialect, parse_formula};
-    use crate::translate::{TranslateConfig, translate_unminimized};
+    use crate::translate::{TranslateConfig, Translator};
 
     /// Two accepting states over one fluent, both accepting every word: state 0 branches on
     /// `a` to 0 or 1, state 1 goes to 0. Their diagrams differ, but under acceptance both are
@@ -121,10 +122,18 @@ mod tests {
                 .arrange(&arena, f)
                 .unwrap();
             let ab = std::sync::Arc::new(crate::alphabet::Alphabet::new(names).unwrap());
-            let raw = translate_unminimized(&arena, f, &ab, &TranslateConfig::default()).unwrap();
+            let raw = Translator::new(TranslateConfig::default())
+                .alphabet(ab)
+                .minimize(false)
+                .translate(&arena, f)
+                .unwrap()
+                .dfa;
             for dfa in [
                 SharedDfa::from_dfa(&raw),
-                SharedDfa::from_dfa(&crate::minimize::minimize(&raw, Algorithm::Hopcroft)),
+                SharedDfa::from_dfa(&crate::minimize::minimize(
+                    &raw,
+                    &MinimizeConfig::new().algorithm(Algorithm::Hopcroft),
+                )),
             ] {
                 let minimal = minimize_shared(dfa.clone(), Algorithm::Hopcroft).num_states()
                     == dfa.num_states();

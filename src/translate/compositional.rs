@@ -351,16 +351,14 @@ mod tests {
         let part = |text: &str| {
             let mut arena = Arena::new();
             let f = parse_formula(&mut arena, text, Dialect::Default).unwrap();
-            let d = crate::translate::translate_with_alphabet(
-                &arena,
-                f,
-                &ab,
-                &TranslateConfig {
-                    empty_trace: EmptyTrace::Include,
-                    ..TranslateConfig::default()
-                },
-            )
-            .unwrap();
+            let d = crate::translate::Translator::new(TranslateConfig {
+                empty_trace: EmptyTrace::Include,
+                ..TranslateConfig::default()
+            })
+            .alphabet(ab.clone())
+            .translate(&arena, f)
+            .unwrap()
+            .dfa;
             SharedDfa::from_dfa(&d)
         };
         let mut prepended = 0;
