@@ -14,6 +14,7 @@ use pyo3::types::PyDict;
 
 use bolt::alphabet::Alphabet;
 use bolt::automaton::Dfa;
+use bolt::budget::MemoryBudget;
 use bolt::scale::{Family, emit};
 use bolt::semantics::EmptyTrace;
 use bolt::spec::Spec;
@@ -315,9 +316,16 @@ pub fn config(
         minimization: minimization.parse().map_err(errors::bad_option)?,
         order: VariableOrder::FirstAppearance,
         max_states,
-        // The memory budget of the command line's default: half the machine's or cgroup's.
-        ..TranslateConfig::default()
+        max_memory: machine_budget(),
     })
+}
+
+/// The memory budget of the command line's default, half the machine's or cgroup's memory: read
+/// from /proc and the cgroup files once per process, not on every call (reading them costs more
+/// than translating a small formula).
+fn machine_budget() -> MemoryBudget {
+    static BUDGET: std::sync::OnceLock<MemoryBudget> = std::sync::OnceLock::new();
+    *BUDGET.get_or_init(MemoryBudget::of_machine)
 }
 
 /// One translated formula.
