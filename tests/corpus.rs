@@ -2,56 +2,24 @@
 //! against every engine: the reference evaluator, the unminimized DFA, the minimal DFA of both
 //! strategies and the monitor.
 
+mod common;
+
 use std::sync::Arc;
 
 use bolt::alphabet::Alphabet;
 use bolt::monitor::{Monitor, MonitorConfig};
-use bolt::semantics::{EmptyTrace, holds};
+use bolt::semantics::holds;
 use bolt::syntax::{Arena, Atom, Dialect, parse_formula};
 use bolt::translate::{Strategy, TranslateConfig, Translator};
 
-struct Row {
-    line: usize,
-    formula: String,
-    trace: Vec<Vec<String>>,
-    mode: EmptyTrace,
-    expected: bool,
-}
-
-fn rows() -> Vec<Row> {
-    let text = include_str!("data/corpus.tsv");
-    text.lines()
-        .enumerate()
-        .filter(|(_, l)| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|(i, l)| {
-            let cols: Vec<&str> = l.split('\t').collect();
-            assert!(cols.len() >= 4, "line {}: {l}", i + 1);
-            let trace = match cols[1] {
-                "-" => Vec::new(),
-                t => t
-                    .split(';')
-                    .map(|letter| match letter {
-                        "{}" => Vec::new(),
-                        l => l.split(',').map(str::to_owned).collect(),
-                    })
-                    .collect(),
-            };
-            Row {
-                line: i + 1,
-                formula: cols[0].to_owned(),
-                trace,
-                mode: cols[2].parse().unwrap(),
-                expected: cols[3].parse().unwrap(),
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn every_engine_gives_the_hand_worked_verdict() {
-    let rows = rows();
+    let rows = common::rows::corpus();
     assert!(rows.len() >= 55);
     for row in rows {
+        let (trace, expected) = row
+            .hand
+            .expect("every corpus row has its hand-worked verdict");
         let mut arena = Arena::new();
         let f = parse_formula(&mut arena, &row.formula, Dialect::Default).unwrap();
         let mut names: Vec<String> = arena
@@ -59,7 +27,7 @@ fn every_engine_gives_the_hand_worked_verdict() {
             .into_iter()
             .map(|a| arena.atom_name(a).to_owned())
             .collect();
-        for l in &row.trace {
+        for l in &trace {
             for n in l {
                 if !names.contains(n) {
                     names.push(n.clone());
@@ -68,8 +36,7 @@ fn every_engine_gives_the_hand_worked_verdict() {
         }
         let atoms: Vec<Atom> = names.iter().map(|n| arena.atom(n)).collect();
         let alphabet = Arc::new(Alphabet::new(&names).unwrap());
-        let atom_trace: Vec<Vec<Atom>> = row
-            .trace
+        let atom_trace: Vec<Vec<Atom>> = trace
             .iter()
             .map(|l| {
                 l.iter()
@@ -77,19 +44,18 @@ fn every_engine_gives_the_hand_worked_verdict() {
                     .collect()
             })
             .collect();
-        let letters: Vec<Vec<bool>> = row
-            .trace
+        let letters: Vec<Vec<bool>> = trace
             .iter()
             .map(|l| names.iter().map(|n| l.contains(n)).collect())
             .collect();
         let at = format!(
-            "corpus line {}: {} on {:?} ({:?})",
-            row.line, row.formula, row.trace, row.mode
+            "{}: {} on {:?} ({:?})",
+            row.id, row.formula, trace, row.mode
         );
 
         assert_eq!(
             holds(&arena, f, &atom_trace, row.mode),
-            row.expected,
+            expected,
             "evaluator, {at}"
         );
         for strategy in [Strategy::Direct, Strategy::Compositional] {
@@ -106,7 +72,7 @@ fn every_engine_gives_the_hand_worked_verdict() {
                 .unwrap();
             assert_eq!(
                 raw.accepts(&letters),
-                row.expected,
+                expected,
                 "unminimized {strategy:?}, {at}"
             );
             let dfa = Translator::new(config.clone())
@@ -116,7 +82,7 @@ fn every_engine_gives_the_hand_worked_verdict() {
                 .unwrap();
             assert_eq!(
                 dfa.accepts(&letters),
-                row.expected,
+                expected,
                 "minimal {strategy:?}, {at}"
             );
             let mut monitor = Monitor::new([&dfa], &MonitorConfig::default()).unwrap();
@@ -125,7 +91,7 @@ fn every_engine_gives_the_hand_worked_verdict() {
             }
             assert_eq!(
                 monitor.verdicts()[0].is_satisfied(),
-                row.expected,
+                expected,
                 "monitor, {at}"
             );
         }

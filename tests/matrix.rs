@@ -39,8 +39,6 @@ mod common;
 
 #[path = "matrix/cli.rs"]
 mod cli;
-#[path = "matrix/rows.rs"]
-mod rows;
 #[path = "matrix/skips.rs"]
 mod skips;
 #[path = "matrix/stepping.rs"]
@@ -58,7 +56,7 @@ use bolt::monitor::{CompileConfig, Monitor, MonitorConfig};
 use bolt::product::equivalent;
 use bolt::translate::{Strategy, TranslateConfig, Translator};
 
-use rows::Row;
+use common::rows::{self, Row};
 use skips::{Facts, SKIPS, TABLE_ENTRIES};
 use subject::{Sample, Subject};
 

@@ -4,7 +4,8 @@
 //! HOA and MONA text and DOT edge labels back into [`Dfa`]s (through the checked builder, so
 //! overlapping or incomplete labels fail), for comparison with the DFA that was written; every
 //! export of a DFA read back ([`read_back`]); a spec document's DFAs as the library translates
-//! them ([`spec_dfas`]); and an environment playing back a trace ([`playback`]).
+//! them ([`spec_dfas`]); an environment playing back a trace ([`playback`]); and the rows of the
+//! corpus and of the known-size table ([`rows`]).
 
 #![allow(dead_code)]
 
@@ -19,6 +20,7 @@ use bolt::spec::Spec;
 use bolt::translate::{TranslateConfig, Translator};
 
 pub mod playback;
+pub mod rows;
 
 /// The export formats, each written and read back by [`read_back`].
 pub const EXPORTS: [&str; 4] = ["json", "hoa", "mona", "dot"];

@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
 use super::Word;
-use super::rows::Row;
+use super::common::rows::Row;
 
 /// Random traces per row, besides the hand-worked one.
 const SAMPLES: usize = 24;

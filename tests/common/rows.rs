@@ -1,4 +1,4 @@
-//! The rows of the matrix: every line of the hand-worked corpus (`tests/data/corpus.tsv`:
+//! The shared rows of the corpus tests and the matrix: every line of the hand-worked corpus (`tests/data/corpus.tsv`:
 //! formula, trace, empty-trace mode, verdict) and of the vendored table of minimal sizes that
 //! independent tools agree on (`tests/data/known-sizes.tsv`: family, n, states, tools, formula;
 //! its rows reject the empty trace).
