@@ -328,6 +328,16 @@ fn machine_budget() -> MemoryBudget {
     *BUDGET.get_or_init(MemoryBudget::of_machine)
 }
 
+/// The translator whose BDD workspace `bolt.translate`, `bolt.check` and the classes built from
+/// formulas share for the life of the process: a translation then does not start a new BDD
+/// manager and its threads (about 0.15 ms, more than a small formula's whole translation).
+/// Results do not depend on it (the crate's tests compare a kept workspace with new ones);
+/// calls from several Python threads at once each get a workspace of their own.
+fn kept_translator() -> &'static Translator {
+    static KEPT: std::sync::OnceLock<Translator> = std::sync::OnceLock::new();
+    KEPT.get_or_init(Translator::default)
+}
+
 /// One translated formula.
 pub struct Translated {
     pub name: String,
@@ -353,7 +363,8 @@ pub fn translate_all(
     for (name, formula, reward) in &loaded.formulas {
         let (result, seconds) = py.detach(|| {
             let start = std::time::Instant::now();
-            let r = Translator::new(config.clone())
+            let r = kept_translator()
+                .with_config(config.clone())
                 .alphabet(alphabet.clone())
                 .translate(&loaded.arena, *formula)
                 .map(|t| t.dfa);

@@ -29,11 +29,11 @@ pub fn rules_from_spec(spec: &Spec, config: &TranslateConfig) -> Result<Vec<Rule
         spec.alphabet(&config.order)
             .map_err(|e| BoltError::Spec(e.to_string()))?,
     );
+    let translator = Translator::new(config.clone()).alphabet(alphabet);
     spec.formulas
         .iter()
         .map(|f| {
-            let dfa = Translator::new(config.clone())
-                .alphabet(alphabet.clone())
+            let dfa = translator
                 .translate(&spec.arena, f.formula)
                 .map(|t| t.dfa)
                 .map_err(|e| BoltError::Spec(format!("formula `{}`: {e}", f.name)))?;

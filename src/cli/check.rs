@@ -214,9 +214,9 @@ fn load(args: &Args) -> anyhow::Result<Option<(Vec<String>, Vec<Dfa>)>> {
     let alphabet = Arc::new(Alphabet::new(fluents).with_context(|| args.spec.clone())?);
     let mut names = Vec::with_capacity(input.formulas.len());
     let mut dfas = Vec::with_capacity(input.formulas.len());
+    let translator = Translator::new(config.clone()).alphabet(alphabet);
     for nf in &input.formulas {
-        let dfa = Translator::new(config.clone())
-            .alphabet(alphabet.clone())
+        let dfa = translator
             .translate(&input.arena, nf.formula)
             .map(|t| t.dfa)
             .with_context(|| format!("{}: formula `{}`", args.spec, nf.name))?;

@@ -37,12 +37,10 @@ pub fn run() -> anyhow::Result<ExitCode> {
         spec.formulas.len()
     );
     outln!("2. Each formula translated to its minimal DFA:");
+    let translator = Translator::default().alphabet(alphabet.clone());
     for nf in &spec.formulas {
         let start = Instant::now();
-        let dfa = Translator::default()
-            .alphabet(alphabet.clone())
-            .translate(&spec.arena, nf.formula)?
-            .dfa;
+        let dfa = translator.translate(&spec.arena, nf.formula)?.dfa;
         let text = print::to_string(&spec.arena, nf.formula, Dialect::Default);
         let shown: String = if text.chars().count() > 70 {
             text.chars().take(67).chain("...".chars()).collect()

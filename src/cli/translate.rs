@@ -249,11 +249,13 @@ fn atoms_of(arena: &Arena, f: Formula) -> Vec<String> {
         .collect()
 }
 
-/// The minimal DFA of a job and the seconds it took.
-fn translate(job: &Job<'_>, config: &TranslateConfig) -> anyhow::Result<(Dfa, f64)> {
+/// The minimal DFA of a job and the seconds it took, by a clone of `translator` (all jobs share
+/// its kept BDD workspace).
+fn translate(job: &Job<'_>, translator: &Translator) -> anyhow::Result<(Dfa, f64)> {
     let start = Instant::now();
     let alphabet = Arc::new(Alphabet::new(&job.fluents)?);
-    let dfa = Translator::new(config.clone())
+    let dfa = translator
+        .clone()
         .alphabet(alphabet.clone())
         .translate(job.arena, job.formula)
         .map(|t| t.dfa)?;
@@ -280,9 +282,10 @@ fn write_document(
     several: bool,
 ) -> anyhow::Result<bool> {
     let mut failed = false;
+    let translator = Translator::new(config.clone());
     let mut each = |w: &mut dyn Write, emit: &mut Emit<'_>| -> anyhow::Result<()> {
         for job in jobs {
-            match translate(job, config) {
+            match translate(job, &translator) {
                 Ok((dfa, seconds)) => emit(w, job, &dfa, seconds)?,
                 Err(e) => {
                     eprintln!("error: {}: {e}", job.name);
@@ -338,8 +341,9 @@ fn mona_files(
 ) -> anyhow::Result<bool> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut failed = false;
+    let translator = Translator::new(config.clone());
     for job in jobs {
-        let dfa = match translate(job, config) {
+        let dfa = match translate(job, &translator) {
             Ok((dfa, _)) => dfa,
             Err(e) => {
                 eprintln!("error: {}: {e}", job.name);

@@ -31,7 +31,7 @@ struct Parts<'a> {
     /// translations intern what they derive.
     arena: Arena,
     /// One BDD manager for the progressions of all parts.
-    ws: Workspace,
+    ws: &'a mut Workspace,
     alphabet: &'a Arc<Alphabet>,
     config: TranslateConfig,
     at_last: bool,
@@ -107,7 +107,7 @@ impl Parts<'_> {
                     ..self.config.clone()
                 };
                 let (d, c) = translate_direct(
-                    &mut self.ws,
+                    self.ws,
                     &mut self.arena,
                     f,
                     self.alphabet,
@@ -247,6 +247,7 @@ fn targets_before_itself(d: &SharedDfa) -> Option<u32> {
 }
 
 pub(crate) fn translate_compositional(
+    ws: &mut Workspace,
     arena: &Arena,
     f: Formula,
     alphabet: &Arc<Alphabet>,
@@ -255,7 +256,7 @@ pub(crate) fn translate_compositional(
     let at_last = arena.is_pure_past(f);
     let mut parts = Parts {
         arena: arena.clone(),
-        ws: Workspace::new(alphabet, config.max_memory),
+        ws,
         alphabet,
         config: config.clone(),
         at_last,

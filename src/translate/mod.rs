@@ -179,11 +179,29 @@ pub enum TranslateError {
 /// assert_eq!(translation.dfa.alphabet().len(), 2);
 /// assert!(translation.stats.raw_states >= 2);
 /// ```
-#[derive(Clone, Debug)]
+///
+/// A translator keeps the direct engine's BDD workspace between translations (while its node
+/// table is the small one it starts with), so that translating many formulas with one
+/// translator does not pay for a new BDD manager and its threads each time (about 0.15 ms,
+/// most of a small formula's translation). Its clones share the kept workspace; translations
+/// running at the same time from clones each get one. Results do not depend on what was
+/// translated before.
+#[derive(Clone)]
 pub struct Translator {
     config: TranslateConfig,
     alphabet: Option<Arc<Alphabet>>,
     minimize: bool,
+    kept: Arc<std::sync::Mutex<Option<direct::Workspace>>>,
+}
+
+impl std::fmt::Debug for Translator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Translator")
+            .field("config", &self.config)
+            .field("alphabet", &self.alphabet)
+            .field("minimize", &self.minimize)
+            .finish_non_exhaustive()
+    }
 }
 
 /// What [`Translator::translate`] returns: the DFA and what its construction cost.
@@ -209,6 +227,31 @@ impl Translator {
             config,
             alphabet: None,
             minimize: true,
+            kept: Arc::default(),
+        }
+    }
+
+    /// A translator with other options, over each formula's own fluents, minimizing, that
+    /// shares this one's kept workspace.
+    ///
+    /// ```
+    /// use bolt::syntax::Arena;
+    /// use bolt::semantics::EmptyTrace;
+    /// use bolt::translate::{TranslateConfig, Translator};
+    /// let mut arena = Arena::new();
+    /// let p = arena.atom_formula("p");
+    /// let f = arena.always(p);
+    /// let base = Translator::default();
+    /// let weak = base.with_config(TranslateConfig::new().empty_trace(EmptyTrace::Include));
+    /// assert!(weak.translate(&arena, f).unwrap().dfa.accepts(&[]));
+    /// assert!(!base.translate(&arena, f).unwrap().dfa.accepts(&[]));
+    /// ```
+    pub fn with_config(&self, config: TranslateConfig) -> Translator {
+        Translator {
+            config,
+            alphabet: None,
+            minimize: true,
+            kept: self.kept.clone(),
         }
     }
 
@@ -242,10 +285,10 @@ impl Translator {
             None => Arc::new(Alphabet::new(config.order.arrange(arena, f)?)?),
         };
         let start = std::time::Instant::now();
+        let mut ws = self.workspace(&alphabet);
         let (raw, construction) = match config.strategy {
             Strategy::Direct => {
                 let at_last = arena.is_pure_past(f);
-                let mut ws = direct::Workspace::new(&alphabet, config.max_memory);
                 direct::translate_direct(
                     &mut ws,
                     &mut arena.clone(),
@@ -256,9 +299,10 @@ impl Translator {
                 )?
             }
             Strategy::Compositional => {
-                compositional::translate_compositional(arena, f, &alphabet, config)?
+                compositional::translate_compositional(&mut ws, arena, f, &alphabet, config)?
             }
         };
+        self.keep(ws);
         let construct_seconds = start.elapsed().as_secs_f64();
         let start = std::time::Instant::now();
         let raw_states = raw.num_states();
@@ -276,6 +320,24 @@ impl Translator {
             minimize_seconds: start.elapsed().as_secs_f64(),
         };
         Ok(Translation { dfa, stats })
+    }
+}
+
+impl Translator {
+    /// The kept workspace made ready for a translation over `alphabet`, or a new one when
+    /// none is kept, it is in use, or it cannot be reused.
+    fn workspace(&self, alphabet: &Alphabet) -> direct::Workspace {
+        let budget = self.config.max_memory;
+        let kept = self.kept.try_lock().ok().and_then(|mut kept| kept.take());
+        kept.and_then(|mut ws| ws.reuse(alphabet, budget).then_some(ws))
+            .unwrap_or_else(|| direct::Workspace::new(alphabet, budget))
+    }
+
+    /// Keep `ws` for the next translation (a failed translation's is dropped instead, by `?`).
+    fn keep(&self, ws: direct::Workspace) {
+        if let Ok(mut kept) = self.kept.try_lock() {
+            *kept = Some(ws);
+        }
     }
 }
 

@@ -1,12 +1,17 @@
-//! The BDD manager that the progression runs of one translation share, its node table, and the
+//! The BDD manager that the progression runs of a translation share, its node table, and the
 //! move of a run to a larger one.
 //!
-//! One manager per translation, because creating one starts its worker and garbage-collection
-//! threads (about 0.2 ms, measured), which the compositional strategy would otherwise pay once
-//! per temporal part. Its variables are the fluents, then each run's block (`first` flag, memory,
-//! obligations). When the node table is full, the run copies its states out of the manager,
-//! makes one with a larger table, rebuilds them there with its block right after the fluents, and
-//! goes on.
+//! One manager for all the runs of a translation, and for the translations of one
+//! [`crate::translate::Translator`] while its table is the small one, because creating one
+//! starts its worker and garbage-collection threads (about 0.15 ms, measured), which the
+//! compositional strategy would otherwise pay once per temporal part and a user translating
+//! many small formulas once per formula. Its variables are the fluents, then each run's block
+//! (`first` flag, memory, obligations); a translation claims them afresh from the first, so the
+//! manager has as many variables as the largest translation claimed, not the sum
+//! ([`Workspace::reuse`] collects the last translation's nodes first, so that node counts and
+//! results do not depend on it). When the node table is full, the run copies its states out of
+//! the manager, makes one with a larger table, rebuilds them there with its block right after
+//! the fluents, and goes on; a workspace whose table grew is not kept after its translation.
 //!
 //! The tables keyed by node ids that a run fills (its memos, the state index, the closed
 //! literals' nodes) are kept here, emptied, for the next run: their slots reach the manager's
@@ -53,9 +58,9 @@ pub(super) const GROWTH: usize = 4;
 
 pub(super) const MAX_NODES: usize = 1 << 31;
 
-/// The BDD manager that the progression runs of one translation share, with the functions of
-/// its variables (the fluents first, then each run's block). One per translation, because
-/// creating a manager starts its worker and garbage-collection threads (about 0.2 ms), which the compositional strategy would otherwise pay once per temporal part.
+/// The BDD manager that the progression runs of a translation share, with the functions of
+/// the variables claimed so far (the fluents first, then each run's block); see the module
+/// documentation for why it is shared and kept.
 pub(crate) struct Workspace {
     pub(super) fluents: usize,
     /// Node table size of the next manager, and the largest allowed.
@@ -64,7 +69,7 @@ pub(crate) struct Workspace {
     /// What the node table may take, counted at [`NODE_BYTES`] a node.
     pub(super) budget: MemoryBudget,
     pub(super) manager: Option<BDDManagerRef>,
-    /// The function of each variable (its level: the manager never reorders).
+    /// The function of each claimed variable, by level (the manager never reorders).
     pub(super) var: Vec<Dd>,
     /// Empty tables for the next run (see the module documentation).
     pub(super) spare: Spare,
@@ -104,7 +109,7 @@ impl Workspace {
     /// (no manager is made until one is needed).
     pub(crate) fn new(alphabet: &Alphabet, budget: MemoryBudget) -> Workspace {
         let mut ws = Workspace::with_nodes(alphabet, SMALL_NODES, MAX_NODES);
-        ws.nodes = SMALL_NODES.min(affordable_nodes(budget));
+        ws.nodes = initial_nodes(budget);
         ws.budget = budget;
         ws
     }
@@ -143,18 +148,43 @@ impl Workspace {
         Ok((tt, ff, tt_id, nodes))
     }
 
-    /// `n` fresh variables at the bottom of the order.
+    /// Claim the `n` variables after those claimed so far: the manager's own where it has
+    /// them (left by an earlier translation, see [`Workspace::reuse`]), new ones at the
+    /// bottom of the order where it has not.
     pub(super) fn add_vars(&mut self, n: usize) -> Res<()> {
         let manager = self
             .manager
             .as_ref()
             .expect("variables are added to a manager");
+        let first = self.var.len() as u32;
+        let end = first + n as u32;
         let fresh = manager.with_manager_exclusive(|m| {
-            let vars = m.add_vars(n as u32);
-            oxidd::util::AllocResult::from_iter(vars.map(|v| Dd::var(m, v)))
+            let missing = end.saturating_sub(m.num_vars());
+            m.add_vars(missing);
+            oxidd::util::AllocResult::from_iter((first..end).map(|v| Dd::var(m, v)))
         })?;
         self.var.extend::<Vec<Dd>>(fresh);
         Ok(())
+    }
+
+    /// Make this workspace ready for another translation, over `alphabet` within `budget`, as
+    /// if new: the functions of the last one are collected, the manager keeps its variables
+    /// (their roles are claimed afresh, the fluents first) and its threads. `false`, and the
+    /// workspace is to be dropped, when its node table is not the one a new workspace would
+    /// start with (it grew, or the budget differs): a large table is not kept alive between
+    /// translations.
+    pub(crate) fn reuse(&mut self, alphabet: &Alphabet, budget: MemoryBudget) -> bool {
+        if self.nodes != initial_nodes(budget) || self.max_nodes != MAX_NODES {
+            return false;
+        }
+        self.budget = budget;
+        self.fluents = alphabet.len();
+        self.var.clear();
+        let Some(manager) = &self.manager else {
+            return true;
+        };
+        manager.with_manager_shared(|m| m.gc());
+        self.add_vars(self.fluents).is_ok()
     }
 
     /// Drop the full manager so that the next one is larger: as large as the growth rule says,
@@ -198,6 +228,11 @@ impl Workspace {
 /// The bytes a node of the table is counted for: the node itself (16 bytes) and the memos of
 /// progression indexed by its id (compositions, acceptance, cuts, the state index), up to 48.
 pub(super) const NODE_BYTES: u64 = 64;
+
+/// The node table a new workspace starts with under `budget`.
+fn initial_nodes(budget: MemoryBudget) -> usize {
+    SMALL_NODES.min(affordable_nodes(budget))
+}
 
 /// The most nodes whose table half of `budget` affords (the other half is for the states and
 /// the transition diagram), at least 16, the smallest table oxidd is given.
