@@ -59,7 +59,6 @@ fn a_kept_workspace_changes_no_result() {
                         future: logic != 2,
                         past: logic == 2 || rng.random_bool(0.2),
                         ldlf: logic == 1,
-                        ..RandomConfig::default()
                     };
                     random_formula(&mut arena, &mut rng, &random)
                 };
