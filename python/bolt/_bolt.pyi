@@ -17,7 +17,7 @@ VerdictName = Literal[
 Dialect = Literal["default", "spot", "tl-grammars", "ltlf2dfa", "flloat", "lydia"]
 EmptyTrace = Literal["exclude", "include"]
 Strategy = Literal["direct", "compositional"]
-Minimization = Literal["moore", "hopcroft"]
+Minimization = Literal["auto", "moore", "hopcroft"]
 RewardMode = Literal["on-entry", "while-accepting", "at-end"]
 
 Letter = Union[
@@ -116,7 +116,7 @@ def translate(
     empty_trace: EmptyTrace = "exclude",
     strategy: Strategy = "compositional",
     fluents: Sequence[str] | None = None,
-    minimization: Minimization = "moore",
+    minimization: Minimization = "auto",
     max_states: int = 4_000_000,
 ) -> Dfa: ...
 @overload
@@ -127,7 +127,7 @@ def translate(
     empty_trace: EmptyTrace = "exclude",
     strategy: Strategy = "compositional",
     fluents: Sequence[str] | None = None,
-    minimization: Minimization = "moore",
+    minimization: Minimization = "auto",
     max_states: int = 4_000_000,
 ) -> dict[str, Dfa]: ...
 

@@ -23,7 +23,7 @@ use pyo3::prelude::*;
 /// formulas with `Dfa.equivalent`.
 #[pyfunction]
 #[pyo3(signature = (formula_or_spec, *, dialect = "default", empty_trace = "exclude",
-    strategy = "compositional", fluents = None, minimization = "moore", max_states = 4_000_000))]
+    strategy = "compositional", fluents = None, minimization = "auto", max_states = 4_000_000))]
 #[allow(clippy::too_many_arguments)]
 fn translate<'py>(
     py: Python<'py>,

@@ -81,7 +81,7 @@ pub fn named_dfas(
             .collect();
     }
     let loaded = source::load(py, obj, dialect)?;
-    let config = source::config(empty_trace, "compositional", "moore", 4_000_000)?;
+    let config = source::config(empty_trace, "compositional", "auto", 4_000_000)?;
     source::translate_all(py, &loaded, &config, None)?
         .into_iter()
         .map(|t| {
