@@ -5,9 +5,11 @@ flloat (pythomata) on the nine scaling families, one run, side by side, printed 
         [--families conj_f,gf_resp,...] [--csv out.csv]
 
 bolt (Python): the median over `--repeat` runs of `bolt.translate(text)` in this process (text
-parsed, alphabet built, DFA translated and minimized; what a Python user waits for).
+parsed, alphabet built, DFA translated and minimized; what a Python user waits for), and of
+`bolt.translate(formula)` on the formula parsed once (`py f s`: the same work as the command's
+figure, which builds its formula without text).
 bolt (command): the median `total_s` of `bolt scale FAMILY --n … --repeat R --no-guards` (the
-command's in-process time to the same minimal DFA). LTLf2DFA: translation to a MONA program in
+command's in-process time to the same minimal DFA). `py/cmd` is `py f s` over `cmd s`. LTLf2DFA: translation to a MONA program in
 process plus MONA's wall time (with `(0 in $)` conjoined so that the empty trace is rejected,
 as bolt does). flloat: `to_automaton()` (pythomata's determinization and minimization) of
 `(f) & true`, which rejects the empty trace. The peers run in a child process each, killed at
@@ -108,14 +110,19 @@ def bolt_command(binary: str, family: str, sizes: list[int], repeat: int, timeou
     return {int(r["n"]): float(r["total_s"]) for r in rows if r["status"] == "ok"}
 
 
-def bolt_python(text: str, repeat: int) -> tuple[int, float]:
-    times, states = [], 0
+def bolt_python(text: str, repeat: int) -> tuple[int, float, float]:
+    """States, and the median seconds of translating the text and the parsed formula."""
+    times, formula_times, states = [], [], 0
+    formula = bolt.parse(text, dialect="ltlf2dfa")
     for _ in range(repeat):
         start = time.perf_counter()
         dfa = bolt.translate(text, dialect="ltlf2dfa")
         times.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        bolt.translate(formula)
+        formula_times.append(time.perf_counter() - start)
         states = dfa.num_states
-    return states, statistics.median(times)
+    return states, statistics.median(times), statistics.median(formula_times)
 
 
 def main() -> None:
@@ -134,7 +141,7 @@ def main() -> None:
     args = parser.parse_args()
     peers = [p for p in args.peers.split(",") if p]
     rows = []
-    header = f"{'family':15} {'n':>4} {'states':>7} {'py s':>9} {'cmd s':>9} {'py/cmd':>6}"
+    header = f"{'family':15} {'n':>4} {'states':>7} {'py s':>9} {'py f s':>9} {'cmd s':>9} {'py/cmd':>6}"
     for p in peers:
         header += f" {p + ' s':>12} {'×py':>8}"
     print(header)
@@ -144,11 +151,12 @@ def main() -> None:
         failed: set[str] = set()
         for n in sizes:
             text = bolt.family(family, n, dialect="ltlf2dfa")
-            states, py_s = bolt_python(text, args.repeat)
+            states, py_s, py_f_s = bolt_python(text, args.repeat)
             cmd_s = command.get(n)
-            row = {"family": family, "n": n, "states": states, "python_s": py_s, "command_s": cmd_s}
-            line = f"{family:15} {n:4d} {states:7d} {py_s:9.2e} "
-            line += f"{cmd_s:9.2e} {py_s / cmd_s:6.2f}" if cmd_s else f"{'—':>9} {'—':>6}"
+            row = {"family": family, "n": n, "states": states, "python_s": py_s,
+                   "python_formula_s": py_f_s, "command_s": cmd_s}
+            line = f"{family:15} {n:4d} {states:7d} {py_s:9.2e} {py_f_s:9.2e} "
+            line += f"{cmd_s:9.2e} {py_f_s / cmd_s:6.2f}" if cmd_s else f"{'—':>9} {'—':>6}"
             for p in peers:
                 if p in failed:
                     got, secs = "not run", None
