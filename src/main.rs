@@ -7,6 +7,10 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use cli::interrupt::Interrupt;
 
+/// Large tables on transparent huge pages: see `bolt::platform::HugePageAlloc`.
+#[global_allocator]
+static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
+
 /// bolt: LTLf/LDLf/PLTLf to minimal symbolic DFAs, trace checking, restraining bolts.
 ///
 /// Without a command, runs a short demonstration of the whole pipeline on built-in data.

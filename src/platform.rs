@@ -53,3 +53,181 @@ pub fn huge_pages_disabled() -> bool {
     #[cfg(not(target_os = "linux"))]
     false
 }
+
+/// The smallest allocation [`HugePageAlloc`] maps on its own: one transparent huge page.
+pub const HUGE_PAGE: usize = 2 << 20;
+
+/// A global allocator for programs that want their large tables on transparent huge pages:
+/// allocations of [`HUGE_PAGE`] bytes or more are anonymous mappings of their own, their
+/// length rounded up to whole huge pages and advised `MADV_HUGEPAGE`; smaller ones, and all of
+/// them off Linux, go to [`System`](std::alloc::System).
+///
+/// ```
+/// #[global_allocator]
+/// static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
+///
+/// let grid = vec![0u32; 1 << 20]; // 4 MiB, zeroed by the kernel and paged in as it is touched
+/// assert!(grid.iter().all(|&c| c == 0));
+/// ```
+pub struct HugePageAlloc;
+
+#[cfg(target_os = "linux")]
+mod huge_map {
+    use super::HUGE_PAGE;
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::ptr;
+
+    /// The mapping's length for `size` bytes: whole huge pages, so that the kernel aligns it
+    /// to one and every page of it can be huge.
+    fn length(size: usize) -> Option<usize> {
+        size.checked_next_multiple_of(HUGE_PAGE)
+    }
+
+    /// Whether a block of this size and alignment is a mapping of its own. Mappings are
+    /// aligned to 4 KiB at least; a stricter alignment goes to the system allocator.
+    pub(super) fn mapped(size: usize, align: usize) -> bool {
+        size >= HUGE_PAGE && align <= 4096
+    }
+
+    /// A fresh zeroed mapping of `size` bytes, advised huge, or null.
+    pub(super) fn map(size: usize) -> *mut u8 {
+        let Some(len) = length(size) else {
+            return ptr::null_mut();
+        };
+        // SAFETY: an anonymous private mapping at an address of the kernel's choice touches
+        // nothing of ours.
+        let p = unsafe {
+            libc::mmap(
+                ptr::null_mut(),
+                len,
+                libc::PROT_READ | libc::PROT_WRITE,
+                libc::MAP_PRIVATE | libc::MAP_ANONYMOUS,
+                -1,
+                0,
+            )
+        };
+        if p == libc::MAP_FAILED {
+            return ptr::null_mut();
+        }
+        advise(p, len);
+        p.cast()
+    }
+
+    /// Ask for huge pages on `[p, p + len)`; advice only, so a refusal changes nothing else.
+    fn advise(p: *mut libc::c_void, len: usize) {
+        // SAFETY: the range is one mapping of ours; MADV_HUGEPAGE changes no contents.
+        unsafe { libc::madvise(p, len, libc::MADV_HUGEPAGE) };
+    }
+
+    /// Return the mapping of a block of `size` bytes at `p`.
+    pub(super) unsafe fn unmap(p: *mut u8, size: usize) {
+        if let Some(len) = length(size) {
+            // SAFETY: the caller passes a block `map` or `remap` returned for `size` bytes.
+            unsafe { libc::munmap(p.cast(), len) };
+        }
+    }
+
+    /// Resize a block of `old` bytes at `p` (a mapping of its own when `mapped(old, align)`) to
+    /// `new` bytes, keeping its contents; null (and the block unchanged) on failure.
+    pub(super) unsafe fn realloc(p: *mut u8, old: usize, align: usize, new: usize) -> *mut u8 {
+        match (mapped(old, align), mapped(new, align)) {
+            (false, false) => {
+                // SAFETY: the caller's block is the system allocator's, with this layout.
+                unsafe { System.realloc(p, Layout::from_size_align_unchecked(old, align), new) }
+            }
+            (true, true) => {
+                let (Some(old_len), Some(new_len)) = (length(old), length(new)) else {
+                    return ptr::null_mut();
+                };
+                if old_len == new_len {
+                    return p;
+                }
+                // SAFETY: `p` is a mapping of `old_len` bytes of ours; the kernel moves its
+                // pages (not their contents) when it cannot grow it in place. The moved mapping
+                // keeps its advice; new pages read as zero.
+                let q = unsafe { libc::mremap(p.cast(), old_len, new_len, libc::MREMAP_MAYMOVE) };
+                if q == libc::MAP_FAILED {
+                    return ptr::null_mut();
+                }
+                q.cast()
+            }
+            (from_mapping, _) => {
+                // Across the threshold: a new block, the common prefix copied, the old freed.
+                let q = if from_mapping {
+                    // SAFETY: `new` is non-zero (Rust's realloc contract) and `align` valid.
+                    unsafe { System.alloc(Layout::from_size_align_unchecked(new, align)) }
+                } else {
+                    map(new)
+                };
+                if !q.is_null() {
+                    // SAFETY: both blocks hold at least `old.min(new)` bytes and are distinct.
+                    unsafe { ptr::copy_nonoverlapping(p, q, old.min(new)) };
+                    if from_mapping {
+                        // SAFETY: `p` is a mapping of `old` bytes.
+                        unsafe { unmap(p, old) };
+                    } else {
+                        // SAFETY: `p` is the system allocator's, with this layout.
+                        unsafe { System.dealloc(p, Layout::from_size_align_unchecked(old, align)) };
+                    }
+                }
+                q
+            }
+        }
+    }
+}
+
+// SAFETY: every block is either the system allocator's or a mapping of its own, chosen by its
+// size and alignment alone, which `dealloc` and `realloc` receive again; mappings are page
+// aligned (so aligned as any layout `mapped` accepts) and zeroed by the kernel.
+#[cfg(target_os = "linux")]
+unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        if huge_map::mapped(layout.size(), layout.align()) {
+            huge_map::map(layout.size())
+        } else {
+            // SAFETY: forwarded with the caller's layout.
+            unsafe { std::alloc::System.alloc(layout) }
+        }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+        if huge_map::mapped(layout.size(), layout.align()) {
+            huge_map::map(layout.size())
+        } else {
+            // SAFETY: forwarded with the caller's layout.
+            unsafe { std::alloc::System.alloc_zeroed(layout) }
+        }
+    }
+
+    unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
+        if huge_map::mapped(layout.size(), layout.align()) {
+            // SAFETY: a block of this size is a mapping `alloc` or `realloc` made.
+            unsafe { huge_map::unmap(p, layout.size()) }
+        } else {
+            // SAFETY: forwarded with the caller's layout.
+            unsafe { std::alloc::System.dealloc(p, layout) }
+        }
+    }
+
+    unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
+        // SAFETY: the caller's block has this layout and `new` is a valid size for it.
+        unsafe { huge_map::realloc(p, layout.size(), layout.align(), new) }
+    }
+}
+
+// SAFETY: the system allocator, unchanged.
+#[cfg(not(target_os = "linux"))]
+unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+        unsafe { std::alloc::System.alloc_zeroed(layout) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(p, layout) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
+        unsafe { std::alloc::System.realloc(p, layout, new) }
+    }
+}
