@@ -7,7 +7,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use cli::interrupt::Interrupt;
 
-/// Large tables on transparent huge pages: see `bolt::platform::HugePageAlloc`.
+/// Blocks of 2 MiB or more on transparent huge pages (zeroed ones excepted), fewer page faults:
+/// see `bolt::platform`. `BOLT_HUGE_PAGES=0` below makes the advice void.
 #[global_allocator]
 static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
 

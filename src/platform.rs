@@ -1,5 +1,5 @@
 //! The operating system's controls that bolt uses: whether this process backs large tables with
-//! transparent huge pages.
+//! transparent huge pages, and an allocator that asks for them.
 //!
 //! The direct translation's BDD manager (oxidd) asks the kernel for transparent huge pages on
 //! every table of 2 MiB or more (`madvise(MADV_HUGEPAGE)`). Whether that pays depends on the
@@ -15,6 +15,28 @@
 //!
 //! The switch is the process's own (Linux `PR_SET_THP_DISABLE`): it does not change what bolt
 //! computes, only how fast, and it is inherited by child processes.
+//!
+//! The rest of bolt's large tables (the shared diagram's nodes and unique table, the minimizer's
+//! rounds, vectors and hash maps of millions of states) come from the global allocator, which
+//! a library leaves to its user. The `bolt` command installs [`HugePageAlloc`]: every block of
+//! 2 MiB or more is an anonymous mapping of its own, advised `MADV_HUGEPAGE` unless it was
+//! asked for zeroed. Zeroed blocks are the product's sparse grids (`vec![0; n]`, paged in as
+//! pairs reach them), which huge pages would fill 2 MiB at a time: advising them too cut
+//! gf_resp n = 18's faults to 2,800 but raised its peak memory from 133 to 167 MiB and conj_f
+//! n = 22's from 965 to 1,291 MiB, for no time. With the allocator as it is, `bolt translate
+//! F --dialect ltlf2dfa --format stats` (medians of 5 runs alternating with the system
+//! allocator, on 2 cores under a load of 4–5) gives:
+//!
+//! | formula | wall (s) | user + system CPU (s) | page faults | peak memory (MiB) |
+//! |---|---:|---:|---:|---:|
+//! | gf_resp n = 18 | 0.60 → 0.33 | 0.40 → 0.28 | 63,000 → 33,500 | 133 → 133 |
+//! | counter n = 16 | 1.80 → 1.44 | 1.59 → 1.36 | 97,000 → 23,400 | 282 → 281 |
+//! | nth_last n = 20 | 2.33 → 2.04 | 2.08 → 1.81 | 67,700 → 9,000 | 348 → 352 |
+//!
+//! Under `BOLT_HUGE_PAGES=0` the advice has no effect (gf_resp n = 18: 63,500 faults).
+//! glibc's own switch for the same advice (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`) gives
+//! similar times but is the user's environment, not the program's; mimalloc as the global
+//! allocator gives similar times at 1.4–2.4× the peak memory.
 
 /// Stop this process (and the processes it starts later) from being given transparent huge
 /// pages; `Ok(false)` where the system has no such switch (not Linux).
@@ -54,20 +76,31 @@ pub fn huge_pages_disabled() -> bool {
     false
 }
 
-/// The smallest allocation [`HugePageAlloc`] maps on its own: one transparent huge page.
+/// The smallest block [`HugePageAlloc`] maps on its own: one transparent huge page.
 pub const HUGE_PAGE: usize = 2 << 20;
 
-/// A global allocator for programs that want their large tables on transparent huge pages:
-/// allocations of [`HUGE_PAGE`] bytes or more are anonymous mappings of their own, their
-/// length rounded up to whole huge pages and advised `MADV_HUGEPAGE`; smaller ones, and all of
-/// them off Linux, go to [`System`](std::alloc::System).
+/// A global allocator that puts large tables on transparent huge pages: a block of
+/// [`HUGE_PAGE`] bytes or more (aligned to at most 4 KiB) is an anonymous mapping of its own,
+/// its length rounded up to whole huge pages and, unless it was asked for zeroed, advised
+/// `MADV_HUGEPAGE`; growing it moves its pages (`mremap`), never its bytes. Smaller blocks, and
+/// all of them off Linux, go to [`System`](std::alloc::System).
+///
+/// Costs: a system call for each large block's allocation and release, and up to 2 MiB of
+/// address space (not memory) per block. Zeroed blocks stay on 4 KiB pages, so a sparse table
+/// costs only the pages it touches. What the kernel does with the advice is its own choice
+/// (`/sys/kernel/mm/transparent_hugepage/enabled`, and [`disable_huge_pages`]).
 ///
 /// ```
 /// #[global_allocator]
 /// static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
 ///
-/// let grid = vec![0u32; 1 << 20]; // 4 MiB, zeroed by the kernel and paged in as it is touched
-/// assert!(grid.iter().all(|&c| c == 0));
+/// fn main() {
+///     let mut table: Vec<u32> = (0..1 << 20).collect(); // 4 MiB, on huge pages
+///     table.push(1 << 20);
+///     assert!(table.iter().enumerate().all(|(i, &x)| x as usize == i));
+///     let grid = vec![0u32; 1 << 20]; // zeroed by the kernel, paged in as it is touched
+///     assert!(grid.iter().all(|&c| c == 0));
+/// }
 /// ```
 pub struct HugePageAlloc;
 
@@ -89,8 +122,8 @@ mod huge_map {
         size >= HUGE_PAGE && align <= 4096
     }
 
-    /// A fresh zeroed mapping of `size` bytes, advised huge, or null.
-    pub(super) fn map(size: usize) -> *mut u8 {
+    /// A fresh zeroed mapping of `size` bytes, advised huge if `huge`, or null.
+    pub(super) fn map(size: usize, huge: bool) -> *mut u8 {
         let Some(len) = length(size) else {
             return ptr::null_mut();
         };
@@ -109,7 +142,9 @@ mod huge_map {
         if p == libc::MAP_FAILED {
             return ptr::null_mut();
         }
-        advise(p, len);
+        if huge {
+            advise(p, len);
+        }
         p.cast()
     }
 
@@ -157,7 +192,7 @@ mod huge_map {
                     // SAFETY: `new` is non-zero (Rust's realloc contract) and `align` valid.
                     unsafe { System.alloc(Layout::from_size_align_unchecked(new, align)) }
                 } else {
-                    map(new)
+                    map(new, true)
                 };
                 if !q.is_null() {
                     // SAFETY: both blocks hold at least `old.min(new)` bytes and are distinct.
@@ -183,7 +218,7 @@ mod huge_map {
 unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
     unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
         if huge_map::mapped(layout.size(), layout.align()) {
-            huge_map::map(layout.size())
+            huge_map::map(layout.size(), true)
         } else {
             // SAFETY: forwarded with the caller's layout.
             unsafe { std::alloc::System.alloc(layout) }
@@ -192,7 +227,7 @@ unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
 
     unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
         if huge_map::mapped(layout.size(), layout.align()) {
-            huge_map::map(layout.size())
+            huge_map::map(layout.size(), false)
         } else {
             // SAFETY: forwarded with the caller's layout.
             unsafe { std::alloc::System.alloc_zeroed(layout) }
