@@ -24,19 +24,22 @@
 //! pairs reach them), which huge pages would fill 2 MiB at a time: advising them too cut
 //! gf_resp n = 18's faults to 2,800 but raised its peak memory from 133 to 167 MiB and conj_f
 //! n = 22's from 965 to 1,291 MiB, for no time. With the allocator as it is, `bolt translate
-//! F --dialect ltlf2dfa --format stats` (medians of 5 runs alternating with the system
-//! allocator, on 2 cores under a load of 4–5) gives:
+//! F --dialect ltlf2dfa --format stats` (medians of 10 runs alternating with the system
+//! allocator, on 2 cores under a load of 2–5) gives:
 //!
 //! | formula | wall (s) | user + system CPU (s) | page faults | peak memory (MiB) |
 //! |---|---:|---:|---:|---:|
-//! | gf_resp n = 18 | 0.60 → 0.33 | 0.40 → 0.28 | 63,000 → 33,500 | 133 → 133 |
-//! | counter n = 16 | 1.80 → 1.44 | 1.59 → 1.36 | 97,000 → 23,400 | 282 → 281 |
-//! | nth_last n = 20 | 2.33 → 2.04 | 2.08 → 1.81 | 67,700 → 9,000 | 348 → 352 |
+//! | gf_resp n = 18 | 0.51 → 0.36 | 0.42 → 0.33 | 63,000 → 33,500 | 133 → 133 |
+//! | counter n = 16 | 1.96 → 1.74 | 1.81 → 1.54 | 97,000 → 23,400 | 282 → 281 |
+//! | nth_last n = 20 | 2.28 → 2.08 | 2.17 → 1.93 | 67,600 → 9,100 | 347 → 352 |
+//!
+//! Formulas whose tables stay below 2 MiB (breakout_ev_r2 n = 80, sapientino n = 128) allocate
+//! exactly as with the system allocator.
 //!
 //! Under `BOLT_HUGE_PAGES=0` the advice has no effect (gf_resp n = 18: 63,500 faults).
 //! glibc's own switch for the same advice (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`) gives
-//! similar times but is the user's environment, not the program's; mimalloc as the global
-//! allocator gives similar times at 1.4–2.4× the peak memory.
+//! similar times but is the user's environment, not the program's; mimalloc (crate 0.1.52) as
+//! the global allocator gives similar times at 1.4–2.4× the peak memory.
 
 /// Stop this process (and the processes it starts later) from being given transparent huge
 /// pages; `Ok(false)` where the system has no such switch (not Linux).
