@@ -10,7 +10,7 @@ use cli::interrupt::Interrupt;
 /// Blocks of 2 MiB or more on transparent huge pages (zeroed ones excepted), fewer page faults:
 /// see `bolt::platform`. `BOLT_HUGE_PAGES=0` below makes the advice void.
 #[global_allocator]
-static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
+static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc::new();
 
 /// bolt: LTLf/LDLf/PLTLf to minimal symbolic DFAs, trace checking, restraining bolts.
 ///

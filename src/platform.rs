@@ -36,7 +36,10 @@
 //! Formulas whose tables stay below 2 MiB (breakout_ev_r2 n = 80, sapientino n = 128) allocate
 //! exactly as with the system allocator.
 //!
-//! Under `BOLT_HUGE_PAGES=0` the advice has no effect (gf_resp n = 18: 63,500 faults).
+//! Under `BOLT_HUGE_PAGES=0` (or the kernel's `never`) the advice could have no effect, and
+//! mappings of their own would only lose the system allocator's reuse of freed memory (counter
+//! n = 16: 132,000 faults against 104,000, 15 % more CPU), so the allocator then hands every
+//! block to the system allocator and the command runs as without it.
 //! glibc's own switch for the same advice (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`) gives
 //! similar times but is the user's environment, not the program's; mimalloc (crate 0.1.52) as
 //! the global allocator gives similar times at 1.4–2.4× the peak memory.
@@ -85,17 +88,19 @@ pub const HUGE_PAGE: usize = 2 << 20;
 /// A global allocator that puts large tables on transparent huge pages: a block of
 /// [`HUGE_PAGE`] bytes or more (aligned to at most 4 KiB) is an anonymous mapping of its own,
 /// its length rounded up to whole huge pages and, unless it was asked for zeroed, advised
-/// `MADV_HUGEPAGE`; growing it moves its pages (`mremap`), never its bytes. Smaller blocks, and
-/// all of them off Linux, go to [`System`](std::alloc::System).
+/// `MADV_HUGEPAGE`; growing it moves its pages (`mremap`), never its bytes. Smaller blocks go
+/// to [`System`](std::alloc::System), and so do all blocks where the process cannot have huge
+/// pages: off Linux, under the kernel's `transparent_hugepage` setting `never`, or after
+/// [`disable_huge_pages`]. That is decided once, at the first large block, and kept: the system
+/// allocator reuses the memory of freed blocks, where fresh mappings fault on every page again.
 ///
 /// Costs: a system call for each large block's allocation and release, and up to 2 MiB of
 /// address space (not memory) per block. Zeroed blocks stay on 4 KiB pages, so a sparse table
-/// costs only the pages it touches. What the kernel does with the advice is its own choice
-/// (`/sys/kernel/mm/transparent_hugepage/enabled`, and [`disable_huge_pages`]).
+/// costs only the pages it touches.
 ///
 /// ```
 /// #[global_allocator]
-/// static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc;
+/// static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc::new();
 ///
 /// fn main() {
 ///     let mut table: Vec<u32> = (0..1 << 20).collect(); // 4 MiB, on huge pages
@@ -105,24 +110,88 @@ pub const HUGE_PAGE: usize = 2 << 20;
 ///     assert!(grid.iter().all(|&c| c == 0));
 /// }
 /// ```
-pub struct HugePageAlloc;
+pub struct HugePageAlloc {
+    /// Whether large blocks are mappings of their own: [`UNDECIDED`], [`MAPS`] or [`SYSTEM`].
+    mode: std::sync::atomic::AtomicU8,
+}
+
+const UNDECIDED: u8 = 0;
+const MAPS: u8 = 1;
+const SYSTEM: u8 = 2;
+
+impl HugePageAlloc {
+    /// The allocator, to be installed with `#[global_allocator]`.
+    pub const fn new() -> HugePageAlloc {
+        HugePageAlloc {
+            mode: std::sync::atomic::AtomicU8::new(UNDECIDED),
+        }
+    }
+
+    /// Whether a block of this size and alignment is a mapping of its own. Mappings are aligned
+    /// to 4 KiB at least; a stricter alignment goes to the system allocator.
+    fn maps(&self, size: usize, align: usize) -> bool {
+        use std::sync::atomic::Ordering::Relaxed;
+        if size < HUGE_PAGE || align > 4096 {
+            return false;
+        }
+        match self.mode.load(Relaxed) {
+            MAPS => true,
+            SYSTEM => false,
+            _ => {
+                let mode = if huge_map::available() { MAPS } else { SYSTEM };
+                // The first decision stands, so every block is freed the way it was allocated.
+                match self
+                    .mode
+                    .compare_exchange(UNDECIDED, mode, Relaxed, Relaxed)
+                {
+                    Ok(_) => mode == MAPS,
+                    Err(decided) => decided == MAPS,
+                }
+            }
+        }
+    }
+}
+
+impl Default for HugePageAlloc {
+    fn default() -> HugePageAlloc {
+        HugePageAlloc::new()
+    }
+}
 
 #[cfg(target_os = "linux")]
 mod huge_map {
     use super::HUGE_PAGE;
-    use std::alloc::{GlobalAlloc, Layout, System};
     use std::ptr;
+
+    /// Whether this process can be given transparent huge pages: the kernel has them, its
+    /// setting is not `never`, and the process has not turned them off. Reads the setting
+    /// with system calls into a buffer on the stack, as an allocator must not allocate.
+    pub(super) fn available() -> bool {
+        if super::huge_pages_disabled() {
+            return false;
+        }
+        let path = c"/sys/kernel/mm/transparent_hugepage/enabled";
+        // SAFETY: a NUL-terminated path; the descriptor is read into a local buffer and closed.
+        let setting = unsafe {
+            let fd = libc::open(path.as_ptr(), libc::O_RDONLY | libc::O_CLOEXEC);
+            if fd < 0 {
+                return false;
+            }
+            let mut buf = [0u8; 128];
+            let n = libc::read(fd, buf.as_mut_ptr().cast(), buf.len());
+            libc::close(fd);
+            if n <= 0 {
+                return false;
+            }
+            buf
+        };
+        !setting.windows(7).any(|w| w == b"[never]")
+    }
 
     /// The mapping's length for `size` bytes: whole huge pages, so that the kernel aligns it
     /// to one and every page of it can be huge.
     fn length(size: usize) -> Option<usize> {
         size.checked_next_multiple_of(HUGE_PAGE)
-    }
-
-    /// Whether a block of this size and alignment is a mapping of its own. Mappings are
-    /// aligned to 4 KiB at least; a stricter alignment goes to the system allocator.
-    pub(super) fn mapped(size: usize, align: usize) -> bool {
-        size >= HUGE_PAGE && align <= 4096
     }
 
     /// A fresh zeroed mapping of `size` bytes, advised huge if `huge`, or null.
@@ -146,81 +215,70 @@ mod huge_map {
             return ptr::null_mut();
         }
         if huge {
-            advise(p, len);
+            // SAFETY: the range is the mapping just made; MADV_HUGEPAGE changes no contents,
+            // and a refusal changes nothing else.
+            unsafe { libc::madvise(p, len, libc::MADV_HUGEPAGE) };
         }
         p.cast()
     }
 
-    /// Ask for huge pages on `[p, p + len)`; advice only, so a refusal changes nothing else.
-    fn advise(p: *mut libc::c_void, len: usize) {
-        // SAFETY: the range is one mapping of ours; MADV_HUGEPAGE changes no contents.
-        unsafe { libc::madvise(p, len, libc::MADV_HUGEPAGE) };
-    }
-
     /// Return the mapping of a block of `size` bytes at `p`.
+    ///
+    /// # Safety
+    /// `p` is a block that [`map`] or [`remap`] returned for `size` bytes.
     pub(super) unsafe fn unmap(p: *mut u8, size: usize) {
         if let Some(len) = length(size) {
-            // SAFETY: the caller passes a block `map` or `remap` returned for `size` bytes.
+            // SAFETY: by the caller, `[p, p + len)` is a mapping of ours.
             unsafe { libc::munmap(p.cast(), len) };
         }
     }
 
-    /// Resize a block of `old` bytes at `p` (a mapping of its own when `mapped(old, align)`) to
-    /// `new` bytes, keeping its contents; null (and the block unchanged) on failure.
-    pub(super) unsafe fn realloc(p: *mut u8, old: usize, align: usize, new: usize) -> *mut u8 {
-        match (mapped(old, align), mapped(new, align)) {
-            (false, false) => {
-                // SAFETY: the caller's block is the system allocator's, with this layout.
-                unsafe { System.realloc(p, Layout::from_size_align_unchecked(old, align), new) }
-            }
-            (true, true) => {
-                let (Some(old_len), Some(new_len)) = (length(old), length(new)) else {
-                    return ptr::null_mut();
-                };
-                if old_len == new_len {
-                    return p;
-                }
-                // SAFETY: `p` is a mapping of `old_len` bytes of ours; the kernel moves its
-                // pages (not their contents) when it cannot grow it in place. The moved mapping
-                // keeps its advice; new pages read as zero.
-                let q = unsafe { libc::mremap(p.cast(), old_len, new_len, libc::MREMAP_MAYMOVE) };
-                if q == libc::MAP_FAILED {
-                    return ptr::null_mut();
-                }
-                q.cast()
-            }
-            (from_mapping, _) => {
-                // Across the threshold: a new block, the common prefix copied, the old freed.
-                let q = if from_mapping {
-                    // SAFETY: `new` is non-zero (Rust's realloc contract) and `align` valid.
-                    unsafe { System.alloc(Layout::from_size_align_unchecked(new, align)) }
-                } else {
-                    map(new, true)
-                };
-                if !q.is_null() {
-                    // SAFETY: both blocks hold at least `old.min(new)` bytes and are distinct.
-                    unsafe { ptr::copy_nonoverlapping(p, q, old.min(new)) };
-                    if from_mapping {
-                        // SAFETY: `p` is a mapping of `old` bytes.
-                        unsafe { unmap(p, old) };
-                    } else {
-                        // SAFETY: `p` is the system allocator's, with this layout.
-                        unsafe { System.dealloc(p, Layout::from_size_align_unchecked(old, align)) };
-                    }
-                }
-                q
-            }
+    /// Resize the mapping of a block of `old` bytes at `p` to `new` bytes, keeping its
+    /// contents and its advice (new pages read as zero); null, and the block unchanged, on
+    /// failure.
+    ///
+    /// # Safety
+    /// As [`unmap`].
+    pub(super) unsafe fn remap(p: *mut u8, old: usize, new: usize) -> *mut u8 {
+        let (Some(old_len), Some(new_len)) = (length(old), length(new)) else {
+            return ptr::null_mut();
+        };
+        if old_len == new_len {
+            return p;
         }
+        // SAFETY: by the caller, `p` is a mapping of `old_len` bytes; the kernel moves its
+        // pages (not their contents) when it cannot resize it in place.
+        let q = unsafe { libc::mremap(p.cast(), old_len, new_len, libc::MREMAP_MAYMOVE) };
+        if q == libc::MAP_FAILED {
+            return ptr::null_mut();
+        }
+        q.cast()
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+mod huge_map {
+    //! No mappings of its own: [`available`] is false, so the others are never called.
+    pub(super) fn available() -> bool {
+        false
+    }
+    pub(super) fn map(_size: usize, _huge: bool) -> *mut u8 {
+        std::ptr::null_mut()
+    }
+    pub(super) unsafe fn unmap(_p: *mut u8, _size: usize) {}
+    pub(super) unsafe fn remap(_p: *mut u8, _old: usize, _new: usize) -> *mut u8 {
+        std::ptr::null_mut()
     }
 }
 
 // SAFETY: every block is either the system allocator's or a mapping of its own, chosen by its
-// size and alignment alone, which `dealloc` and `realloc` receive again; mappings are page
-// aligned (so aligned as any layout `mapped` accepts) and zeroed by the kernel.
-#[cfg(target_os = "linux")]
+// size and alignment and by a mode that never changes once a large block exists; `dealloc` and
+// `realloc` receive the same size and alignment again, so they free a block the way it was
+// allocated. Mappings are page aligned (so aligned as any layout they accept) and zeroed by the
+// kernel.
 unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
     unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        if huge_map::mapped(layout.size(), layout.align()) {
+        if self.maps(layout.size(), layout.align()) {
             huge_map::map(layout.size(), true)
         } else {
             // SAFETY: forwarded with the caller's layout.
@@ -229,7 +287,7 @@ unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
     }
 
     unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
-        if huge_map::mapped(layout.size(), layout.align()) {
+        if self.maps(layout.size(), layout.align()) {
             huge_map::map(layout.size(), false)
         } else {
             // SAFETY: forwarded with the caller's layout.
@@ -238,8 +296,8 @@ unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
     }
 
     unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
-        if huge_map::mapped(layout.size(), layout.align()) {
-            // SAFETY: a block of this size is a mapping `alloc` or `realloc` made.
+        if self.maps(layout.size(), layout.align()) {
+            // SAFETY: a block of this layout is a mapping that `alloc` or `realloc` made.
             unsafe { huge_map::unmap(p, layout.size()) }
         } else {
             // SAFETY: forwarded with the caller's layout.
@@ -248,24 +306,27 @@ unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
     }
 
     unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
-        // SAFETY: the caller's block has this layout and `new` is a valid size for it.
-        unsafe { huge_map::realloc(p, layout.size(), layout.align(), new) }
-    }
-}
-
-// SAFETY: the system allocator, unchanged.
-#[cfg(not(target_os = "linux"))]
-unsafe impl std::alloc::GlobalAlloc for HugePageAlloc {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        unsafe { std::alloc::System.alloc(layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
-        unsafe { std::alloc::System.alloc_zeroed(layout) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
-        unsafe { std::alloc::System.dealloc(p, layout) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
-        unsafe { std::alloc::System.realloc(p, layout, new) }
+        use std::alloc::{Layout, System};
+        let (old, align) = (layout.size(), layout.align());
+        match (self.maps(old, align), self.maps(new, align)) {
+            // SAFETY: the caller's block is the system allocator's, with this layout.
+            (false, false) => unsafe { System.realloc(p, layout, new) },
+            // SAFETY: the caller's block is a mapping for `old` bytes.
+            (true, true) => unsafe { huge_map::remap(p, old, new) },
+            _ => {
+                // Across the threshold: a new block, the common prefix copied, the old freed.
+                // SAFETY: `new` is non-zero and, with `align`, a valid layout (the caller's
+                // contract), so these are an allocation and a release of matching layouts.
+                unsafe {
+                    let new_layout = Layout::from_size_align_unchecked(new, align);
+                    let q = self.alloc(new_layout);
+                    if !q.is_null() {
+                        std::ptr::copy_nonoverlapping(p, q, old.min(new));
+                        self.dealloc(p, layout);
+                    }
+                    q
+                }
+            }
+        }
     }
 }

@@ -9,7 +9,7 @@ use std::alloc::{GlobalAlloc, Layout};
 use bolt::platform::{HUGE_PAGE, HugePageAlloc};
 
 #[global_allocator]
-static ALLOC: HugePageAlloc = HugePageAlloc;
+static ALLOC: HugePageAlloc = HugePageAlloc::new();
 
 /// A value no allocator could produce by accident at index `i`.
 fn pattern(i: usize) -> u64 {
@@ -83,18 +83,30 @@ fn vm_flags(p: *const u8) -> Option<Vec<String>> {
     None
 }
 
+/// Whether the kernel offers transparent huge pages to this process.
+#[cfg(target_os = "linux")]
+fn huge_pages_offered() -> bool {
+    let setting = std::fs::read_to_string("/sys/kernel/mm/transparent_hugepage/enabled");
+    setting.is_ok_and(|s| !s.contains("[never]")) && !bolt::platform::huge_pages_disabled()
+}
+
 #[cfg(target_os = "linux")]
 #[test]
 fn the_advice_is_on_large_written_blocks_only() {
-    if !std::path::Path::new("/sys/kernel/mm/transparent_hugepage").exists() {
-        eprintln!("this kernel has no transparent huge pages: nothing to check");
+    if !huge_pages_offered() {
+        eprintln!(
+            "no transparent huge pages here: large blocks are the system's, nothing to check"
+        );
         return;
     }
     let written: Vec<u8> = Vec::with_capacity(HUGE_PAGE);
     let zeroed = vec![0u8; HUGE_PAGE];
     let small: Vec<u8> = Vec::with_capacity(HUGE_PAGE / 4);
+    // Mappings of their own start on a page; the system allocator's blocks after a header.
+    assert_eq!(written.as_ptr() as usize % 4096, 0);
+    assert_eq!(zeroed.as_ptr() as usize % 4096, 0);
     let Some(flags) = vm_flags(written.as_ptr()) else {
-        eprintln!("this kernel does not list VmFlags: nothing to check");
+        eprintln!("this kernel does not list VmFlags: nothing more to check");
         return;
     };
     // `hg`: the mapping was advised MADV_HUGEPAGE.
