@@ -18,9 +18,9 @@
 //!
 //! The rest of bolt's large tables (the shared diagram's nodes and unique table, the minimizer's
 //! rounds, vectors and hash maps of millions of states) come from the global allocator, which
-//! a library leaves to its user. The `bolt` command installs [`HugePageAlloc`]: every block of
-//! 2 MiB or more is an anonymous mapping of its own, advised `MADV_HUGEPAGE` unless it was
-//! asked for zeroed. Zeroed blocks are the product's sparse grids (`vec![0; n]`, paged in as
+//! a library leaves to its user. The `bolt` command installs [`HugePageAlloc`]: where the process
+//! can have huge pages, every block of 2 MiB or more is an anonymous mapping of its own,
+//! advised `MADV_HUGEPAGE` unless it was asked for zeroed. Zeroed blocks are the product's sparse grids (`vec![0; n]`, paged in as
 //! pairs reach them), which huge pages would fill 2 MiB at a time: advising them too cut
 //! gf_resp n = 18's faults to 2,800 but raised its peak memory from 133 to 167 MiB and conj_f
 //! n = 22's from 965 to 1,291 MiB, for no time. With the allocator as it is, `bolt translate
@@ -40,6 +40,7 @@
 //! mappings of their own would only lose the system allocator's reuse of freed memory (counter
 //! n = 16: 132,000 faults against 104,000, 15 % more CPU), so the allocator then hands every
 //! block to the system allocator and the command runs as without it.
+//!
 //! glibc's own switch for the same advice (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`) gives
 //! similar times but is the user's environment, not the program's; mimalloc (crate 0.1.52) as
 //! the global allocator gives similar times at 1.4–2.4× the peak memory.
