@@ -20,12 +20,12 @@
 //! rounds, vectors and hash maps of millions of states) come from the global allocator, which
 //! a library leaves to its user. The `bolt` command installs [`HugePageAlloc`]: where the process
 //! can have huge pages, every block of 2 MiB or more is an anonymous mapping of its own,
-//! advised `MADV_HUGEPAGE` unless it was asked for zeroed. Zeroed blocks are the product's sparse grids (`vec![0; n]`, paged in as
-//! pairs reach them), which huge pages would fill 2 MiB at a time: advising them too cut
-//! gf_resp n = 18's faults to 2,800 but raised its peak memory from 133 to 167 MiB and conj_f
-//! n = 22's from 965 to 1,291 MiB, for no time. With the allocator as it is, `bolt translate
-//! F --dialect ltlf2dfa --format stats` (medians of 10 runs alternating with the system
-//! allocator, on 2 cores under a load of 2–5) gives:
+//! advised `MADV_HUGEPAGE` unless it was asked for zeroed. Zeroed blocks are the product's
+//! sparse grids (`vec![0; n]`, paged in as pairs reach them), which huge pages would fill 2 MiB
+//! at a time: advising them too cut gf_resp n = 18's faults to 2,800 but raised its peak memory
+//! from 133 to 167 MiB and conj_f n = 22's from 965 to 1,291 MiB, for no time. With the
+//! allocator as it is, `bolt translate F --dialect ltlf2dfa --format stats` (medians of 10 runs
+//! alternating with the system allocator, on 2 cores under a load of 2–5) gives:
 //!
 //! | formula | wall (s) | user + system CPU (s) | page faults | peak memory (MiB) |
 //! |---|---:|---:|---:|---:|
