@@ -243,8 +243,9 @@ impl Translator {
     /// let f = arena.always(p);
     /// let base = Translator::default();
     /// let weak = base.with_config(TranslateConfig::new().empty_trace(EmptyTrace::Include));
-    /// assert!(weak.translate(&arena, f).unwrap().dfa.accepts(&[]));
-    /// assert!(!base.translate(&arena, f).unwrap().dfa.accepts(&[]));
+    /// let empty: &[Vec<bool>] = &[];
+    /// assert!(weak.translate(&arena, f).unwrap().dfa.accepts(empty));
+    /// assert!(!base.translate(&arena, f).unwrap().dfa.accepts(empty));
     /// ```
     pub fn with_config(&self, config: TranslateConfig) -> Translator {
         Translator {
