@@ -21,6 +21,7 @@ use std::sync::Arc;
 use biodivine_lib_bdd::{Bdd, BddPointer};
 use rustc_hash::FxHashMap;
 
+use super::unique::{Home, Probe, UniqueTable};
 use super::{Dfa, StateId};
 use crate::alphabet::Alphabet;
 
@@ -84,20 +85,25 @@ impl Node {
     }
 }
 
-/// A hash-consed table of reduced decision nodes with state leaves. The unique table holds
-/// each node's id and 32 bits of its hash (8 bytes a slot; the nodes themselves are in
-/// `nodes`): half the memory of a map keyed by nodes, which matters when it holds tens of
-/// millions of them, and growing it never reads the nodes back.
+/// A hash-consed table of reduced decision nodes with state leaves. The unique table
+/// ([`UniqueTable`]) holds each node's id and 32 bits of its hash (8 bytes a slot; the nodes
+/// themselves are in `nodes`), homed near the node's newest inner child so that nodes made one
+/// after the other are looked up in neighbouring slots.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Diagram {
     nodes: Vec<Node>,
-    unique: hashbrown::HashTable<(u32, u32)>,
+    unique: UniqueTable,
 }
 
-/// The table hash of a slot from its stored 32 bits: high bits pick the control tag, low bits
-/// the bucket.
-fn slot_hash(h: u32) -> u64 {
-    u64::from(h) << 32 | u64::from(h)
+impl Node {
+    /// Where the unique table looks for the node.
+    fn home(&self) -> Home {
+        let inner = |r: Ref| r.target().is_none().then_some(r.0);
+        Home {
+            hash: (self.mixed_hash() >> 32) as u32,
+            near: inner(self.lo).max(inner(self.hi)),
+        }
+    }
 }
 
 impl Diagram {
@@ -107,22 +113,40 @@ impl Diagram {
             return lo;
         }
         let node = Node { var, lo, hi };
-        let h = (node.mixed_hash() >> 32) as u32;
+        let home = node.home();
+        if !self.unique.has_room(1) {
+            self.grow(1);
+        }
         let nodes = &self.nodes;
-        let entry = self.unique.entry(
-            slot_hash(h),
-            |&(id, hh)| hh == h && nodes[id as usize] == node,
-            |&(_, hh)| slot_hash(hh),
-        );
-        match entry {
-            hashbrown::hash_table::Entry::Occupied(e) => Ref(e.get().0),
-            hashbrown::hash_table::Entry::Vacant(e) => {
+        match self.unique.find(home, |id| nodes[id as usize] == node) {
+            Probe::Found(id) => Ref(id),
+            Probe::Vacant(at) => {
                 let id = self.nodes.len() as u32;
                 debug_assert!(id < LEAF, "more than 2^31 diagram nodes");
-                e.insert((id, h));
+                self.unique.fill(at, home.hash, id);
                 self.nodes.push(node);
                 Ref(id)
             }
+        }
+    }
+
+    /// A unique table with room for at least `additional` more nodes, twice its size at least.
+    fn grow(&mut self, additional: usize) {
+        let capacity = (self.unique.len() + additional).max(self.unique.len() * 2);
+        self.rehash(capacity);
+    }
+
+    /// The unique table rebuilt with room for `capacity` nodes, keeping its nodes. When it
+    /// holds every node (a table only `mk` has filled), they are added in the order they were
+    /// made, reading the nodes in order.
+    fn rehash(&mut self, capacity: usize) {
+        let nodes = &self.nodes;
+        let home = |id: u32| nodes[id as usize].home();
+        if self.unique.len() == nodes.len() {
+            self.unique.rebuild(capacity, 0..nodes.len() as u32, home);
+        } else {
+            let ids = self.unique.ids();
+            self.unique.rebuild(capacity, ids, home);
         }
     }
 
@@ -142,7 +166,7 @@ impl Diagram {
     pub(crate) fn frozen(nodes: Vec<Node>) -> Diagram {
         Diagram {
             nodes,
-            unique: hashbrown::HashTable::new(),
+            unique: UniqueTable::default(),
         }
     }
 
@@ -200,8 +224,21 @@ impl Diagram {
     /// Remove the nodes made after the first `len` (nothing made before refers to them).
     pub(crate) fn truncate(&mut self, len: usize) {
         if len < self.nodes.len() {
+            let all = self.unique.len() == self.nodes.len();
             self.nodes.truncate(len);
-            self.unique.retain(|&mut (id, _)| (id as usize) < len);
+            let nodes = &self.nodes;
+            let home = |id: u32| nodes[id as usize].home();
+            if all {
+                self.unique.rebuild(len, 0..len as u32, home);
+            } else {
+                let ids = self
+                    .unique
+                    .ids()
+                    .into_iter()
+                    .filter(|&id| (id as usize) < len);
+                let ids: Vec<u32> = ids.collect();
+                self.unique.rebuild(len, ids, home);
+            }
         }
     }
 

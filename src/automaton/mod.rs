@@ -34,6 +34,7 @@ mod guards;
 mod isop;
 pub(crate) mod labels;
 mod queries;
+mod unique;
 
 use std::sync::{Arc, OnceLock};
 
