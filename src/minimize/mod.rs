@@ -32,6 +32,10 @@
 //!   Hopcroft also builds the inverse first) and DFAs whose rounds double the classes
 //!   (`F(p & X^n last)`: n + 1 rounds, against Hopcroft's log factor at a larger constant).
 //!   Auto costs at most the rounds that doubled, one more, and Hopcroft from their partition.
+//!   On tables with at least as many nodes as states, the doubling rounds are first done with
+//!   fingerprints (`fingerprint.rs`), then one exact round from their partition: fingerprint
+//!   rounds leave a partition coarser than language equivalence (colliding fingerprints only
+//!   merge more), which the exact round and Hopcroft then refine.
 //!
 //! Before either, Moore and Auto check Moore's first round with 64-bit fingerprints of the
 //! states' diagrams (`fingerprint.rs`): one pass over the table without hash-consing, which
@@ -162,10 +166,16 @@ fn classes(dfa: &SharedDfa, algorithm: Algorithm) -> Vec<u32> {
             class
         }
         Algorithm::Hopcroft => hopcroft::refine(dfa, &class, count, None),
-        Algorithm::Auto => match moore::refine(dfa, &mut class, &mut count, moore_pays) {
-            None => class,
-            Some(previous) => hopcroft::refine(dfa, &class, count, Some(&previous)),
-        },
+        Algorithm::Auto => {
+            if fingerprints_pay(dfa) && fingerprint::rounds(dfa, &mut class, &mut count, moore_pays)
+            {
+                return class;
+            }
+            match moore::refine(dfa, &mut class, &mut count, moore_pays) {
+                None => class,
+                Some(previous) => hopcroft::refine(dfa, &class, count, Some(&previous)),
+            }
+        }
     }
 }
 
@@ -177,6 +187,17 @@ fn classes(dfa: &SharedDfa, algorithm: Algorithm) -> Vec<u32> {
 /// split touches.
 fn moore_pays(before: usize, after: usize) -> bool {
     after >= 2 * before
+}
+
+/// Auto's rule for Moore's rounds by fingerprints before the exact ones: the table has at
+/// least as many nodes as there are states. A fingerprint round is a pass over the table
+/// without hashing plus a hash-map probe per state, an exact round a unique-table probe per
+/// node plus a dense numbering of the states, so fingerprints pay where nodes outnumber states
+/// (a counter's 16 per state: its first exact round costs 4× its two fingerprint rounds) and
+/// not where states outnumber nodes (nth_last, half a node per state: fingerprint rounds 2–3×
+/// its exact rounds).
+fn fingerprints_pay(dfa: &SharedDfa) -> bool {
+    dfa.diagram.len() >= dfa.num_states()
 }
 
 /// The partition by acceptance: dense ids, one class when all states agree.
