@@ -130,6 +130,15 @@ impl Diagram {
         }
     }
 
+    /// Room for `additional` more nodes made by [`Diagram::mk`] without growing the unique
+    /// table (each growth moves every slot), for a caller that can estimate how many it will
+    /// make. The slots are zeroed memory, paged in as nodes reach them.
+    pub(crate) fn reserve(&mut self, additional: usize) {
+        if !self.unique.has_room(additional) {
+            self.rehash(self.unique.len() + additional);
+        }
+    }
+
     /// A unique table with room for at least `additional` more nodes, twice its size at least.
     fn grow(&mut self, additional: usize) {
         let capacity = (self.unique.len() + additional).max(self.unique.len() * 2);

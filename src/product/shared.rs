@@ -274,6 +274,14 @@ fn build(
         max_states,
         budget,
     };
+    if !distinct {
+        // The product usually has at least as many nodes as its larger operand (the counter's
+        // last product: twice as many), so its unique table starts that large rather than
+        // growing there by doubling, each growth moving every slot.
+        builder
+            .diagram
+            .reserve(a.diagram.len().max(b.diagram.len()));
+    }
     let first = builder.key(a.initial, b.initial);
     builder.state(first)?;
     let (mut roots, mut accepting) = (Vec::new(), Vec::new());
