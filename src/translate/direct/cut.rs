@@ -171,8 +171,8 @@ pub(super) fn cut_ite<'a, 'id>(
     if v as usize >= k {
         return states.leaf_owned(m, ite_above(m, [f, g, h], tt, ITE_ABOVE_DEPTH)?);
     }
-    let key = (id, node_id(g), node_id(h));
-    if let Some(&r) = cuts.triples.get(key) {
+    let key = Cuts::key([id, node_id(g), node_id(h)], level(m, h) == u32::MAX);
+    if let Some(&r) = cuts.triples(key).get(key.1) {
         return Ok(r);
     }
     let split = |e: DdRef<'a, DdEdge<'id>>| -> (DdRef<'a, DdEdge<'id>>, DdRef<'a, DdEdge<'id>>) {
@@ -188,16 +188,53 @@ pub(super) fn cut_ite<'a, 'id>(
     let hi = cut_ite(m, [f1, g1, h1], k, tt, out, cuts, states)?;
     let lo = cut_ite(m, [f0, g0, h0], k, tt, out, cuts, states)?;
     let r = out.mk(v as u16, lo, hi);
-    cuts.triples.insert_new(key, r);
+    cuts.triples(key).insert_new(key.1, r);
     Ok(r)
 }
 
 /// The cut of transitions into diagram nodes: per node above the fluents ([`cut`]) and per
 /// triple of [`cut_ite`].
+///
+/// A [`TripleMap`] is dense on the else-branch `h`, which tells most triples apart unless `h`
+/// is a constant: then it is shared by most triples that have it (every triple of the
+/// counter's `G` part below its first fluents is `ite(f, g, false)`), and they go to a second
+/// map keyed `(f, h, g)`, dense on the then-branch instead. Without it those triples all went
+/// to the overflow hash map: a fifth of the counter's translation.
 #[derive(Default)]
 pub(super) struct Cuts {
     pub(super) top: NodeMap<Ref>,
-    pub(super) triples: TripleMap<Ref>,
+    triples: TripleMap<Ref>,
+    constant_else: TripleMap<Ref>,
+}
+
+/// A triple as its map keys it: whether it goes to [`Cuts::constant_else`], and the key.
+type CutKey = (bool, (u32, u32, u32));
+
+impl Cuts {
+    /// The key of `ite(f, g, h)` (node ids), `h` a constant or not.
+    fn key([f, g, h]: [u32; 3], constant_h: bool) -> CutKey {
+        if constant_h {
+            (true, (f, h, g))
+        } else {
+            (false, (f, g, h))
+        }
+    }
+
+    /// The map of a key.
+    fn triples(&mut self, (constant_h, _): CutKey) -> &mut TripleMap<Ref> {
+        if constant_h {
+            &mut self.constant_else
+        } else {
+            &mut self.triples
+        }
+    }
+
+    /// Forget every cut (the nodes keying them may die).
+    pub(super) fn clear(&mut self) {
+        self.top.clear();
+        self.triples.clear();
+        self.constant_else.clear();
+    }
 }
 
 impl<'a> Progress<'a> {

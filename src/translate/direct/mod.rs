@@ -288,8 +288,7 @@ impl Memos {
 
     fn forget_compositions(&mut self) {
         self.composed.clear();
-        self.cuts.top.clear();
-        self.cuts.triples.clear();
+        self.cuts.clear();
     }
 }
 
