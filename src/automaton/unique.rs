@@ -228,7 +228,7 @@ mod tests {
                 std::collections::HashMap::new();
             let child = |d: &Diagram, x: u32| {
                 let len = d.len() as u32;
-                if x % 3 == 0 || len == 0 {
+                if x.is_multiple_of(3) || len == 0 {
                     Ref::leaf(x % 5)
                 } else if x % 3 == 1 {
                     Ref::node(len - 1 - (x / 3) % len.min(4))
