@@ -127,7 +127,11 @@ impl UniqueTable {
         if slots == self.slots.len() {
             self.clear();
         } else {
-            self.slots = vec![0; slots];
+            // Zeroed by writing, not allocated zeroed: the table is dense, and the `bolt`
+            // command's allocator puts written blocks, not zeroed ones, on huge pages.
+            let mut fresh = Vec::with_capacity(slots);
+            fresh.resize(slots, 0);
+            self.slots = fresh;
             self.len = 0;
         }
         for id in ids {
