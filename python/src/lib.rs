@@ -17,6 +17,13 @@ mod source;
 
 use pyo3::prelude::*;
 
+/// The extension's own Rust allocations of 2 MiB or more on transparent huge pages, as in the
+/// `bolt` command (see `bolt::platform::HugePageAlloc`): the engine's large tables fault in
+/// with a fraction of the page faults. Python's objects and other extensions' memory are not
+/// affected (they have allocators of their own).
+#[global_allocator]
+static ALLOC: bolt::platform::HugePageAlloc = bolt::platform::HugePageAlloc::new();
+
 /// Translate a formula (text, `Formula`, or a path) into its minimal DFA, or every formula of a
 /// spec document (a `Spec`, or a `.bolt` path) into a dict of name → Dfa over the spec's
 /// fluents. `fluents` fixes the alphabet (order and extra fluents), for example to compare two
