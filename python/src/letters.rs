@@ -19,6 +19,9 @@ use std::sync::Mutex;
 
 use crate::errors::TraceError;
 
+/// `str` objects seen, by address: the object (kept alive) and its fluent, if any.
+type Seen = FxHashMap<usize, (Py<PyString>, Option<usize>)>;
+
 /// The fluents of an alphabet, in order, with a name → index map.
 #[derive(Debug)]
 pub struct Fluents {
@@ -27,7 +30,7 @@ pub struct Fluents {
     ignore_unknown: bool,
     /// `str` objects seen, by address, with their fluent (None: unknown and ignored). The
     /// strong references keep the addresses valid; cleared when it grows past `cache_limit`.
-    seen: Mutex<FxHashMap<usize, (Py<PyString>, Option<usize>)>>,
+    seen: Mutex<Seen>,
     cache_limit: usize,
 }
 
