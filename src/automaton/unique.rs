@@ -129,8 +129,15 @@ impl UniqueTable {
         } else {
             // Zeroed by writing, not allocated zeroed: the table is dense, and the `bolt`
             // command's allocator puts written blocks, not zeroed ones, on huge pages.
-            let mut fresh = Vec::with_capacity(slots);
-            fresh.resize(slots, 0);
+            #[expect(
+                clippy::slow_vector_initialization,
+                reason = "`vec![0; n]` is a zeroed allocation, which stays on small pages"
+            )]
+            let fresh = {
+                let mut fresh = Vec::with_capacity(slots);
+                fresh.resize(slots, 0);
+                fresh
+            };
             self.slots = fresh;
             self.len = 0;
         }
