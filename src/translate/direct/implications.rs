@@ -33,7 +33,7 @@ use super::Res;
 use super::entailment::{IMPLICATION_DEPTH, Side, implies_at_letters, reach};
 use super::kernel::node_id;
 use super::progression::Progress;
-use crate::syntax::Formula;
+use crate::syntax::{Formula, Node};
 
 /// The kind of an obligation, which decides only its value at the end of the trace: strong
 /// (`X[!]ψ`, false there), weak (`WX ψ`, true there) or plain (LDLf `<ϕ>ψ`: ψ at the next
@@ -205,7 +205,13 @@ impl Implications {
     }
 
     /// An order of the obligations' variables with every obligation above those that imply
-    /// it (the weaker above the stronger), otherwise in the order they were found: the closed
+    /// it (the weaker above the stronger), otherwise by `rank` (lowest first), then in the
+    /// order they were found. [`Progress::seal`] ranks an obligation by the first fluent its
+    /// formula reads, so that a state's obligations replaced by their progressions stack
+    /// in the fluents' order: the composition of `X c1 ∧ X c2 ∧ … ∧ X cn` is then one node on
+    /// top of the composed rest per obligation, where the reverse order rebuilds the rest
+    /// below each fluent (n²/2 nodes per state; the counter family's states are such
+    /// conjunctions, found last first). The closed
     /// literal of an obligation (see [`Progress::close`]) is then its variable over the
     /// closed literals of those that imply it, so in a chain of implications (nested untils
     /// or releases) each closed literal is one node on top of the next one's, and the
@@ -213,7 +219,7 @@ impl Implications {
     /// order found, the chain of releases `p1 R (p2 R … (pn R q))` has its strongest obligation
     /// on top: every closed literal is a chain of its own and costs its state n compositions
     /// (n = 200: 106 s). `order[level] = obligation`.
-    pub(super) fn level_order(&self) -> Vec<usize> {
+    pub(super) fn level_order(&self, rank: &[u32]) -> Vec<usize> {
         let (groups, group_of) = self.groups();
         // Group g must come after the groups of the obligations its members imply.
         let mut later: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
@@ -227,19 +233,21 @@ impl Implications {
                 }
             }
         }
-        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(usize, usize)>> = groups
-            .iter()
-            .enumerate()
-            .filter(|&(g, _)| waiting[g] == 0)
-            .map(|(g, members)| std::cmp::Reverse((members[0], g)))
-            .collect();
+        // A group's key: the lowest rank of its members, then its first member.
+        let key = |g: usize| {
+            let members: &[usize] = &groups[g];
+            let r = members.iter().map(|&i| rank[i]).min().unwrap_or(u32::MAX);
+            std::cmp::Reverse((r, members[0], g))
+        };
+        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(u32, usize, usize)>> =
+            (0..groups.len()).filter(|&g| waiting[g] == 0).map(key).collect();
         let mut order = Vec::with_capacity(self.implied_by.len());
-        while let Some(std::cmp::Reverse((_, g))) = ready.pop() {
+        while let Some(std::cmp::Reverse((_, _, g))) = ready.pop() {
             order.extend_from_slice(&groups[g]);
             for &h in &later[g] {
                 waiting[h] -= 1;
                 if waiting[h] == 0 {
-                    ready.push(std::cmp::Reverse((groups[h][0], h)));
+                    ready.push(key(h));
                 }
             }
         }
@@ -308,7 +316,8 @@ impl<'a> Progress<'a> {
     /// see [`Progress::discover`]) in the order of [`Implications::level_order`], renumbering
     /// the obligations by level, and make their closed literals.
     pub(super) fn seal(&mut self) -> Res<()> {
-        let order = self.implications.level_order();
+        let rank = self.first_fluents();
+        let order = self.implications.level_order(&rank);
         let mut new_of = vec![0; order.len()];
         for (level, &old) in order.iter().enumerate() {
             new_of[old] = level;
@@ -322,6 +331,37 @@ impl<'a> Progress<'a> {
         self.ws.add_vars(self.obligations.len())?;
         self.sealed = true;
         self.close()
+    }
+
+    /// The first fluent (lowest variable) that each obligation's formula reads outside
+    /// regular expressions, `u32::MAX` for none: one pass over the subformulas of all the
+    /// obligations, each subformula visited once.
+    fn first_fluents(&self) -> Vec<u32> {
+        let mut first: FxHashMap<Formula, u32> = FxHashMap::default();
+        let mut stack = Vec::new();
+        let mut rank = Vec::with_capacity(self.obligations.len());
+        for &(f, _) in &self.obligations {
+            stack.push((f, false));
+            while let Some((g, ready)) = stack.pop() {
+                if first.contains_key(&g) {
+                    continue;
+                }
+                let children = self.arena.children(g);
+                if !ready {
+                    stack.push((g, true));
+                    stack.extend(children.into_iter().map(|c| (c, false)));
+                    continue;
+                }
+                let own = match self.arena.node(g) {
+                    Node::Atom(a) => self.fluent_var.get(a).map_or(u32::MAX, |&v| v as u32),
+                    _ => u32::MAX,
+                };
+                let below = children.iter().map(|c| first[c]).min().unwrap_or(u32::MAX);
+                first.insert(g, own.min(below));
+            }
+            rank.push(first[&f]);
+        }
+        rank
     }
 
     /// Make the closed literal of every obligation: its variable or'ed with the obligations
