@@ -205,13 +205,8 @@ impl Implications {
     }
 
     /// An order of the obligations' variables with every obligation above those that imply
-    /// it (the weaker above the stronger), otherwise by `rank` (lowest first), then in the
-    /// order they were found. [`Progress::seal`] ranks an obligation by the first fluent its
-    /// formula reads, so that a state's obligations replaced by their progressions stack
-    /// in the fluents' order: the composition of `X c1 ∧ X c2 ∧ … ∧ X cn` is then one node on
-    /// top of the composed rest per obligation, where the reverse order rebuilds the rest
-    /// below each fluent (n²/2 nodes per state; the counter family's states are such
-    /// conjunctions, found last first). The closed
+    /// it (the weaker above the stronger), otherwise by `rank` (the order found, but for the
+    /// obligations on propositional formulas: see [`Progress::ranks`]). The closed
     /// literal of an obligation (see [`Progress::close`]) is then its variable over the
     /// closed literals of those that imply it, so in a chain of implications (nested untils
     /// or releases) each closed literal is one node on top of the next one's, and the
@@ -219,7 +214,7 @@ impl Implications {
     /// order found, the chain of releases `p1 R (p2 R … (pn R q))` has its strongest obligation
     /// on top: every closed literal is a chain of its own and costs its state n compositions
     /// (n = 200: 106 s). `order[level] = obligation`.
-    pub(super) fn level_order(&self, rank: &[u32]) -> Vec<usize> {
+    pub(super) fn level_order(&self, rank: &[usize]) -> Vec<usize> {
         let (groups, group_of) = self.groups();
         // Group g must come after the groups of the obligations its members imply.
         let mut later: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
@@ -233,16 +228,22 @@ impl Implications {
                 }
             }
         }
-        // A group's key: the lowest rank of its members, then its first member.
+        // A group's key: the lowest rank of its members.
         let key = |g: usize| {
-            let members: &[usize] = &groups[g];
-            let r = members.iter().map(|&i| rank[i]).min().unwrap_or(u32::MAX);
-            std::cmp::Reverse((r, members[0], g))
+            let r = groups[g]
+                .iter()
+                .map(|&i| rank[i])
+                .min()
+                .unwrap_or(usize::MAX);
+            std::cmp::Reverse((r, g))
         };
-        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(u32, usize, usize)>> =
-            (0..groups.len()).filter(|&g| waiting[g] == 0).map(key).collect();
+        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(usize, usize)>> = (0
+            ..groups.len())
+            .filter(|&g| waiting[g] == 0)
+            .map(key)
+            .collect();
         let mut order = Vec::with_capacity(self.implied_by.len());
-        while let Some(std::cmp::Reverse((_, _, g))) = ready.pop() {
+        while let Some(std::cmp::Reverse((_, g))) = ready.pop() {
             order.extend_from_slice(&groups[g]);
             for &h in &later[g] {
                 waiting[h] -= 1;
@@ -316,7 +317,7 @@ impl<'a> Progress<'a> {
     /// see [`Progress::discover`]) in the order of [`Implications::level_order`], renumbering
     /// the obligations by level, and make their closed literals.
     pub(super) fn seal(&mut self) -> Res<()> {
-        let rank = self.first_fluents();
+        let rank = self.ranks();
         let order = self.implications.level_order(&rank);
         let mut new_of = vec![0; order.len()];
         for (level, &old) in order.iter().enumerate() {
@@ -333,17 +334,25 @@ impl<'a> Progress<'a> {
         self.close()
     }
 
-    /// The first fluent (lowest variable) that each obligation's formula reads outside
-    /// regular expressions, `u32::MAX` for none: one pass over the subformulas of all the
-    /// obligations, each subformula visited once.
-    fn first_fluents(&self) -> Vec<u32> {
-        let mut first: FxHashMap<Formula, u32> = FxHashMap::default();
+    /// The rank of each obligation in the layout ([`Implications::level_order`]): its number
+    /// (the order found), except that the obligations on propositional formulas take the
+    /// numbers of their group sorted by the first fluent (lowest variable) their formula reads.
+    /// Their progressions are functions of the fluents alone, so that laid out in the fluents'
+    /// order a state holding several of them (`X c1 ∧ X c2 ∧ … ∧ X cn`) composes to one node on
+    /// top of the composed rest per obligation, where the reverse order rebuilds the rest below
+    /// each fluent (n²/2 nodes per state). Other obligations progress to functions that read
+    /// obligations too, below every fluent, and keep their places. One pass over the
+    /// subformulas of all the obligations, each visited once.
+    fn ranks(&self) -> Vec<usize> {
+        // Per subformula: the first fluent it reads (`u32::MAX` for none) and whether it is
+        // propositional.
+        let mut seen: FxHashMap<Formula, (u32, bool)> = FxHashMap::default();
         let mut stack = Vec::new();
-        let mut rank = Vec::with_capacity(self.obligations.len());
-        for &(f, _) in &self.obligations {
+        let mut propositional = Vec::new();
+        for (i, &(f, _)) in self.obligations.iter().enumerate() {
             stack.push((f, false));
             while let Some((g, ready)) = stack.pop() {
-                if first.contains_key(&g) {
+                if seen.contains_key(&g) {
                     continue;
                 }
                 let children = self.arena.children(g);
@@ -352,14 +361,36 @@ impl<'a> Progress<'a> {
                     stack.extend(children.into_iter().map(|c| (c, false)));
                     continue;
                 }
-                let own = match self.arena.node(g) {
-                    Node::Atom(a) => self.fluent_var.get(a).map_or(u32::MAX, |&v| v as u32),
-                    _ => u32::MAX,
+                let (own, connective) = match self.arena.node(g) {
+                    Node::Atom(a) => (self.fluent_var.get(a).map_or(u32::MAX, |&v| v as u32), true),
+                    Node::True
+                    | Node::False
+                    | Node::Not(_)
+                    | Node::And(_)
+                    | Node::Or(_)
+                    | Node::Implies(..)
+                    | Node::Equiv(..)
+                    | Node::Xor(..) => (u32::MAX, true),
+                    _ => (u32::MAX, false),
                 };
-                let below = children.iter().map(|c| first[c]).min().unwrap_or(u32::MAX);
-                first.insert(g, own.min(below));
+                let (mut first, mut prop) = (own, connective);
+                for c in &children {
+                    let (cf, cp) = seen[c];
+                    first = first.min(cf);
+                    prop &= cp;
+                }
+                seen.insert(g, (first, prop));
             }
-            rank.push(first[&f]);
+            let (first, prop) = seen[&f];
+            if prop {
+                propositional.push((first, i));
+            }
+        }
+        let mut rank: Vec<usize> = (0..self.obligations.len()).collect();
+        let slots: Vec<usize> = propositional.iter().map(|&(_, i)| i).collect();
+        propositional.sort_unstable();
+        for (&(_, i), slot) in propositional.iter().zip(slots) {
+            rank[i] = slot;
         }
         rank
     }

@@ -140,7 +140,13 @@ pub(super) fn ite_above<'id>(
         DdNode::Terminal(_) => return Ok(m.clone_edge(if node_id(f) == tt { g } else { h })),
     };
     let x = node.level();
-    if depth == 0 || g == h || x >= level(m, g) || x >= level(m, h) {
+    let (lg, lh) = (level(m, g), level(m, h));
+    if lh == u32::MAX && node_id(g) == tt && node_id(h) != tt {
+        // `ite(f, true, false)` is `f`, which need not be made again node by node: a
+        // successor below the fluents is often a sub-function of `δ(ψ)` itself.
+        return Ok(m.clone_edge(f));
+    }
+    if depth == 0 || g == h || x >= lg || x >= lh {
         return Dd::ite_edge(m, f, g, h);
     }
     let (f1, f0) = Dd::cofactors_node((), node);
@@ -238,7 +244,8 @@ mod tests {
     /// `ite_above` against oxidd's own `ite` on random functions: with `f` over the upper
     /// variables and `g`, `h` over the lower ones (the case it makes node by node, down to its
     /// depth and past it) and with all three over all variables (where it hands over to
-    /// oxidd's `ite` after zero or more nodes), constants included.
+    /// oxidd's `ite` after zero or more nodes), constants included (`ite(f, true, false)`,
+    /// answered without making a node).
     #[test]
     fn ite_above_agrees_with_oxidds_ite() {
         use rand::SeedableRng;
@@ -249,7 +256,7 @@ mod tests {
         });
         let tt_id = tt.with_manager_shared(|_, e| node_id(e));
         let mut rng = rand_pcg::Pcg64::seed_from_u64(11);
-        let mut made_above = 0;
+        let (mut made_above, mut identities) = (0, 0);
         for round in 0..600 {
             let (upper, lower) = if round % 2 == 0 {
                 (&vars[..5], &vars[5..])
@@ -263,6 +270,16 @@ mod tests {
                 _ => random_function(lower, rng, 4),
             };
             let (g, h) = (pick(&mut rng), random_function(lower, &mut rng, 4));
+            // Constant else-branches too: `ite(f, true, false)` is `f` itself, and
+            // `ite(f, true, true)` is not.
+            let h = match round % 5 {
+                0 => ff.clone(),
+                1 => tt.clone(),
+                _ => h,
+            };
+            if g == tt && h == ff {
+                identities += 1;
+            }
             let expected = f.ite(&g, &h).unwrap();
             let got = f.with_manager_shared(|m, fe| {
                 let e = ite_above(m, [fe, g.as_edge(m), h.as_edge(m)], tt_id, ITE_ABOVE_DEPTH);
@@ -276,6 +293,10 @@ mod tests {
         assert!(
             made_above > 200,
             "the node-by-node case was met {made_above} times"
+        );
+        assert!(
+            identities > 10,
+            "ite(f, true, false) met {identities} times"
         );
     }
 }
