@@ -464,6 +464,30 @@ mod tests {
     use crate::translate::direct::test_util::{fresh, with_progress_of};
     use std::sync::Arc;
 
+    /// A state holding `X c0 ∧ … ∧ X c(k-1)` composes to the conjunction of the fluents, one
+    /// node per obligation when their variables follow the fluents' order, whatever the order
+    /// in which they were found (the last first, here): in the reverse order each fluent is
+    /// joined below the conjunction of the others, k²/2 nodes.
+    #[test]
+    fn obligations_on_fluents_are_laid_out_in_the_fluents_order() {
+        let k = 64;
+        let mut arena = Arena::new();
+        let names: Vec<String> = (0..k).map(|i| format!("c{i}")).collect();
+        let nexts: Vec<Formula> = names
+            .iter()
+            .map(|n| {
+                let a = arena.atom_formula(n);
+                arena.next(a)
+            })
+            .collect();
+        let f = arena.and(nexts);
+        let alphabet = Arc::new(Alphabet::new(names.iter().map(String::as_str)).unwrap());
+        let (d, c) = fresh(&mut arena, f, &alphabet, &TranslateConfig::default());
+        // The initial state, the conjunction, the accepting sink and the rejecting one.
+        assert_eq!(d.num_states(), 4);
+        assert!(c.peak_bdd_nodes < 4 * k, "{} nodes", c.peak_bdd_nodes);
+    }
+
     /// The reach index finds exactly the implications that checking every ordered pair finds,
     /// over the subformulas of random formulas (as if each were an obligation).
     #[test]
