@@ -12,7 +12,8 @@
 //! The obligations that progression can make are registered before the first step (their
 //! Fischer–Ladner closure), so that the implications are all known before any transition is
 //! built (built with missing ones, a transition BDD can be exponentially larger than the closed
-//! one); then their variables are laid out weaker above stronger ([`Implications::level_order`]).
+//! one); then their variables are laid out weaker above stronger, those on propositional
+//! formulas in the fluents' order ([`Implications::level_order`]).
 //! An obligation found later gets a variable at the bottom; if it brings implications, the
 //! closed literals are made again and the progressions computed so far are dropped.
 //!
