@@ -110,6 +110,34 @@ pub enum Node {
     Historically(Formula),
 }
 
+impl Node {
+    /// Whether this node is an atom, `true`, `false` or a Boolean connective: a formula is
+    /// propositional when all its nodes are ([`Arena::is_propositional`]).
+    ///
+    /// ```
+    /// use bolt::syntax::{Arena, Node};
+    /// let mut arena = Arena::new();
+    /// let a = arena.atom_formula("a");
+    /// let fa = arena.eventually(a);
+    /// assert!(arena.node(a).is_propositional_node());
+    /// assert!(!arena.node(fa).is_propositional_node());
+    /// ```
+    pub fn is_propositional_node(&self) -> bool {
+        matches!(
+            self,
+            Node::Atom(_)
+                | Node::True
+                | Node::False
+                | Node::Not(_)
+                | Node::And(_)
+                | Node::Or(_)
+                | Node::Implies(..)
+                | Node::Equiv(..)
+                | Node::Xor(..)
+        )
+    }
+}
+
 /// One regular-expression node of LDLf.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum RegexNode {

@@ -224,20 +224,9 @@ impl Arena {
 
     /// True when `f` is propositional: atoms, `true`, `false` and Boolean connectives only.
     pub fn is_propositional(&self, f: Formula) -> bool {
-        self.subformulas(f).into_iter().all(|g| {
-            matches!(
-                self.node(g),
-                Node::Atom(_)
-                    | Node::True
-                    | Node::False
-                    | Node::Not(_)
-                    | Node::And(_)
-                    | Node::Or(_)
-                    | Node::Implies(..)
-                    | Node::Equiv(..)
-                    | Node::Xor(..)
-            )
-        })
+        self.subformulas(f)
+            .into_iter()
+            .all(|g| self.node(g).is_propositional_node())
     }
 }
 

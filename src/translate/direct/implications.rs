@@ -362,18 +362,12 @@ impl<'a> Progress<'a> {
                     stack.extend(children.into_iter().map(|c| (c, false)));
                     continue;
                 }
-                let (own, connective) = match self.arena.node(g) {
-                    Node::Atom(a) => (self.fluent_var.get(a).map_or(u32::MAX, |&v| v as u32), true),
-                    Node::True
-                    | Node::False
-                    | Node::Not(_)
-                    | Node::And(_)
-                    | Node::Or(_)
-                    | Node::Implies(..)
-                    | Node::Equiv(..)
-                    | Node::Xor(..) => (u32::MAX, true),
-                    _ => (u32::MAX, false),
+                let node = self.arena.node(g);
+                let own = match node {
+                    Node::Atom(a) => self.fluent_var.get(a).map_or(u32::MAX, |&v| v as u32),
+                    _ => u32::MAX,
                 };
+                let connective = node.is_propositional_node();
                 let (mut first, mut prop) = (own, connective);
                 for c in &children {
                     let (cf, cp) = seen[c];
