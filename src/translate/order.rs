@@ -52,20 +52,7 @@ impl VariableOrder {
 }
 
 fn is_temporal(node: &Node) -> bool {
-    !matches!(
-        node,
-        Node::Atom(_)
-            | Node::True
-            | Node::False
-            | Node::Tt
-            | Node::Ff
-            | Node::Not(_)
-            | Node::And(_)
-            | Node::Or(_)
-            | Node::Implies(..)
-            | Node::Equiv(..)
-            | Node::Xor(..)
-    )
+    !(node.is_propositional_node() || matches!(node, Node::Tt | Node::Ff))
 }
 
 fn clustered(arena: &Arena, f: Formula) -> Vec<String> {
