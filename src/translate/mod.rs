@@ -334,8 +334,12 @@ impl Translator {
             .unwrap_or_else(|| direct::Workspace::new(alphabet, budget))
     }
 
-    /// Keep `ws` for the next translation (a failed translation's is dropped instead, by `?`).
+    /// Keep `ws` for the next translation unless its node table grew (a failed translation's
+    /// is dropped instead, by `?`).
     fn keep(&self, ws: direct::Workspace) {
+        if !ws.worth_keeping() {
+            return;
+        }
         if let Ok(mut kept) = self.kept.try_lock() {
             *kept = Some(ws);
         }

@@ -167,6 +167,12 @@ impl Workspace {
         Ok(())
     }
 
+    /// Whether to keep this workspace after its translation: its node table is still the one
+    /// it started with (a grown one is freed at once, not held between translations).
+    pub(crate) fn worth_keeping(&self) -> bool {
+        self.nodes == initial_nodes(self.budget) && self.max_nodes == MAX_NODES
+    }
+
     /// Make this workspace ready for another translation, over `alphabet` within `budget`, as
     /// if new: the functions of the last one are collected, the manager keeps its variables
     /// (their roles are claimed afresh, the fluents first) and its threads. `false`, and the
@@ -174,7 +180,7 @@ impl Workspace {
     /// start with (it grew, or the budget differs): a large table is not kept alive between
     /// translations.
     pub(crate) fn reuse(&mut self, alphabet: &Alphabet, budget: MemoryBudget) -> bool {
-        if self.nodes != initial_nodes(budget) || self.max_nodes != MAX_NODES {
+        if self.nodes != initial_nodes(budget) || !self.worth_keeping() {
             return false;
         }
         self.budget = budget;
